@@ -1,0 +1,79 @@
+// Pixel → ray, the CPU twin of shaders/camera.glsl.
+//
+// Two camera models (article §3, "the camera"):
+// - 'static': a physical observer hovering at radius r0. Its pixels measure
+//   angles in its own orthonormal frame, where the radial direction is
+//   stretched: tan θ_local = √(1 − 1/r0) · tan θ_coord. The shadow's angular
+//   radius then obeys Synge's sin ψ = bc √(1 − 1/r0) / r0.
+// - 'coordinate': the pixel direction is used as the flat-embedding direction
+//   directly (the seed's camera; its shadow is too large close in).
+
+import { R_HORIZON } from './constants.js';
+import { addScaled, cross, dot, isFiniteVec3, length, normalize, sub } from './vec3.js';
+
+export const CAMERA_MODELS = Object.freeze(['static', 'coordinate']);
+
+export const CAMERA_DEFAULTS = Object.freeze({
+  position: Object.freeze([0, 1.6, 20]),
+  target: Object.freeze([0, 0, 0]),
+  up: Object.freeze([0, 1, 0]),
+  fov: 45,
+});
+
+/**
+ * Orthonormal camera basis { forward, right, up } from a camera option, with
+ * the clear errors a user needs when the option cannot define one.
+ */
+export function cameraBasis(camera) {
+  const position = camera.position ?? CAMERA_DEFAULTS.position;
+  const target = camera.target ?? CAMERA_DEFAULTS.target;
+  const up = camera.up ?? CAMERA_DEFAULTS.up;
+  for (const [name, value] of [['position', position], ['target', target], ['up', up]]) {
+    if (!isFiniteVec3(value)) throw new TypeError(`camera.${name}: expected three finite numbers, got ${JSON.stringify(value)}`);
+  }
+  const view = sub(target, position);
+  if (length(view) === 0) throw new RangeError('camera.target: must differ from camera.position (zero-length view direction)');
+  if (length(up) === 0) throw new RangeError('camera.up: must not be the zero vector');
+  const forward = normalize(view);
+  const side = cross(forward, normalize(up));
+  if (length(side) < 1e-6) throw new RangeError('camera.up: must not be parallel to the view direction (target − position)');
+  const right = normalize(side);
+  return { forward, right, up: cross(right, forward) };
+}
+
+/**
+ * The static observer's local direction n → the flat-embedding direction:
+ * the radial component shrinks by √(1 − 1/r0), the tangential one stays (twin: localToCoordinate).
+ */
+export function localToCoordinate(position, n) {
+  const r0 = length(position);
+  const rhat = [position[0] / r0, position[1] / r0, position[2] / r0];
+  const nr = dot(n, rhat);
+  return normalize(addScaled(n, rhat, nr * (Math.sqrt(1 - R_HORIZON / r0) - 1)));
+}
+
+/** The inverse map: a coordinate direction at `position` → the static observer's frame. */
+export function coordinateToLocal(position, d) {
+  const r0 = length(position);
+  const rhat = [position[0] / r0, position[1] / r0, position[2] / r0];
+  const dr = dot(d, rhat);
+  return normalize(addScaled(d, rhat, dr * (1 / Math.sqrt(1 - R_HORIZON / r0) - 1)));
+}
+
+/**
+ * The ray through pixel (px, py), counted from the top-left corner with pixel
+ * centres at +0.5, for a camera with vertical field of view `fov` degrees.
+ * Returns { origin, direction } with direction the coordinate direction.
+ */
+export function cameraRay(camera, width, height, px, py) {
+  const basis = cameraBasis(camera);
+  const fov = camera.fov ?? CAMERA_DEFAULTS.fov;
+  const model = camera.model ?? 'static';
+  const origin = [...(camera.position ?? CAMERA_DEFAULTS.position)];
+  const tanHalf = Math.tan((fov * Math.PI) / 360);
+  const sx = ((2 * px) / width - 1) * tanHalf * (width / height);
+  const sy = (1 - (2 * py) / height) * tanHalf;
+  const local = normalize(addScaled(addScaled(basis.forward, basis.right, sx), basis.up, sy));
+  const direction = model === 'static' && length(origin) > R_HORIZON ? localToCoordinate(origin, local) : local;
+  return { origin, direction };
+}

@@ -1,0 +1,132 @@
+// The ray march of article §4, the CPU twin of shaders/integrator.glsl.
+//
+// A photon in Schwarzschild spacetime (rs = 1) moves in a flat embedding
+// under the exactly equivalent central force a = −(3/2) h² x / r⁵, where
+// h = |x × v| is conserved. Rays are traced backwards from the camera.
+// The march is velocity Verlet with the adaptive step of the quality preset.
+
+import { DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from './constants.js';
+import { resolveQuality } from './presets.js';
+import { addScaled, cross, dot, isFiniteVec3, length, mix, normalize } from './vec3.js';
+
+/** a = −1.5 h² x / r⁵ (twin: accel in integrator.glsl). */
+export function accel(p, h2) {
+  const r2 = dot(p, p);
+  const r = Math.sqrt(r2);
+  return addScaled([0, 0, 0], p, (-1.5 * h2) / (r2 * r2 * r));
+}
+
+/** True inside the volumetric disk slab, where the step is refined (twin: insideDiskSlab). */
+export function insideDiskSlab(p, disk) {
+  if (!disk) return false;
+  const r = length(p);
+  return Math.abs(p[1]) < disk.halfThickness && r > disk.inner - disk.halfThickness && r < disk.outer + disk.halfThickness;
+}
+
+/** dt = clamp(k·r, minStep, maxStep), min(dt, diskStep) in the slab (twin: stepSize). */
+export function stepSize(p, rule, disk) {
+  const r = length(p);
+  let dt = Math.min(Math.max(rule.stepFactor * r, rule.minStep), rule.maxStep);
+  if (insideDiskSlab(p, disk)) dt = Math.min(dt, rule.diskStep);
+  return dt;
+}
+
+/**
+ * Distance along the unit direction d from p to the sphere |x| = R, entering
+ * it; null when the straight line misses the sphere or leaves it (twin: advanceToSphere).
+ */
+export function distanceToSphere(p, d, R) {
+  const pd = dot(p, d);
+  const c = dot(p, p) - R * R;
+  const disc = pd * pd - c;
+  if (pd >= 0 || disc < 0) return null;
+  // The smaller root, written to avoid cancellation when the camera is far away:
+  // s = −pd − √disc = c / (−pd + √disc).
+  return c / (-pd + Math.sqrt(disc));
+}
+
+function resolveDisk(disk) {
+  if (disk === null || disk === false) return null;
+  return { ...DISK_DEFAULTS, ...(disk || {}) };
+}
+
+/** The crossing of y = 0 between p and pn (linear in the step), or null. */
+function planeCrossing(p, v, pn, vn) {
+  if (p[1] === 0 || Math.sign(p[1]) === Math.sign(pn[1])) return null;
+  const s = p[1] / (p[1] - pn[1]);
+  const point = mix(p, pn, s);
+  point[1] = 0;
+  return { point, r: length(point), direction: normalize(mix(v, vn, s)) };
+}
+
+/**
+ * Trace one ray backwards from `origin` along the coordinate direction `direction`.
+ * Returns { fate, steps, position, direction, skyDirection, diskCrossings, path?, h, b }.
+ */
+export function traceRay(origin, direction, options = {}) {
+  if (!isFiniteVec3(origin)) throw new TypeError(`traceRay: origin must be three finite numbers, got ${JSON.stringify(origin)}`);
+  if (!isFiniteVec3(direction)) throw new TypeError(`traceRay: direction must be three finite numbers, got ${JSON.stringify(direction)}`);
+  if (length(direction) === 0) throw new RangeError('traceRay: direction must not be the zero vector');
+  const rule = resolveQuality(options.quality ?? 'default');
+  const disk = resolveDisk(options.disk);
+  const escapeRadius = options.escapeRadius ?? ESCAPE_RADIUS;
+  const maxSteps = options.maxSteps ?? rule.maxSteps;
+  const record = Boolean(options.record);
+
+  let p = [...origin];
+  let v = normalize(direction);
+  const hv = cross(p, v);
+  const h2 = dot(hv, hv); // conserved along the ray: computed once
+  // Impact parameter from the first integral 1/b² = (|v|² − h²/r³)/h² (|v| = 1 here).
+  const r0 = length(p);
+  const b = Math.sqrt(h2 / (1 - h2 / (r0 * r0 * r0)));
+  const diskCrossings = [];
+  const path = record ? [[...p]] : undefined;
+  const result = (fate, steps) => ({
+    fate,
+    steps,
+    position: p,
+    direction: normalize(v),
+    skyDirection: fate === 'escaped' ? normalize(v) : null,
+    diskCrossings,
+    path,
+    h: Math.sqrt(h2),
+    b,
+  });
+
+  if (r0 < R_HORIZON) return result('horizon', 0);
+  // A camera beyond the escape radius: out there the bending left is below what
+  // the march itself ignores past escapeRadius (≈ 3b³/8r⁴), so the ray goes
+  // straight to the sphere instead of spending its step budget on empty space.
+  if (r0 > escapeRadius) {
+    const s = distanceToSphere(p, v, escapeRadius);
+    if (s === null) return result('escaped', 0);
+    const pn = addScaled(p, v, s);
+    const crossing = planeCrossing(p, v, pn, v);
+    if (crossing) diskCrossings.push(crossing);
+    p = pn;
+    if (record) path.push([...p]);
+  }
+
+  for (let step = 1; step <= maxSteps; step++) {
+    const dt = stepSize(p, rule, disk);
+    const a1 = accel(p, h2);
+    const pn = addScaled(addScaled(p, v, dt), a1, 0.5 * dt * dt);
+    const a2 = accel(pn, h2);
+    const vn = addScaled(v, addScaled(a1, a2, 1), 0.5 * dt);
+    const crossing = planeCrossing(p, v, pn, vn);
+    if (crossing) diskCrossings.push(crossing);
+    p = pn;
+    v = vn;
+    if (record) path.push([...p]);
+    const r = length(p);
+    if (r < R_HORIZON) return result('horizon', step);
+    if (r > escapeRadius && dot(p, v) > 0) return result('escaped', step);
+  }
+  return result('undecided', maxSteps);
+}
+
+/** True when a crossing lies on the disk's annulus (the fate output's green bit). */
+export function crossesDiskAnnulus(trace, disk = DISK_DEFAULTS) {
+  return trace.diskCrossings.some((c) => c.r >= disk.inner && c.r <= disk.outer);
+}

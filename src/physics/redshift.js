@@ -1,0 +1,30 @@
+// The disk's frequency shift g = ν_obs / ν_emit (article §6), the CPU twin of
+// shaders/redshift.glsl.
+//
+// In the frame of a static observer at the emitter the gas moves on a circle
+// with speed β = √(M/(r − 2M)) (β = 1/2 at the ISCO), and
+//   g = √(1 − 1/r) / [γ (1 − β·n̂)] / √(1 − 1/r_obs),
+// with n̂ the physical photon's direction (towards the camera) in that local
+// frame: the traced ray's direction reversed and converted from coordinates.
+// The last factor moves the observer from infinity to a static camera at r_obs.
+
+import { DISK_AXIS, MASS, R_HORIZON } from './constants.js';
+import { coordinateToLocal } from './camera.js';
+import { cross, dot, length, normalize, scale } from './vec3.js';
+
+/** Orbital speed of the disk gas measured by a static observer at radius r. */
+export const orbitalSpeed = (r) => Math.sqrt(MASS / (r - 2 * MASS));
+
+/** Gravitational factor of a static observer at r_obs (1 at infinity). */
+export const observerFactor = (observerRadius) =>
+  observerRadius === Infinity ? 1 : Math.sqrt(1 - R_HORIZON / observerRadius);
+
+export function diskRedshift(point, rayDirection, observerRadius = Infinity) {
+  const r = length(point);
+  const n = scale(coordinateToLocal(point, normalize(rayDirection)), -1);
+  const beta = orbitalSpeed(r);
+  const gamma = 1 / Math.sqrt(1 - beta * beta);
+  const phiHat = normalize(cross(DISK_AXIS, point)); // gas velocity direction: angular momentum along +y
+  const g = Math.sqrt(1 - R_HORIZON / r) / (gamma * (1 - beta * dot(phiHat, n)));
+  return g / observerFactor(observerRadius);
+}
