@@ -1,0 +1,30 @@
+// Pixel → ray; twin of src/physics/camera.js. With CAMERA_STATIC the pixel
+// direction is measured in a static observer's frame and its radial part is
+// shrunk by √(1 − 1/r0) to give the flat-embedding direction
+// (tan θ_local = √(1 − 1/r0) · tan θ_coord); otherwise it is used as is.
+
+vec3 localToCoordinate(vec3 position, vec3 n) {
+  float r0 = length(position);
+  vec3 rhat = position / r0;
+  float nr = dot(n, rhat);
+  return normalize(n + rhat * nr * (sqrt(1.0 - R_HORIZON / r0) - 1.0));
+}
+
+vec3 coordinateToLocal(vec3 position, vec3 d) {
+  float r = length(position);
+  vec3 rhat = position / r;
+  float dr = dot(d, rhat);
+  return normalize(d + rhat * dr * (inversesqrt(1.0 - R_HORIZON / r) - 1.0));
+}
+
+// (px, py) counted from the top-left corner, pixel centres at +0.5.
+vec3 cameraRay(vec2 pixel) {
+  vec2 s = vec2(2.0 * pixel.x / uResolution.x - 1.0, 1.0 - 2.0 * pixel.y / uResolution.y);
+  s *= uTanHalfFov * vec2(uResolution.x / uResolution.y, 1.0);
+  vec3 local = normalize(uCameraForward + s.x * uCameraRight + s.y * uCameraUp);
+#ifdef CAMERA_STATIC
+  return localToCoordinate(uCameraPosition, local);
+#else
+  return local;
+#endif
+}

@@ -1,0 +1,92 @@
+// The black hole, one ray per pixel (article §4–7).
+// The generated define header (src/gl/defines.js) precedes this file: the
+// constants of src/physics/constants.js, the quality preset's step rule, the
+// camera model and one EFFECT_* define per switched-on effect.
+
+out vec4 fragColor;
+
+#include "uniforms.glsl"
+#include "noise.glsl"
+#include "camera.glsl"
+#include "integrator.glsl"
+#include "color.glsl"
+#include "redshift.glsl"
+#include "disk.glsl"
+#include "sky.glsl"
+
+const int FATE_UNDECIDED = 0;
+const int FATE_HORIZON = 1;
+const int FATE_ESCAPED = 2;
+
+void main() {
+  vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
+  vec3 p = uCameraPosition;
+  vec3 v = cameraRay(pixel);
+  vec3 hv = cross(p, v);
+  float h2 = dot(hv, hv);  // conserved along the ray: computed once
+
+  int fate = FATE_UNDECIDED;
+  bool crossedDisk = false;
+  vec3 radiance = vec3(0.0);
+  float transmittance = 1.0;
+
+  // A camera beyond the escape radius goes straight to that sphere: the bending
+  // left out there is below what the march ignores past it (≈ 3b³/8r⁴).
+  if (length(p) > ESCAPE_RADIUS) {
+    float s = distanceToSphere(p, v, ESCAPE_RADIUS);
+    if (s < 0.0) {
+      fate = FATE_ESCAPED;
+    } else {
+      vec3 pn = p + v * s;
+#ifdef EFFECT_DISK
+      if (p.y != 0.0 && sign(p.y) != sign(pn.y)) {
+        float rc = length(mix(p, pn, p.y / (p.y - pn.y)).xz);
+        crossedDisk = crossedDisk || (rc >= uDiskInner && rc <= uDiskOuter);
+      }
+#endif
+      p = pn;
+    }
+  }
+
+  for (int i = 0; i < MAX_STEPS && fate == FATE_UNDECIDED; i++) {
+    float dt = stepSize(p);
+    vec3 a1 = accel(p, h2);
+    vec3 pn = p + v * dt + 0.5 * a1 * dt * dt;
+    vec3 a2 = accel(pn, h2);
+    vec3 vn = v + 0.5 * (a1 + a2) * dt;
+#ifdef EFFECT_DISK
+    if (p.y != 0.0 && sign(p.y) != sign(pn.y)) {
+      float rc = length(mix(p, pn, p.y / (p.y - pn.y)).xz);
+      crossedDisk = crossedDisk || (rc >= uDiskInner && rc <= uDiskOuter);
+    }
+#ifndef OUTPUT_FATE
+    float density = diskDensity(pn);
+    if (density > 0.0) {
+      float ds = length(pn - p);
+      radiance += transmittance * diskEmission(pn, vn, density) * ds;
+      transmittance *= exp(-DISK_OPACITY * density * ds);
+    }
+#endif
+#endif
+    p = pn;
+    v = vn;
+    float r = length(p);
+    if (r < R_HORIZON) fate = FATE_HORIZON;
+    else if (r > ESCAPE_RADIUS && dot(p, v) > 0.0) fate = FATE_ESCAPED;
+#ifndef OUTPUT_FATE
+    // Opaque gas hides whatever lies behind: the rest of the ray cannot be seen.
+    if (transmittance < 0.002) break;
+#endif
+  }
+
+#ifdef OUTPUT_FATE
+  fragColor = vec4(fate == FATE_UNDECIDED ? 1.0 : 0.0, crossedDisk ? 1.0 : 0.0, fate == FATE_ESCAPED ? 1.0 : 0.0, 1.0);
+#else
+  if (fate == FATE_ESCAPED) radiance += transmittance * sky(normalize(v));
+  vec3 color = radiance * uExposure;
+#ifdef EFFECT_TONEMAP
+  color = acesTonemap(color);
+#endif
+  fragColor = vec4(srgbEncode(clamp(color, 0.0, 1.0)), 1.0);
+#endif
+}

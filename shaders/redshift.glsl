@@ -1,0 +1,24 @@
+// The disk's frequency shift g = ν_obs / ν_emit (article §6); twin of
+// src/physics/redshift.js. In the static frame at the emitter the gas moves
+// at β = √(M/(r − 2M)) along φ̂ = ŷ × r̂ (angular momentum along +y) and
+//   g = √(1 − 1/r) / [γ (1 − β·n̂)] / √(1 − 1/r_obs),
+// n̂ the physical photon's direction (the traced ray reversed) in that frame.
+// The switches split g into its gravitational and Doppler parts.
+
+float orbitalSpeed(float r) {
+  return sqrt(MASS / (r - 2.0 * MASS));
+}
+
+float diskRedshift(vec3 point, vec3 rayDirection) {
+  float g = 1.0;
+#ifdef EFFECT_GRAVITATIONAL_REDSHIFT
+  g *= sqrt(1.0 - R_HORIZON / length(point)) * uObserverFactorInv;
+#endif
+#ifdef EFFECT_DOPPLER
+  float beta = orbitalSpeed(length(point));
+  vec3 n = -coordinateToLocal(point, rayDirection);
+  vec3 phiHat = normalize(vec3(point.z, 0.0, -point.x));  // ŷ × point
+  g /= inversesqrt(1.0 - beta * beta) * (1.0 - beta * dot(phiHat, n));
+#endif
+  return g;
+}

@@ -1,0 +1,17 @@
+// Per-frame inputs. Everything that changes without recompiling is a uniform;
+// everything that changes the work done is a define (src/gl/defines.js).
+uniform vec2 uResolution;        // drawing-buffer size in pixels
+uniform vec3 uCameraPosition;
+uniform vec3 uCameraForward;     // orthonormal camera basis
+uniform vec3 uCameraRight;
+uniform vec3 uCameraUp;
+uniform float uTanHalfFov;       // tan(vertical fov / 2)
+uniform float uPixelAngle;       // angle subtended by one pixel, rad
+uniform float uExposure;
+uniform float uObserverFactorInv; // 1 / √(1 − 1/r_camera): the camera sits in the well too
+uniform float uDiskInner;
+uniform float uDiskOuter;
+uniform float uDiskHalfThickness;
+uniform float uDiskTemperature;  // K at the inner edge
+uniform vec2 uShearTime;         // two shear clocks (rs/c), wrapped on the CPU in double precision
+uniform vec2 uShearWeight;       // their cross-fade weights

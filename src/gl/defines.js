@@ -1,0 +1,44 @@
+// The define header that specialises the fragment shader to one scene: the
+// physical constants of src/physics/ (defined there once), the quality
+// preset's step rule, the camera model, the output and one EFFECT_* define per
+// switched-on effect. Code for a switched-off effect is removed by the
+// preprocessor, not skipped at run time. The header is also the program's cache key.
+
+import { B_CRIT, ESCAPE_RADIUS, MASS, R_HORIZON, R_ISCO, R_PHOTON } from '../physics/constants.js';
+import { PLANCK_T_MAX, PLANCK_T_MIN } from '../physics/color.js';
+import { EFFECT_NAMES } from './options.js';
+
+/** A JS number as a GLSL float literal (always with a decimal point or exponent). */
+export function glslFloat(x) {
+  if (!Number.isFinite(x)) throw new RangeError(`glslFloat: ${x} has no GLSL literal`);
+  const s = String(x);
+  return /[.e]/.test(s) ? s : `${s}.0`;
+}
+
+/** effects.gravitationalRedshift → EFFECT_GRAVITATIONAL_REDSHIFT */
+export const effectDefine = (name) => `EFFECT_${name.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase()}`;
+
+const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, PLANCK_T_MIN, PLANCK_T_MAX };
+
+/**
+ * { quality (resolved step rule), cameraModel, effects, output } → { header, key }.
+ * `key` is a short readable summary for stats; `header` identifies the program.
+ */
+export function buildDefines({ quality, cameraModel, effects, output }) {
+  const lines = ['#version 300 es', 'precision highp float;', 'precision highp int;'];
+  for (const [name, value] of Object.entries(PHYSICS)) lines.push(`#define ${name} ${glslFloat(value)}`);
+  lines.push(
+    `#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`,
+    `#define MIN_STEP ${glslFloat(quality.minStep)}`,
+    `#define MAX_STEP ${glslFloat(quality.maxStep)}`,
+    `#define DISK_STEP ${glslFloat(quality.diskStep)}`,
+    `#define MAX_STEPS ${quality.maxSteps}`,
+  );
+  if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
+  if (output === 'fate') lines.push('#define OUTPUT_FATE');
+  const on = EFFECT_NAMES.filter((name) => effects[name]);
+  for (const name of on) lines.push(`#define ${effectDefine(name)}`);
+  const header = `${lines.join('\n')}\n`;
+  const key = `${quality.name}/${cameraModel}/${output}/${on.join('+') || 'none'}`;
+  return { header, key };
+}

@@ -1,0 +1,104 @@
+// The renderer's options: defaults, deep merging of partial updates, and
+// validation that names the option and the allowed values when input is bad.
+
+import { DISK_DEFAULTS, R_HORIZON, ESCAPE_RADIUS } from '../physics/constants.js';
+import { CAMERA_DEFAULTS, CAMERA_MODELS, cameraBasis } from '../physics/camera.js';
+import { resolveQuality } from '../physics/presets.js';
+import { length } from '../physics/vec3.js';
+
+/** Effect switches; each one becomes an EFFECT_* define when on. */
+export const EFFECT_DEFAULTS = Object.freeze({
+  disk: true,
+  doppler: true,
+  beaming: true,
+  gravitationalRedshift: true,
+  stars: true,
+  galaxy: true,
+  tonemap: true,
+});
+export const EFFECT_NAMES = Object.freeze(Object.keys(EFFECT_DEFAULTS));
+export const OUTPUTS = Object.freeze(['color', 'fate']);
+
+export const DEFAULT_OPTIONS = Object.freeze({
+  camera: CAMERA_DEFAULTS,
+  quality: 'default',
+  effects: EFFECT_DEFAULTS,
+  disk: DISK_DEFAULTS,
+  time: null,
+  exposure: 1,
+  output: 'color',
+  pixelRatio: null,
+});
+
+const TOP_KEYS = Object.keys(DEFAULT_OPTIONS);
+const CAMERA_KEYS = ['position', 'target', 'up', 'fov', 'model'];
+const DISK_KEYS = Object.keys(DISK_DEFAULTS);
+const list = (names) => names.map((n) => `'${n}'`).join(', ');
+
+function checkKeys(object, allowed, where) {
+  if (object === null || typeof object !== 'object' || Array.isArray(object)) {
+    throw new TypeError(`${where}: expected an object, got ${JSON.stringify(object)}`);
+  }
+  for (const key of Object.keys(object)) {
+    if (!allowed.includes(key)) throw new RangeError(`${where}: unknown option "${key}"; expected one of ${list(allowed)}`);
+  }
+}
+
+function checkNumber(value, name, { min = -Infinity, max = Infinity, open = false } = {}) {
+  if (typeof value !== 'number' || !Number.isFinite(value)) {
+    throw new TypeError(`${name}: expected a finite number, got ${String(value)}`);
+  }
+  const below = open ? value <= min : value < min;
+  const above = open ? value >= max : value > max;
+  if (below || above) {
+    const [lo, hi] = open ? ['(', ')'] : ['[', ']'];
+    throw new RangeError(`${name}: must lie in ${lo}${min}, ${max}${hi}, got ${value}`);
+  }
+}
+
+/** Defaults ← current ← partial, one level deep for the nested groups. */
+export function mergeOptions(current, partial = {}) {
+  checkKeys(partial, TOP_KEYS, 'options');
+  const merged = { ...current, ...partial };
+  for (const group of ['camera', 'effects', 'disk']) {
+    if (partial[group] !== undefined) {
+      checkKeys(partial[group], group === 'camera' ? CAMERA_KEYS : group === 'disk' ? DISK_KEYS : EFFECT_NAMES, group);
+      merged[group] = { ...current[group], ...partial[group] };
+    }
+  }
+  return merged;
+}
+
+/** Throws a TypeError or RangeError naming the first bad option; returns the resolved scene. */
+export function validateOptions(options) {
+  const quality = resolveQuality(options.quality);
+  const camera = options.camera;
+  if (camera.model !== undefined && !CAMERA_MODELS.includes(camera.model)) {
+    throw new RangeError(`camera.model: unknown model "${camera.model}"; expected one of ${list(CAMERA_MODELS)}`);
+  }
+  const basis = cameraBasis(camera);
+  const r0 = length(camera.position);
+  if (!(r0 > R_HORIZON)) {
+    throw new RangeError(`camera.position: r = ${r0} is inside the horizon (r ≤ ${R_HORIZON}); a camera must stay outside it`);
+  }
+  checkNumber(camera.fov, 'camera.fov', { min: 0, max: 180, open: true });
+  for (const name of EFFECT_NAMES) {
+    if (typeof options.effects[name] !== 'boolean') {
+      throw new TypeError(`effects.${name}: expected true or false, got ${String(options.effects[name])}`);
+    }
+  }
+  const disk = options.disk;
+  checkNumber(disk.inner, 'disk.inner', { min: R_HORIZON, max: ESCAPE_RADIUS, open: true });
+  checkNumber(disk.outer, 'disk.outer', { min: disk.inner, max: ESCAPE_RADIUS });
+  if (!(disk.outer > disk.inner)) throw new RangeError(`disk.outer: must exceed disk.inner (${disk.inner}), got ${disk.outer}`);
+  checkNumber(disk.halfThickness, 'disk.halfThickness', { min: 0, max: 2, open: true });
+  checkNumber(disk.temperature, 'disk.temperature', { min: 0, max: 1e6, open: true });
+  if (options.time !== null) checkNumber(options.time, 'time');
+  checkNumber(options.exposure, 'exposure', { min: 0, max: 1e6, open: true });
+  if (!OUTPUTS.includes(options.output)) {
+    throw new RangeError(`output: unknown output "${options.output}"; expected one of ${list(OUTPUTS)}`);
+  }
+  if (options.pixelRatio !== null) checkNumber(options.pixelRatio, 'pixelRatio', { min: 0, max: 16, open: true });
+  return { quality, cameraModel: camera.model ?? quality.cameraModel, basis, r0 };
+}
+

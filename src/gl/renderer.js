@@ -1,0 +1,208 @@
+// createBlackHole(canvas, options): the embeddable renderer. One full-screen
+// pass of shaders/main.frag, specialised by a define header per scene, with
+// compiled programs cached by that header. Uniform changes redraw; define
+// changes recompile (or hit the cache).
+
+import { createBufferInfoFromArrays, createProgramInfoFromProgram, setUniforms } from 'twgl.js';
+import { R_HORIZON } from '../physics/constants.js';
+import { buildDefines } from './defines.js';
+import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from './options.js';
+import { createProgramCache, startProgram } from './program.js';
+import { fragmentSource, vertexSource } from './shaderSource.js';
+import { shearClocks } from './shear.js';
+
+/** Thrown when the browser offers no WebGL2 context. */
+export class WebGLUnavailableError extends Error {
+  constructor() {
+    super('WebGL2 is not available in this browser (or is disabled); the black hole renderer needs it.');
+    this.name = 'WebGLUnavailableError';
+  }
+}
+
+const PROGRAM_CACHE_SIZE = 8;
+const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+const nextFrame = (fn) => (typeof requestAnimationFrame === 'function' ? requestAnimationFrame(fn) : setTimeout(fn, 16));
+
+export function createBlackHole(canvas, options = {}) {
+  if (!canvas || typeof canvas.getContext !== 'function') {
+    throw new TypeError('createBlackHole: the first argument must be a <canvas> element');
+  }
+  let opts = mergeOptions(DEFAULT_OPTIONS, options);
+  let scene = validateOptions(opts);
+  const gl = canvas.getContext('webgl2', {
+    alpha: false,
+    antialias: false,
+    depth: false,
+    stencil: false,
+    preserveDrawingBuffer: true, // readPixels() works at any time, and the last frame stays while a program compiles
+    powerPreference: 'high-performance',
+  });
+  if (!gl) throw new WebGLUnavailableError();
+
+  const parallel = gl.getExtension('KHR_parallel_shader_compile');
+  const cache = createProgramCache(gl, PROGRAM_CACHE_SIZE);
+  const bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
+  const vertexArray = gl.createVertexArray();
+  gl.bindVertexArray(vertexArray);
+  gl.bindBuffer(gl.ARRAY_BUFFER, bufferInfo.attribs.position.buffer);
+  gl.enableVertexAttribArray(0);
+  gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+  gl.bindVertexArray(null);
+
+  const clockStart = now();
+  const stats = { frameMs: 0, compileMs: 0, programKey: '', width: 0, height: 0, frames: 0 };
+  let current = null; // the cache entry the options ask for
+  let drawn = null; // the entry that drew the frame on screen
+  let loop = null;
+  let disposed = false;
+
+  function entryFor() {
+    const defines = buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output });
+    const cached = cache.get(defines.header);
+    if (cached) return cached;
+    const started = now();
+    const entry = { key: defines.key, header: defines.header, program: null, programInfo: null, error: null };
+    const handle = startProgram(gl, vertexSource(), fragmentSource(defines.header), parallel);
+    const settle = () => {
+      try {
+        entry.program = handle.finish();
+        entry.programInfo = createProgramInfoFromProgram(gl, entry.program);
+        entry.compileMs = now() - started;
+      } catch (error) {
+        entry.error = error; // finish() has deleted the program already
+        entry.program = null;
+      }
+    };
+    entry.program = handle.program;
+    entry.poll = () => {
+      if (entry.programInfo || entry.error) return true;
+      if (!handle.isDone()) return false;
+      settle();
+      return true;
+    };
+    entry.ready = new Promise((resolve, reject) => {
+      const check = () => {
+        if (disposed) return reject(new Error('createBlackHole: disposed before the program was ready'));
+        if (!entry.poll()) return nextFrame(check);
+        if (entry.error) return reject(entry.error);
+        return resolve(renderer);
+      };
+      check();
+    });
+    entry.ready.catch(() => {}); // observed through renderer.ready; no unhandled rejection here
+    cache.set(defines.header, entry);
+    return entry;
+  }
+
+  function resize() {
+    if (opts.pixelRatio === null) return;
+    const width = Math.max(1, Math.round(canvas.clientWidth * opts.pixelRatio));
+    const height = Math.max(1, Math.round(canvas.clientHeight * opts.pixelRatio));
+    if (canvas.width !== width) canvas.width = width;
+    if (canvas.height !== height) canvas.height = height;
+  }
+
+  function uniforms(width, height) {
+    const { camera, disk } = opts;
+    const tanHalfFov = Math.tan((camera.fov * Math.PI) / 360);
+    const seconds = opts.time ?? (now() - clockStart) / 1000;
+    const shear = shearClocks(seconds);
+    return {
+      uResolution: [width, height],
+      uCameraPosition: camera.position,
+      uCameraForward: scene.basis.forward,
+      uCameraRight: scene.basis.right,
+      uCameraUp: scene.basis.up,
+      uTanHalfFov: tanHalfFov,
+      uPixelAngle: (2 * tanHalfFov) / height,
+      uExposure: opts.exposure,
+      uObserverFactorInv: 1 / Math.sqrt(1 - R_HORIZON / scene.r0),
+      uDiskInner: disk.inner,
+      uDiskOuter: disk.outer,
+      uDiskHalfThickness: disk.halfThickness,
+      uDiskTemperature: disk.temperature,
+      uShearTime: shear.times,
+      uShearWeight: shear.weights,
+    };
+  }
+
+  function render() {
+    if (disposed) throw new Error('createBlackHole: render() after dispose()');
+    if (gl.isContextLost()) return false;
+    const started = now();
+    if (!current.poll()) return false; // still compiling: the previous frame stays on screen
+    if (current.error) throw current.error;
+    resize();
+    const { width, height } = canvas;
+    gl.viewport(0, 0, width, height);
+    gl.useProgram(current.program);
+    setUniforms(current.programInfo, uniforms(width, height));
+    gl.bindVertexArray(vertexArray);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindVertexArray(null);
+    if (!loop) gl.finish(); // a one-off frame is timed to completion; the loop times frame intervals instead
+    drawn = current;
+    Object.assign(stats, { programKey: current.key, compileMs: current.compileMs, width, height, frames: stats.frames + 1 });
+    if (!loop) stats.frameMs = now() - started;
+    return true;
+  }
+
+  const renderer = {
+    get ready() {
+      return current.ready;
+    },
+    get options() {
+      return opts;
+    },
+    stats,
+    gl,
+    set(partial) {
+      const merged = mergeOptions(opts, partial);
+      const resolved = validateOptions(merged); // throws before anything changes
+      opts = merged;
+      scene = resolved;
+      current = entryFor();
+      return renderer;
+    },
+    render,
+    readPixels() {
+      const { width, height } = canvas;
+      const data = new Uint8Array(width * height * 4);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
+      const row = width * 4;
+      const flipped = new Uint8Array(data.length); // GL rows run bottom to top
+      for (let y = 0; y < height; y++) flipped.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
+      return { width, height, data: flipped };
+    },
+    start() {
+      if (loop || disposed) return renderer;
+      let last = now();
+      const tick = () => {
+        if (!loop) return;
+        render();
+        const t = now();
+        stats.frameMs = stats.frameMs ? 0.9 * stats.frameMs + 0.1 * (t - last) : t - last;
+        last = t;
+        loop.id = requestAnimationFrame(tick);
+      };
+      loop = { id: requestAnimationFrame(tick) };
+      return renderer;
+    },
+    stop() {
+      if (loop) cancelAnimationFrame(loop.id);
+      loop = null;
+      return renderer;
+    },
+    dispose() {
+      if (disposed) return;
+      renderer.stop();
+      disposed = true;
+      cache.clear();
+      gl.deleteBuffer(bufferInfo.attribs.position.buffer);
+      gl.deleteVertexArray(vertexArray);
+      current = drawn = null;
+    },
+  };
+  current = entryFor();
+  return renderer;
+}

@@ -1,0 +1,12 @@
+// The embeddable renderer's public interface; dist/lib/black-hole.js is this
+// module bundled. Loading it in a browser defines <black-hole-view>.
+
+import { defineBlackHoleView } from './gl/element.js';
+
+export { createBlackHole, WebGLUnavailableError } from './gl/renderer.js';
+export { ShaderCompileError } from './gl/program.js';
+export { DEFAULT_OPTIONS, EFFECT_NAMES, EFFECT_DEFAULTS, OUTPUTS } from './gl/options.js';
+export { PRESET_NAMES, QUALITY_PRESETS } from './physics/presets.js';
+export { defineBlackHoleView };
+
+defineBlackHoleView();

@@ -1,0 +1,2 @@
+// The article page's entry: loading the renderer defines <black-hole-view>.
+import '../index.js';

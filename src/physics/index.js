@@ -1,0 +1,12 @@
+// The physics core: pure functions shared by the renderer's GLSL twin, the
+// article's figures, the tests and the benchmark. No DOM, no GL.
+
+export * from './constants.js';
+export { QUALITY_PRESETS, PRESET_NAMES, resolveQuality } from './presets.js';
+export { traceRay, accel, stepSize, insideDiskSlab, distanceToSphere, crossesDiskAnnulus } from './integrator.js';
+export { cameraRay, cameraBasis, orbitPosition, localToCoordinate, coordinateToLocal, CAMERA_MODELS, CAMERA_DEFAULTS } from './camera.js';
+export { diskRedshift, orbitalSpeed, observerFactor } from './redshift.js';
+export { shadowAngularRadius } from './shadow.js';
+export { deflectionFromInfinity, deflectionAtEpsilon, closestApproach, turningRoots, sweep, exactRay } from './exact.js';
+export { carlsonRF, ellipticKc, ellipticF } from './elliptic.js';
+export { planckChromaticity, acesTonemap, srgbEncode, PLANCK_T_MIN, PLANCK_T_MAX } from './color.js';
