@@ -61,7 +61,8 @@ function planeCrossing(p, v, pn, vn) {
 
 /**
  * Trace one ray backwards from `origin` along the coordinate direction `direction`.
- * Returns { fate, steps, position, direction, skyDirection, diskCrossings, path?, h, b }.
+ * Returns { fate, steps, position, direction, velocity, skyDirection, diskCrossings, path?, h, b }:
+ * `velocity` is the unnormalised final v, `h` and `b` the ray's angular momentum and impact parameter.
  */
 export function traceRay(origin, direction, options = {}) {
   if (!isFiniteVec3(origin)) throw new TypeError(`traceRay: origin must be three finite numbers, got ${JSON.stringify(origin)}`);
@@ -87,6 +88,7 @@ export function traceRay(origin, direction, options = {}) {
     steps,
     position: p,
     direction: normalize(v),
+    velocity: v,
     skyDirection: fate === 'escaped' ? normalize(v) : null,
     diskCrossings,
     path,

@@ -19,9 +19,11 @@ export const mix = (a, b, t) => [
   a[2] + (b[2] - a[2]) * t,
 ];
 
+/** The unit vector along a; the zero vector stays zero, and NaN stays NaN (never silently zero). */
 export function normalize(a) {
   const n = length(a);
-  return n > 0 ? [a[0] / n, a[1] / n, a[2] / n] : [0, 0, 0];
+  if (n === 0) return [0, 0, 0];
+  return [a[0] / n, a[1] / n, a[2] / n];
 }
 
 /** True when every component is a finite number. */

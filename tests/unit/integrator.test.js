@@ -1,0 +1,142 @@
+// The ray march (src/physics/integrator.js, twin of shaders/integrator.glsl)
+// at every quality preset against the exact reference. The bounds are the
+// errors measured for each preset (worst case over the oracle's rows, with
+// headroom of about 1.5×): honest numbers, not targets.
+import { describe, expect, it } from 'vitest';
+import {
+  B_CRIT, PRESET_NAMES, cross, diskRedshift, exactRay, localToCoordinate, traceRay,
+} from './physics.js';
+import { num, oracle, planarRay } from './oracle.js';
+
+/** Escape-direction error (rad) at the escape radius, rays with b ≥ 1.5 bc. */
+const DIRECTION_ERROR = { seed: 3e-3, draft: 1e-2, default: 1.2e-3, high: 3e-4 };
+/** Relative error of the first (direct-image) disk-crossing radius. */
+const CROSSING_ERROR = { seed: 8e-3, draft: 3e-2, default: 4e-3, high: 1.5e-3 };
+/** Error of g = ν_obs/ν_emit at that crossing, with the march's direction there (static camera). */
+const CROSSING_G_ERROR = { seed: 4e-2, draft: 0.12, default: 2e-2, high: 5e-3 };
+/** Relative drift of the first integral (|v|² − h²/r³)/h² = 1/b² over a ray at 1.5 bc. */
+const FIRST_INTEGRAL_DRIFT = { seed: 2e-4, draft: 1.3e-3, default: 2e-5, high: 2e-6 };
+/**
+ * Rays 1e-3 rad from the critical cone's edge: decided right only by 'high'.
+ * The coarser steps act as if bc were about 0.5% smaller (see the accuracy issue).
+ */
+const RESOLVES_CONE_EDGE = { seed: false, draft: false, default: false, high: true };
+/** Velocity Verlet conserves x × v exactly for a central force: only round-off remains. */
+const ANGULAR_MOMENTUM_DRIFT = 1e-13;
+
+const polar = (d) => Math.atan2(d[2], d[0]);
+const wrap = (a) => Math.atan2(Math.sin(a), Math.cos(a));
+const norm = (a) => Math.hypot(...a);
+const fateOf = (t) => ({ escaped: 'escape', horizon: 'capture' })[t.fate] ?? t.fate;
+
+describe.each(PRESET_NAMES)("preset '%s'", (quality) => {
+  const trace = (origin, direction) => traceRay(origin, direction, { quality, disk: null, maxSteps: 100000 });
+
+  it('decides the fate of every oracle ray at least 1% from bc', () => {
+    for (const row of oracle.deflection_finite.filter((r) => Math.abs(num(r.b_over_bc) - 1) >= 0.01)) {
+      const { origin, direction } = planarRay(row.r0, num(row.theta_coord));
+      expect(fateOf(trace(origin, direction)), `r0=${row.r0} b/bc=${row.b_over_bc}`).toBe(row.fate);
+    }
+  });
+
+  it('decides capture or escape on both sides of the critical cone', () => {
+    const decidable = (x) => !x.offset_from_cone_edge || (RESOLVES_CONE_EDGE[quality] && Math.abs(num(x.offset_from_cone_edge)) >= 1e-3);
+    for (const c of oracle.capture_escape.cases.filter(decidable)) {
+      const theta = num(c.theta);
+      const origin = [c.r0, 0, 0];
+      const d = [Math.cos(theta), 0, Math.sin(theta)];
+      const direction = c.convention === 'local' ? localToCoordinate(origin, d) : d;
+      expect(fateOf(trace(origin, direction)), `r0=${c.r0} θ=${c.theta_deg}° ${c.convention}`).toBe(c.fate);
+    }
+  });
+
+  it(`bends escaping rays (b ≥ 1.5 bc) to within ${DIRECTION_ERROR[quality]} rad of the exact direction`, () => {
+    for (const row of oracle.deflection_finite.filter((r) => r.fate === 'escape' && num(r.b_over_bc) >= 1.5)) {
+      const { origin, direction } = planarRay(row.r0, num(row.theta_coord));
+      const t = trace(origin, direction);
+      const exact = exactRay({ r0: row.r0, eps: num(row.b_over_bc) - 1, sr: row.sr });
+      const error = Math.abs(wrap(polar(t.direction) - exact.velocityDirectionAt(norm(t.position))));
+      expect(error, `r0=${row.r0} b/bc=${row.b_over_bc}`).toBeLessThan(DIRECTION_ERROR[quality]);
+    }
+  });
+
+  it('finds the direct image of the disk at the exact radius, with the exact redshift', () => {
+    for (const row of oracle.disk_crossings) {
+      const direction = row.convention === 'local' ? localToCoordinate(row.camera_pos, row.direction) : row.direction;
+      const t = trace(row.camera_pos, direction);
+      const first = row.crossings[0];
+      const found = t.diskCrossings[0];
+      expect(Math.abs(found.r - num(first.r)) / num(first.r), row.label).toBeLessThan(CROSSING_ERROR[quality]);
+      const g = diskRedshift(found.point, found.direction, num(row.r0));
+      expect(Math.abs(g - num(first.g_static_camera)), row.label).toBeLessThan(CROSSING_G_ERROR[quality]);
+    }
+  });
+
+  it('conserves h = |x × v| to round-off and tracks the first integral', () => {
+    const b = 1.5 * B_CRIT;
+    const t = traceRay([0, 0, 30], [b / 30, 0, -Math.sqrt(1 - (b / 30) ** 2)], { quality, disk: null, record: true });
+    expect(t.fate).toBe('escaped');
+    // The path records positions only; the final state carries the velocity.
+    const hEnd = norm(cross(t.position, t.velocity));
+    expect(Math.abs(hEnd - t.h) / t.h).toBeLessThan(ANGULAR_MOMENTUM_DRIFT);
+    const r = norm(t.position);
+    const v2 = t.velocity.reduce((s, x) => s + x * x, 0);
+    const invB2 = (v2 - (t.h * t.h) / r ** 3) / (t.h * t.h);
+    expect(Math.abs(invB2 * t.b * t.b - 1)).toBeLessThan(FIRST_INTEGRAL_DRIFT[quality]);
+  });
+});
+
+describe('the march, across presets and special rays', () => {
+  it('is more accurate at finer presets (r0 = 30, b = 3 bc)', () => {
+    const row = oracle.deflection_finite.find((r) => r.r0 === 30 && r.b_over_bc === '3');
+    const exact = exactRay({ r0: 30, eps: 2, sr: -1 });
+    const error = (quality) => {
+      const { origin, direction } = planarRay(30, num(row.theta_coord));
+      const t = traceRay(origin, direction, { quality, disk: null });
+      return Math.abs(wrap(polar(t.direction) - exact.velocityDirectionAt(norm(t.position))));
+    };
+    expect(error('high')).toBeLessThan(error('default'));
+    expect(error('default')).toBeLessThan(error('seed'));
+    expect(error('seed')).toBeLessThan(error('draft'));
+  });
+
+  it('marches a ray aimed straight at the hole (h = 0) into the horizon without NaN', () => {
+    const t = traceRay([0, 0, 20], [0, 0, -1], { quality: 'seed' });
+    expect(t.fate).toBe('horizon');
+    expect(t.position.every(Number.isFinite)).toBe(true);
+  });
+
+  it('lets a ray straight away from the hole escape unbent', () => {
+    const t = traceRay([0, 0, 20], [0, 0, 1], { quality: 'seed' });
+    expect(t.fate).toBe('escaped');
+    expect(t.skyDirection).toEqual([0, 0, 1]);
+  });
+
+  it('takes a far camera straight to the escape sphere, with the same result as starting there', () => {
+    const far = traceRay([8, 0, 1e4], [0, 0, -1], { quality: 'seed', disk: null });
+    const near = traceRay([8, 0, Math.sqrt(40 ** 2 - 64)], [0, 0, -1], { quality: 'seed', disk: null });
+    expect(far.fate).toBe('escaped');
+    expect(far.steps).toBe(near.steps);
+    for (let i = 0; i < 3; i++) expect(far.skyDirection[i]).toBeCloseTo(near.skyDirection[i], 9);
+  });
+
+  it('reports a ray that runs out of steps as undecided, never as escaped', () => {
+    const t = traceRay([0, 0, 20], [0.05, 0, -1], { quality: 'seed', maxSteps: 10 });
+    expect(t.fate).toBe('undecided');
+    expect(t.skyDirection).toBeNull();
+  });
+
+  it('records the path for the figures when asked', () => {
+    const t = traceRay([0, 0, 20], [0.2, 0, -1], { quality: 'seed', record: true });
+    expect(t.path.length).toBe(t.steps + 1);
+    expect(t.path[0]).toEqual([0, 0, 20]);
+    expect(t.path.at(-1)).toEqual(t.position);
+  });
+
+  it('rejects bad input with errors that name it', () => {
+    expect(() => traceRay([0, 0, NaN], [0, 0, -1])).toThrow(/origin must be three finite numbers/);
+    expect(() => traceRay([0, 0, 20], [0, 0, 0])).toThrow(/zero vector/);
+    expect(() => traceRay([0, 0, 20], [0, 0, -1], { quality: 'fast' })).toThrow(/unknown preset "fast"/);
+    expect(() => traceRay([0, 0, 20], [0, 0, -1], { quality: { stepFactor: -1 } })).toThrow(/quality.stepFactor/);
+  });
+});
