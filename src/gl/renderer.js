@@ -52,7 +52,6 @@ export function createBlackHole(canvas, options = {}) {
   const clockStart = now();
   const stats = { frameMs: 0, compileMs: 0, programKey: '', width: 0, height: 0, frames: 0 };
   let current = null; // the cache entry the options ask for
-  let drawn = null; // the entry that drew the frame on screen
   let loop = null;
   let disposed = false;
 
@@ -141,7 +140,6 @@ export function createBlackHole(canvas, options = {}) {
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindVertexArray(null);
     if (!loop) gl.finish(); // a one-off frame is timed to completion; the loop times frame intervals instead
-    drawn = current;
     Object.assign(stats, { programKey: current.key, compileMs: current.compileMs, width, height, frames: stats.frames + 1 });
     if (!loop) stats.frameMs = now() - started;
     return true;
@@ -200,7 +198,7 @@ export function createBlackHole(canvas, options = {}) {
       cache.clear();
       gl.deleteBuffer(bufferInfo.attribs.position.buffer);
       gl.deleteVertexArray(vertexArray);
-      current = drawn = null;
+      current = null;
     },
   };
   current = entryFor();

@@ -1,5 +1,7 @@
 // Adaptive Gauss–Kronrod (7–15 point) quadrature, for the exact reference's
-// smooth integrals where no closed form is used. Nodes and weights: QUADPACK.
+// smooth integrals where no closed form is used. Nodes and weights: QUADPACK,
+// which prints 33 digits; doubles keep 17 of them.
+/* eslint-disable no-loss-of-precision */
 
 const XGK = [
   0.991455371120812639206854697526329, 0.949107912342758524526189684047851, 0.864864423359769072789712788640926,

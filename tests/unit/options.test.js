@@ -1,0 +1,63 @@
+// Option validation: every bad input gets an error that names the option and
+// what it accepts. (The browser tests check the same through createBlackHole.)
+import { describe, expect, it } from 'vitest';
+import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from '../../src/gl/options.js';
+import { parseAttributes, parseEffects } from '../../src/gl/attributes.js';
+
+const check = (partial) => validateOptions(mergeOptions(DEFAULT_OPTIONS, partial));
+
+describe('renderer options', () => {
+  it('accept the defaults and resolve the scene', () => {
+    const scene = check({});
+    expect(scene.quality.name).toBe('default');
+    expect(scene.cameraModel).toBe('static');
+    expect(check({ quality: 'seed' }).cameraModel).toBe('coordinate');
+    expect(check({ quality: 'seed', camera: { model: 'static' } }).cameraModel).toBe('static');
+  });
+
+  it.each([
+    [{ quality: 'ultra' }, /quality: unknown preset "ultra"; expected one of 'seed', 'draft', 'default', 'high'/],
+    [{ effects: { lensflare: true } }, /effects: unknown option "lensflare"; expected one of 'disk'/],
+    [{ effects: { disk: 'yes' } }, /effects.disk: expected true or false/],
+    [{ camera: { position: [0, 0, 0.5] } }, /camera.position: r = 0.5 is inside the horizon/],
+    [{ camera: { position: [0, NaN, 20] } }, /camera.position: expected three finite numbers/],
+    [{ camera: { position: [0, 0, Infinity] } }, /camera.position: expected three finite numbers/],
+    [{ camera: { target: [0, 0, 20], position: [0, 0, 20] } }, /zero-length view direction/],
+    [{ camera: { up: [0, 0, 1], position: [0, 0, 20] } }, /camera.up: must not be parallel/],
+    [{ camera: { fov: 180 } }, /camera.fov: must lie in \(0, 180\)/],
+    [{ camera: { fov: '45' } }, /camera.fov: expected a finite number/],
+    [{ camera: { model: 'pinhole' } }, /camera.model: unknown model "pinhole"; expected one of 'static', 'coordinate'/],
+    [{ output: 'depth' }, /output: unknown output "depth"; expected one of 'color', 'fate'/],
+    [{ exposure: -1 }, /exposure: must lie in \(0, 1000000\)/],
+    [{ time: NaN }, /time: expected a finite number/],
+    [{ disk: { outer: 2 } }, /disk.outer/],
+    [{ pixelRatio: 0 }, /pixelRatio/],
+    [{ colour: 'red' }, /options: unknown option "colour"/],
+  ])('reject %j', (partial, message) => {
+    expect(() => check(partial)).toThrow(message);
+  });
+
+  it('merge partial updates one level deep', () => {
+    const merged = mergeOptions(DEFAULT_OPTIONS, { camera: { fov: 30 }, effects: { stars: false } });
+    expect(merged.camera.fov).toBe(30);
+    expect(merged.camera.position).toEqual(DEFAULT_OPTIONS.camera.position);
+    expect(merged.effects.stars).toBe(false);
+    expect(merged.effects.disk).toBe(true);
+  });
+});
+
+describe('<black-hole-view> attributes', () => {
+  const element = (attrs) => ({ getAttribute: (n) => attrs[n] ?? null, hasAttribute: (n) => n in attrs });
+
+  it('parse effect lists relative to the defaults', () => {
+    expect(parseEffects('none stars')).toMatchObject({ stars: true, disk: false, doppler: false });
+    expect(parseEffects('-doppler, -beaming')).toMatchObject({ doppler: false, beaming: false, disk: true });
+    expect(() => parseEffects('stars sparkles')).toThrow(/unknown effect "sparkles"/);
+  });
+
+  it('parse numbers and report the attribute that does not', () => {
+    expect(parseAttributes(element({ distance: '12', fov: '30' }))).toMatchObject({ view: { distance: 12 }, options: { camera: { fov: 30 } } });
+    expect(() => parseAttributes(element({ distance: 'far' }))).toThrow(/<black-hole-view distance="far">: expected a number/);
+    expect(() => parseAttributes(element({ exposure: '' }))).toThrow(/exposure=""/);
+  });
+});

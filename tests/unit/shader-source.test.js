@@ -1,0 +1,98 @@
+// The shader's assembly: the include resolver, the generated define header,
+// and the twin rule (each GLSL function of the physics has its JS twin).
+import { describe, expect, it } from 'vitest';
+import { buildDefines, effectDefine, glslFloat } from '../../src/gl/defines.js';
+import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/gl/options.js';
+import { SHADER_FILES, fragmentSource, resolveIncludes } from '../../src/gl/shaderSource.js';
+import { numberedExcerpt, ShaderCompileError } from '../../src/gl/program.js';
+import * as physics from '../../src/physics/index.js';
+
+const scene = (over = {}) => ({
+  quality: physics.resolveQuality('seed'),
+  cameraModel: 'coordinate',
+  effects: { ...EFFECT_DEFAULTS },
+  output: 'color',
+  ...over,
+});
+
+describe('include resolver', () => {
+  it('pastes each included file once and fails loudly on an unknown name', () => {
+    const sources = { 'a.glsl': '#include "b.glsl"\n#include "b.glsl"\nA', 'b.glsl': 'B' };
+    const out = resolveIncludes('a.glsl', sources);
+    expect(out.match(/^B$/gm)).toHaveLength(1);
+    expect(() => resolveIncludes('a.glsl', { 'a.glsl': '#include "nope.glsl"' })).toThrow(/no file "nope.glsl"/);
+  });
+
+  it('leaves no #include in the assembled program and starts with #version', () => {
+    const src = fragmentSource(buildDefines(scene()).header);
+    expect(src.startsWith('#version 300 es\n')).toBe(true);
+    expect(src).not.toMatch(/#include/);
+  });
+});
+
+describe('define header', () => {
+  it('takes every physical constant from src/physics/constants.js', () => {
+    const { header } = buildDefines(scene());
+    for (const name of ['R_HORIZON', 'R_PHOTON', 'B_CRIT', 'R_ISCO', 'ESCAPE_RADIUS', 'MASS']) {
+      expect(header).toContain(`#define ${name} ${glslFloat(physics[name])}\n`);
+    }
+    // …and the shader files restate none of them.
+    for (const [file, text] of Object.entries(SHADER_FILES)) {
+      expect(text, file).not.toMatch(/#define\s+(R_HORIZON|R_PHOTON|B_CRIT|R_ISCO|ESCAPE_RADIUS|MASS)\b/);
+      expect(text, file).not.toMatch(/2\.598|\b40\.0\b/);
+    }
+  });
+
+  it('writes the seed preset’s step rule exactly', () => {
+    const { header } = buildDefines(scene());
+    expect(header).toContain('#define STEP_FACTOR 0.12\n#define MIN_STEP 0.02\n#define MAX_STEP 0.7\n#define DISK_STEP 0.085\n#define MAX_STEPS 380\n');
+  });
+
+  it.each(EFFECT_NAMES)('switching %s changes the header and the program key', (name) => {
+    const on = buildDefines(scene());
+    const off = buildDefines(scene({ effects: { ...EFFECT_DEFAULTS, [name]: false } }));
+    expect(on.header).toContain(`#define ${effectDefine(name)}\n`);
+    expect(off.header).not.toContain(`#define ${effectDefine(name)}\n`);
+    expect(off.key).not.toBe(on.key);
+  });
+
+  it('names the camera model and the output', () => {
+    expect(buildDefines(scene({ cameraModel: 'static' })).header).toContain('#define CAMERA_STATIC');
+    expect(buildDefines(scene()).header).not.toContain('CAMERA_STATIC');
+    expect(buildDefines(scene({ output: 'fate' })).header).toContain('#define OUTPUT_FATE');
+  });
+
+  it('writes GLSL float literals', () => {
+    expect(glslFloat(1)).toBe('1.0');
+    expect(glslFloat(0.085)).toBe('0.085');
+    expect(glslFloat(1e-7)).toBe('1e-7');
+    expect(() => glslFloat(NaN)).toThrow();
+  });
+});
+
+describe('the GLSL twin', () => {
+  // Function for function: each of these exists with the same name in shaders/ and src/physics/.
+  const TWINS = ['accel', 'stepSize', 'insideDiskSlab', 'distanceToSphere', 'localToCoordinate', 'coordinateToLocal',
+    'cameraRay', 'diskRedshift', 'orbitalSpeed', 'planckChromaticity', 'acesTonemap', 'srgbEncode'];
+  const glsl = Object.values(SHADER_FILES).join('\n');
+  it.each(TWINS)('%s is defined in both', (name) => {
+    expect(glsl).toMatch(new RegExp(`\\b(float|vec3|bool)\\s+${name}\\s*\\(`));
+    expect(typeof physics[name]).toBe('function');
+  });
+
+  it('each twin file points at the other', () => {
+    const pairs = { 'integrator.glsl': 'integrator.js', 'camera.glsl': 'camera.js', 'redshift.glsl': 'redshift.js', 'color.glsl': 'color.js' };
+    for (const [file, twin] of Object.entries(pairs)) expect(SHADER_FILES[file]).toContain(`src/physics/${twin}`);
+  });
+});
+
+describe('compile errors', () => {
+  it('quote the offending lines, numbered', () => {
+    const source = ['a', 'b', 'c', 'd', 'e', 'f', 'g'].join('\n');
+    const excerpt = numberedExcerpt("ERROR: 0:4: 'x' : undeclared identifier", source);
+    expect(excerpt).toBe(' 2| b\n 3| c\n>4| d\n 5| e\n 6| f');
+    const error = new ShaderCompileError('fragment shader compile', "ERROR: 0:4: 'x'", source);
+    expect(error.message).toMatch(/fragment shader compile failed/);
+    expect(error.message).toContain('>4| d');
+  });
+});
