@@ -4,10 +4,10 @@
 // noise sheared by the differential rotation Ω = √(M/r³).
 
 const float DISK_TWO_PI = 6.283185307179586;
-const float DISK_STREAK_CELLS = 9.0;   // noise cells around the orbit: long streaks along φ
-const float DISK_RING_CELLS = 14.0;    // noise cells per unit of ln r: fine rings across
-const float DISK_EMISSIVITY = 6.0;
-const float DISK_OPACITY = 8.0;
+const float DISK_STREAK_CELLS = 24.0;  // noise cells around the orbit: long streaks along φ
+const float DISK_RING_CELLS = 10.0;    // noise cells per unit of ln r: narrower across than along
+const float DISK_EMISSIVITY = 10.0;
+const float DISK_OPACITY = 2.5;
 
 // Noise along the orbit, evaluated with the gas moved back by the angle it has
 // orbited in `shearTime`: inner gas runs ahead, so blobs wind into spirals.
@@ -18,19 +18,45 @@ float shearedStreaks(float rho, float phi, float shearTime, int seed) {
   return periodicFbm(x, DISK_STREAK_CELLS, seed);
 }
 
-// Gas density at p, 0 outside the slab.
-float diskDensity(vec3 p) {
+// Surface density of the gas at p's radius and azimuth (the vertical profile
+// is integrated separately, in diskColumn); 0 off the annulus.
+float diskSurfaceDensity(vec3 p) {
   float rho = length(p.xz);
-  float h = uDiskHalfThickness;
-  if (abs(p.y) >= h || rho < uDiskInner || rho > uDiskOuter) return 0.0;
-  float vertical = exp(-4.0 * (p.y / h) * (p.y / h));
+  if (rho < uDiskInner || rho > uDiskOuter) return 0.0;
   float edges = smoothstep(uDiskInner, uDiskInner * 1.08, rho) * (1.0 - smoothstep(uDiskOuter * 0.7, uDiskOuter, rho));
   // φ grows along the gas's motion: with angular momentum +y, x̂ moves towards −ẑ.
   float phi = atan(-p.z, p.x);
   float streaks = uShearWeight.x * shearedStreaks(rho, phi, uShearTime.x, 11)
                 + uShearWeight.y * shearedStreaks(rho, phi, uShearTime.y, 23);
-  float clumps = smoothstep(0.25, 0.85, streaks);
-  return vertical * edges * (0.15 + 1.6 * clumps * clumps);
+  float clumps = smoothstep(0.2, 0.9, streaks);
+  return edges * (0.2 + 1.8 * clumps * clumps);
+}
+
+// Abramowitz & Stegun 7.1.26, |error| < 1.5e-7.
+float erfApprox(float x) {
+  float t = 1.0 / (1.0 + 0.3275911 * abs(x));
+  float y = 1.0 - t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429)))) * exp(-x * x);
+  return sign(x) * y;
+}
+
+// ∫ exp(−(y/σ)²) ds along the straight segment p → pn, σ = h/2: the vertical
+// profile integrated exactly, so a step that lands a few samples, or none,
+// inside the thin slab neither bands the image into rings nor skips the disk.
+float diskColumn(vec3 p, vec3 pn) {
+  float sigma = 0.5 * uDiskHalfThickness;
+  float ds = length(pn - p);
+  float dy = pn.y - p.y;
+  if (abs(dy) < 1e-3 * sigma) {
+    float y = 0.5 * (p.y + pn.y) / sigma;
+    return ds * exp(-y * y);
+  }
+  return ds / abs(dy) * sigma * 0.886226925 * abs(erfApprox(pn.y / sigma) - erfApprox(p.y / sigma));
+}
+
+// The point of the segment p → pn nearest the disk plane.
+vec3 nearestToPlane(vec3 p, vec3 pn) {
+  if (p.y != 0.0 && sign(p.y) != sign(pn.y)) return mix(p, pn, p.y / (p.y - pn.y));
+  return abs(p.y) < abs(pn.y) ? p : pn;
 }
 
 // Emitted radiance per unit length at p for light leaving along the traced

@@ -60,11 +60,17 @@ void main() {
       crossedDisk = crossedDisk || (rc >= uDiskInner && rc <= uDiskOuter);
     }
 #ifndef OUTPUT_FATE
-    float density = diskDensity(pn);
-    if (density > 0.0) {
-      float ds = length(pn - p);
-      radiance += transmittance * diskEmission(pn, vn, density) * ds;
-      transmittance *= exp(-DISK_OPACITY * density * ds);
+    // The step as a homogeneous slab of gas: column Σ = ∫ρ ds, optical depth κΣ,
+    // and the exact solution of the transfer equation across it.
+    float column = diskColumn(p, pn);
+    if (column > 1e-6) {
+      vec3 q = nearestToPlane(p, pn);
+      float sigma = diskSurfaceDensity(q) * column;
+      if (sigma > 0.0) {
+        float absorbed = 1.0 - exp(-DISK_OPACITY * sigma);
+        radiance += transmittance * diskEmission(q, vn, 1.0) * absorbed / DISK_OPACITY;
+        transmittance *= 1.0 - absorbed;
+      }
     }
 #endif
 #endif

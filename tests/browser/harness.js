@@ -1,0 +1,35 @@
+// Helpers for the browser tests: a page on the shared Chromium that fails the
+// test on any page error, and one-call rendering through tests/pages/render.html.
+
+import puppeteer from 'puppeteer';
+import { inject } from 'vitest';
+
+export async function connect() {
+  return puppeteer.connect({ browserWSEndpoint: inject('browserEndpoint') });
+}
+
+/** Opens `page` (a path under the repository root); `errors` collects page errors and console errors. */
+export async function openPage(browser, pagePath = '/tests/pages/render.html') {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(`pageerror: ${error.message}`));
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(`console: ${message.text()}`);
+  });
+  page.on('requestfailed', (request) => errors.push(`request failed: ${request.url()}`));
+  await page.goto(`${inject('serverUrl')}${pagePath}`);
+  await page.waitForFunction('window.harnessReady === true');
+  return { page, errors };
+}
+
+/** Renders `options` at width×height in the page; returns { width, height, data: Uint8Array (RGBA, top row first), stats }. */
+export async function renderInPage(page, width, height, options) {
+  const result = await page.evaluate((w, h, o) => window.renderFrame(w, h, o), width, height, options);
+  return { ...result, data: new Uint8Array(Buffer.from(result.base64, 'base64')) };
+}
+
+/** RGBA of pixel (x, y) counted from the top-left. */
+export function pixel(image, x, y) {
+  const i = (y * image.width + x) * 4;
+  return Array.from(image.data.subarray(i, i + 4));
+}
