@@ -34,3 +34,15 @@ float distanceToSphere(vec3 p, vec3 d, float R) {
   if (pd >= 0.0 || disc < 0.0) return -1.0;
   return c / (-pd + sqrt(disc));
 }
+
+// The velocity on arriving at p (radius R) along the straight asymptote from
+// radius r0: the tangential part keeps h = R·|v_t|, the radial part grows as
+// the first integral |v|² − h²/r³ = const requires.
+vec3 enterSphere(vec3 p, vec3 v, float h2, float r0) {
+  float R = length(p);
+  vec3 rhat = p / R;
+  float vr = dot(v, rhat);
+  vec3 vt = v - vr * rhat;
+  float vrNew = -sqrt(vr * vr + h2 * (1.0 / (R * R * R) - 1.0 / (r0 * r0 * r0)));
+  return vt + vrNew * rhat;
+}

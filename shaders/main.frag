@@ -38,6 +38,7 @@ void main() {
       fate = FATE_ESCAPED;
     } else {
       vec3 pn = p + v * s;
+      vec3 vn = enterSphere(pn, v, h2, length(p));
 #ifdef EFFECT_DISK
       if (p.y != 0.0 && sign(p.y) != sign(pn.y)) {
         float rc = length(mix(p, pn, p.y / (p.y - pn.y)).xz);
@@ -45,6 +46,7 @@ void main() {
       }
 #endif
       p = pn;
+      v = vn;
     }
   }
 

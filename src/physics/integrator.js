@@ -45,6 +45,20 @@ export function distanceToSphere(p, d, R) {
   return c / (-pd + Math.sqrt(disc));
 }
 
+/**
+ * The velocity on arriving at `p` (radius R) along the straight asymptote from
+ * radius r0: the tangential part keeps h = R·|v_t|, the radial part grows as
+ * the first integral |v|² − h²/r³ = const requires (twin: enterSphere).
+ */
+export function enterSphere(p, v, h2, r0) {
+  const R = length(p);
+  const rhat = [p[0] / R, p[1] / R, p[2] / R];
+  const vr = dot(v, rhat);
+  const vt = addScaled(v, rhat, -vr);
+  const vrNew = -Math.sqrt(vr * vr + h2 * (1 / (R * R * R) - 1 / (r0 * r0 * r0)));
+  return addScaled(vt, rhat, vrNew);
+}
+
 function resolveDisk(disk) {
   if (disk === null || disk === false) return null;
   return { ...DISK_DEFAULTS, ...(disk || {}) };
@@ -104,9 +118,11 @@ export function traceRay(origin, direction, options = {}) {
     const s = distanceToSphere(p, v, escapeRadius);
     if (s === null) return result('escaped', 0);
     const pn = addScaled(p, v, s);
-    const crossing = planeCrossing(p, v, pn, v);
+    const vn = enterSphere(pn, v, h2, r0);
+    const crossing = planeCrossing(p, v, pn, vn);
     if (crossing) diskCrossings.push(crossing);
     p = pn;
+    v = vn;
     if (record) path.push([...p]);
   }
 

@@ -112,12 +112,22 @@ describe('the march, across presets and special rays', () => {
     expect(t.skyDirection).toEqual([0, 0, 1]);
   });
 
-  it('takes a far camera straight to the escape sphere, with the same result as starting there', () => {
-    const far = traceRay([8, 0, 1e4], [0, 0, -1], { quality: 'seed', disk: null });
-    const near = traceRay([8, 0, Math.sqrt(40 ** 2 - 64)], [0, 0, -1], { quality: 'seed', disk: null });
+  it('takes a far camera straight to the escape sphere and still bends its rays right', () => {
+    // b ≈ 3 bc from r0 = 1e4: the march starts at r = 40 on the asymptote, and the
+    // escape direction must match the exact orbit from r0 as well as a near start does.
+    const r0 = 1e4;
+    const theta = Math.PI - Math.asin((3 * B_CRIT) / r0);
+    const { origin, direction } = planarRay(r0, theta);
+    const far = traceRay(origin, direction, { quality: 'seed', disk: null });
     expect(far.fate).toBe('escaped');
-    expect(far.steps).toBe(near.steps);
-    for (let i = 0; i < 3; i++) expect(far.skyDirection[i]).toBeCloseTo(near.skyDirection[i], 9);
+    expect(far.steps).toBeLessThan(200);
+    const exact = exactRay({ r0, b: far.b, sr: -1 });
+    const error = Math.abs(wrap(polar(far.direction) - exact.velocityDirectionAt(norm(far.position))));
+    expect(error).toBeLessThan(3e-4); // the seed's error at 3 bc from r0 = 30 is 1.9e-4
+    // Without the radial speed-up on entering the sphere the first integral would be off by h²/40³.
+    const v2 = far.velocity.reduce((acc, x) => acc + x * x, 0);
+    const r = norm(far.position);
+    expect(Math.abs(((v2 - (far.h * far.h) / r ** 3) / (far.h * far.h)) * far.b * far.b - 1)).toBeLessThan(1e-6);
   });
 
   it('reports a ray that runs out of steps as undecided, never as escaped', () => {

@@ -72,7 +72,7 @@ describe('define header', () => {
 
 describe('the GLSL twin', () => {
   // Function for function: each of these exists with the same name in shaders/ and src/physics/.
-  const TWINS = ['accel', 'stepSize', 'insideDiskSlab', 'distanceToSphere', 'localToCoordinate', 'coordinateToLocal',
+  const TWINS = ['accel', 'stepSize', 'insideDiskSlab', 'distanceToSphere', 'enterSphere', 'localToCoordinate', 'coordinateToLocal',
     'cameraRay', 'diskRedshift', 'orbitalSpeed', 'planckChromaticity', 'acesTonemap', 'srgbEncode'];
   const glsl = Object.values(SHADER_FILES).join('\n');
   it.each(TWINS)('%s is defined in both', (name) => {
