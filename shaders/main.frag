@@ -13,6 +13,7 @@ out vec4 fragColor;
 #include "redshift.glsl"
 #include "disk.glsl"
 #include "sky.glsl"
+#include "encode.glsl"
 
 const int FATE_UNDECIDED = 0;
 const int FATE_HORIZON = 1;
@@ -61,7 +62,7 @@ void main() {
       float rc = length(mix(p, pn, p.y / (p.y - pn.y)).xz);
       crossedDisk = crossedDisk || (rc >= uDiskInner && rc <= uDiskOuter);
     }
-#ifndef OUTPUT_FATE
+#if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
     // The step as a homogeneous slab of gas: column Σ = ∫ρ ds, optical depth κΣ,
     // and the exact solution of the transfer equation across it.
     float column = diskColumn(p, pn);
@@ -81,14 +82,16 @@ void main() {
     float r = length(p);
     if (r < R_HORIZON) fate = FATE_HORIZON;
     else if (r > ESCAPE_RADIUS && dot(p, v) > 0.0) fate = FATE_ESCAPED;
-#ifndef OUTPUT_FATE
+#if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
     // Opaque gas hides whatever lies behind: the rest of the ray cannot be seen.
     if (transmittance < 0.002) break;
 #endif
   }
 
-#ifdef OUTPUT_FATE
+#if defined(OUTPUT_FATE)
   fragColor = vec4(fate == FATE_UNDECIDED ? 1.0 : 0.0, crossedDisk ? 1.0 : 0.0, fate == FATE_ESCAPED ? 1.0 : 0.0, 1.0);
+#elif defined(OUTPUT_DIRECTION)
+  fragColor = fate == FATE_ESCAPED ? encodeDirection(normalize(v)) : vec4(0.0);
 #else
   if (fate == FATE_ESCAPED) radiance += transmittance * sky(normalize(v));
   vec3 color = radiance * uExposure;

@@ -35,7 +35,7 @@ export function buildDefines({ quality, cameraModel, effects, output }) {
     `#define MAX_STEPS ${quality.maxSteps}`,
   );
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
-  if (output === 'fate') lines.push('#define OUTPUT_FATE');
+  if (output !== 'color') lines.push(`#define OUTPUT_${output.toUpperCase()}`);
   const on = EFFECT_NAMES.filter((name) => effects[name]);
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
   const header = `${lines.join('\n')}\n`;

@@ -17,7 +17,8 @@ export const EFFECT_DEFAULTS = Object.freeze({
   tonemap: true,
 });
 export const EFFECT_NAMES = Object.freeze(Object.keys(EFFECT_DEFAULTS));
-export const OUTPUTS = Object.freeze(['color', 'fate']);
+/** 'color' the picture; 'fate' the classes of each ray; 'direction' each escaped ray's direction at infinity (see shaders/encode.glsl). */
+export const OUTPUTS = Object.freeze(['color', 'fate', 'direction']);
 
 export const DEFAULT_OPTIONS = Object.freeze({
   camera: CAMERA_DEFAULTS,

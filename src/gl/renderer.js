@@ -30,7 +30,9 @@ export function createBlackHole(canvas, options = {}) {
   let opts = mergeOptions(DEFAULT_OPTIONS, options);
   let scene = validateOptions(opts);
   const gl = canvas.getContext('webgl2', {
-    alpha: false,
+    // An alpha channel the 'direction' output can use; colour frames write alpha = 1.
+    alpha: true,
+    premultipliedAlpha: false,
     antialias: false,
     depth: false,
     stencil: false,

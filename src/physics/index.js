@@ -10,3 +10,4 @@ export { shadowAngularRadius } from './shadow.js';
 export { deflectionFromInfinity, deflectionAtEpsilon, closestApproach, turningRoots, sweep, exactRay } from './exact.js';
 export { carlsonRF, ellipticKc, ellipticF } from './elliptic.js';
 export { planckChromaticity, acesTonemap, srgbEncode, PLANCK_T_MIN, PLANCK_T_MAX } from './color.js';
+export { encodeDirection, decodeDirection } from './encode.js';

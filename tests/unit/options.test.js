@@ -27,7 +27,7 @@ describe('renderer options', () => {
     [{ camera: { fov: 180 } }, /camera.fov: must lie in \(0, 180\)/],
     [{ camera: { fov: '45' } }, /camera.fov: expected a finite number/],
     [{ camera: { model: 'pinhole' } }, /camera.model: unknown model "pinhole"; expected one of 'static', 'coordinate'/],
-    [{ output: 'depth' }, /output: unknown output "depth"; expected one of 'color', 'fate'/],
+    [{ output: 'depth' }, /output: unknown output "depth"; expected one of 'color', 'fate', 'direction'/],
     [{ exposure: -1 }, /exposure: must lie in \(0, 1000000\)/],
     [{ time: NaN }, /time: expected a finite number/],
     [{ disk: { outer: 2 } }, /disk.outer/],

@@ -73,10 +73,10 @@ describe('define header', () => {
 describe('the GLSL twin', () => {
   // Function for function: each of these exists with the same name in shaders/ and src/physics/.
   const TWINS = ['accel', 'stepSize', 'insideDiskSlab', 'distanceToSphere', 'enterSphere', 'localToCoordinate', 'coordinateToLocal',
-    'cameraRay', 'diskRedshift', 'orbitalSpeed', 'planckChromaticity', 'acesTonemap', 'srgbEncode'];
+    'cameraRay', 'diskRedshift', 'orbitalSpeed', 'planckChromaticity', 'acesTonemap', 'srgbEncode', 'encodeDirection'];
   const glsl = Object.values(SHADER_FILES).join('\n');
   it.each(TWINS)('%s is defined in both', (name) => {
-    expect(glsl).toMatch(new RegExp(`\\b(float|vec3|bool)\\s+${name}\\s*\\(`));
+    expect(glsl).toMatch(new RegExp(`\\b(float|vec3|vec4|bool)\\s+${name}\\s*\\(`));
     expect(typeof physics[name]).toBe('function');
   });
 

@@ -1,0 +1,11 @@
+// The 'direction' output: the escaped ray's direction at infinity packed into
+// RGBA bytes for tests and tools; twin of src/physics/encode.js. Octahedral
+// mapping (Meyer et al. 2010) to two 16-bit numbers, R·256 + G and B·256 + A,
+// good to about 5e-5 rad.
+
+vec4 encodeDirection(vec3 n) {
+  n /= abs(n.x) + abs(n.y) + abs(n.z);
+  vec2 e = n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  uvec2 q = uvec2(round(clamp(e * 0.5 + 0.5, 0.0, 1.0) * 65535.0));
+  return vec4(vec2(q.x >> 8u, q.x & 255u), vec2(q.y >> 8u, q.y & 255u)) * (1.0 / 255.0);
+}

@@ -1,0 +1,32 @@
+// Packing of the renderer's 'direction' output; twin of shaders/encode.glsl.
+// Octahedral mapping (Meyer et al. 2010) of a unit vector to two 16-bit
+// numbers, stored as RGBA bytes (R·256 + G, B·256 + A).
+
+/** RGBA bytes → the unit direction they encode. */
+export function decodeDirection(r, g, b, a) {
+  const ex = ((r * 256 + g) / 65535) * 2 - 1;
+  const ey = ((b * 256 + a) / 65535) * 2 - 1;
+  let x = ex;
+  let y = ey;
+  const z = 1 - Math.abs(ex) - Math.abs(ey);
+  if (z < 0) {
+    x = (1 - Math.abs(ey)) * (ex >= 0 ? 1 : -1);
+    y = (1 - Math.abs(ex)) * (ey >= 0 ? 1 : -1);
+  }
+  const n = Math.hypot(x, y, z);
+  return [x / n, y / n, z / n];
+}
+
+/** A unit direction → the RGBA bytes the shader writes for it. */
+export function encodeDirection(d) {
+  const s = Math.abs(d[0]) + Math.abs(d[1]) + Math.abs(d[2]);
+  let ex = d[0] / s;
+  let ey = d[1] / s;
+  if (d[2] < 0) {
+    [ex, ey] = [(1 - Math.abs(ey)) * (ex >= 0 ? 1 : -1), (1 - Math.abs(ex)) * (ey >= 0 ? 1 : -1)];
+  }
+  const q = (e) => Math.round(Math.min(1, Math.max(0, e * 0.5 + 0.5)) * 65535);
+  const qx = q(ex);
+  const qy = q(ey);
+  return [qx >> 8, qx & 255, qy >> 8, qy & 255];
+}

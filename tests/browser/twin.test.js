@@ -1,0 +1,77 @@
+// The twin test: the shader's fate output (through createBlackHole, float32 on
+// SwiftShader) against traceRay (float64) over every pixel, and the
+// 'direction' output against traceRay's skyDirection. Fates must agree except
+// on pixels that straddle a boundary between classes; directions to the
+// bounds below. The day the GLSL and the JS drift apart, this fails.
+
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { orbitPosition } from '../../src/physics/camera.js';
+import { decodeDirection } from '../../src/physics/encode.js';
+import { cross, dot } from '../../src/physics/vec3.js';
+import { compareFates, expectedFateImage } from './fate.js';
+import { connect, openPage, renderInPage } from './harness.js';
+
+const WIDTH = 96;
+const HEIGHT = 54;
+/** Share of pixels whose fate may differ, on a class boundary only (measured: none of them). */
+const MAX_BOUNDARY_FRACTION = 0.005;
+/**
+ * Angle (rad) between the shader's and the CPU's sky direction. The 16-bit
+ * packing alone costs ~2e-5; measured median ≤ 2.5e-5 and 99th percentile
+ * ≤ 1e-4, while a 10% change of the step rule in one twin moves the 99th
+ * percentile to 1e-3 – 1e-2. (Rays within ~1e-4 of bc are chaotic in float32,
+ * hence a percentile, not the maximum.)
+ */
+const MAX_MEDIAN_ANGLE = 5e-5;
+const MAX_P99_ANGLE = 2e-4;
+
+const SCENES = {
+  'seed, classic view': { quality: 'seed', camera: { position: orbitPosition(20, 85) } },
+  'default, classic view': { camera: { position: orbitPosition(20, 85) } },
+  'near camera r0 = 6': { quality: 'default', camera: { position: orbitPosition(6, 75, 30), fov: 90 } },
+  'far camera r0 = 100': { quality: 'default', camera: { position: orbitPosition(100, 80, -20), fov: 12 } },
+  'photon ring close-up, high': { quality: 'high', camera: { position: orbitPosition(20, 60), target: [2.6, 0, 0], fov: 8 } },
+  'no disk': { quality: 'seed', effects: { disk: false }, camera: { position: orbitPosition(12, 40), fov: 60 } },
+  'budget runs out (undecided)': { quality: { stepFactor: 0.12, minStep: 0.02, maxStep: 0.7, diskStep: 0.085, maxSteps: 60 }, camera: { position: orbitPosition(20, 85) } },
+};
+
+describe('GLSL twin of the physics core', () => {
+  let browser;
+  let page;
+  let errors;
+  beforeAll(async () => {
+    browser = await connect();
+    ({ page, errors } = await openPage(browser));
+  });
+  afterAll(async () => {
+    await page?.close();
+    await browser?.disconnect();
+  });
+
+  it.each(Object.keys(SCENES))('%s', async (name) => {
+    const options = { ...SCENES[name], output: 'fate' };
+    const actual = await renderInPage(page, WIDTH, HEIGHT, options);
+    expect(errors).toEqual([]);
+    const expected = expectedFateImage(options, WIDTH, HEIGHT);
+    const result = compareFates(actual, expected);
+    expect(result.interior, `pixels off any boundary differ: ${JSON.stringify(result.interiorPixels)}`).toBe(0);
+    expect(result.boundary / result.total).toBeLessThanOrEqual(MAX_BOUNDARY_FRACTION);
+    if (name.startsWith('budget')) expect(expected.data.some((v, i) => i % 4 === 0 && v === 255)).toBe(true);
+
+    // The sky direction of every ray both twins call escaped.
+    const directions = await renderInPage(page, WIDTH, HEIGHT, { ...SCENES[name], output: 'direction' });
+    const angles = [];
+    expected.traces.forEach((trace, i) => {
+      if (trace.fate !== 'escaped' || actual.data[i * 4 + 2] !== 255) return;
+      const d = decodeDirection(...directions.data.subarray(i * 4, i * 4 + 4));
+      const s = trace.skyDirection;
+      angles.push(Math.atan2(Math.hypot(...cross(d, s)), dot(d, s)));
+    });
+    angles.sort((a, b) => a - b);
+    const median = angles[Math.floor(angles.length / 2)] ?? 0;
+    const p99 = angles[Math.floor(angles.length * 0.99)] ?? 0;
+    expect(angles.length).toBeGreaterThan(WIDTH * HEIGHT * 0.4);
+    expect(median).toBeLessThan(MAX_MEDIAN_ANGLE);
+    expect(p99).toBeLessThan(MAX_P99_ANGLE);
+  });
+});
