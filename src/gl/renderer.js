@@ -52,6 +52,7 @@ export function createBlackHole(canvas, options = {}) {
   gl.bindVertexArray(null);
 
   const clockStart = now();
+  const syncPixel = new Uint8Array(4);
   const stats = { frameMs: 0, compileMs: 0, programKey: '', width: 0, height: 0, frames: 0 };
   let current = null; // the cache entry the options ask for
   let loop = null;
@@ -141,7 +142,9 @@ export function createBlackHole(canvas, options = {}) {
     gl.bindVertexArray(vertexArray);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindVertexArray(null);
-    if (!loop) gl.finish(); // a one-off frame is timed to completion; the loop times frame intervals instead
+    // A one-off frame is timed to completion: reading one pixel waits for the
+    // GPU (gl.finish() need not). The loop times frame intervals instead.
+    if (!loop) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
     Object.assign(stats, { programKey: current.key, compileMs: current.compileMs, width, height, frames: stats.frames + 1 });
     if (!loop) stats.frameMs = now() - started;
     return true;

@@ -12,6 +12,9 @@ import { B_CRIT, R_HORIZON, R_PHOTON } from './constants.js';
  */
 export function shadowAngularRadius(r0, model = 'static') {
   if (!(r0 > R_HORIZON)) throw new RangeError(`shadowAngularRadius: r0 must exceed the horizon radius 1, got ${r0}`);
+  if (model !== 'static' && model !== 'coordinate') {
+    throw new RangeError(`shadowAngularRadius: unknown camera model "${model}"; expected 'static' or 'coordinate'`);
+  }
   const sinPsi =
     model === 'coordinate'
       ? 1 / (r0 * Math.sqrt(1 / (B_CRIT * B_CRIT) + 1 / (r0 * r0 * r0)))

@@ -1,0 +1,10 @@
+import { launchChrome } from '../tests/browser/chrome.js';
+const { browser } = await launchChrome();
+const page = await browser.newPage();
+await page.setViewport({ width: 1000, height: 700 });
+page.on('console', (m) => console.log('console:', m.text()));
+page.on('pageerror', (e) => console.log('pageerror:', e.message));
+await page.goto(process.argv[2]);
+await new Promise((r) => setTimeout(r, 4000));
+await page.screenshot({ path: process.argv[3] });
+await browser.close();
