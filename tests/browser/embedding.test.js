@@ -1,26 +1,16 @@
 // A plain HTML page (not built by vite) loads dist/lib/black-hole.js, creates
 // two renderers and one <black-hole-view>, renders and reads pixels back.
 
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import * as source from '../../src/index.js';
-import { connect, openPage } from './harness.js';
+import { usePage } from './harness.js';
 
 describe('embedding dist/lib/black-hole.js', () => {
-  let browser;
-  let page;
-  let errors;
-  beforeAll(async () => {
-    browser = await connect();
-    ({ page, errors } = await openPage(browser, '/tests/pages/embed.html'));
-  });
-  afterAll(async () => {
-    await page?.close();
-    await browser?.disconnect();
-  });
+  const context = usePage('/tests/pages/embed.html');
 
   it('renders with two renderers and an element on one page', async () => {
-    const result = await page.evaluate(() => window.runEmbedding());
-    expect(errors).toEqual([]);
+    const result = await context.page.evaluate(() => window.runEmbedding());
+    expect(context.errors).toEqual([]);
     expect(result.a).toMatchObject({ width: 64, height: 36 });
     expect(result.b).toMatchObject({ width: 48, height: 48 });
     expect(result.a.lit).toBeGreaterThan(64 * 36 * 0.05);
@@ -34,7 +24,7 @@ describe('embedding dist/lib/black-hole.js', () => {
 
   it('exports the same interface as src/index.js', async () => {
     // (A string, so that vitest does not rewrite the page's dynamic import.)
-    const names = await page.evaluate("import('/dist/lib/black-hole.js').then((m) => Object.keys(m).sort())");
+    const names = await context.page.evaluate("import('/dist/lib/black-hole.js').then((m) => Object.keys(m).sort())");
     expect(names).toEqual(Object.keys(source).sort());
     for (const name of ['createBlackHole', 'defineBlackHoleView', 'PRESET_NAMES']) expect(names).toContain(name);
   });

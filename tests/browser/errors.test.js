@@ -2,20 +2,11 @@
 // through <black-hole-view> attributes (a readable message in its box), with
 // no WebGL2, and for shader compile errors (numbered source lines).
 
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { connect, openPage } from './harness.js';
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness.js';
 
 describe('errors', () => {
-  let browser;
-  let page;
-  beforeAll(async () => {
-    browser = await connect();
-    ({ page } = await openPage(browser, '/tests/pages/errors.html'));
-  });
-  afterAll(async () => {
-    await page?.close();
-    await browser?.disconnect();
-  });
+  const context = usePage('/tests/pages/errors.html');
 
   it.each([
     [{ quality: 'ultra' }, /RangeError: quality: unknown preset "ultra"/],
@@ -24,11 +15,11 @@ describe('errors', () => {
     [{ camera: { position: [0, NaN, 20] } }, /TypeError: camera.position: expected three finite numbers/],
     [{ camera: { fov: 0 } }, /RangeError: camera.fov: must lie in \(0, 180\)/],
   ])('createBlackHole rejects %j', async (options, message) => {
-    expect(await page.evaluate((o) => window.tryCreate(o), options)).toMatch(message);
+    expect(await context.page.evaluate((o) => window.tryCreate(o), options)).toMatch(message);
   });
 
   it('set() rejects bad options and keeps the old ones', async () => {
-    const result = await page.evaluate(() => {
+    const result = await context.page.evaluate(() => {
       const renderer = window.lib.createBlackHole(document.createElement('canvas'), { exposure: 2 });
       let message = '';
       try {
@@ -50,28 +41,28 @@ describe('errors', () => {
     [{ effects: 'stars glitter' }, /unknown effect "glitter"/],
     [{ distance: '0.5' }, /inside the horizon/],
   ])('<black-hole-view> shows a readable message for %j', async (attributes, message) => {
-    const result = await page.evaluate((a) => window.elementMessage(a), attributes);
+    const result = await context.page.evaluate((a) => window.elementMessage(a), attributes);
     expect(result.state).toBe('error');
     expect(result.visible).toBe(true);
     expect(result.message).toMatch(message);
   });
 
   it('says so when WebGL2 is missing, in an error and in the element’s box', async () => {
-    const result = await page.evaluate(() => window.withoutWebGL2());
+    const result = await context.page.evaluate(() => window.withoutWebGL2());
     expect(result.create).toMatch(/WebGLUnavailableError: WebGL2 is not available/);
     expect(result.element.state).toBe('error');
     expect(result.element.message).toMatch(/WebGL2 is not available/);
   });
 
   it('reports shader compile errors with the offending line numbered', async () => {
-    const message = await page.evaluate(() => window.compileBroken());
+    const message = await context.page.evaluate(() => window.compileBroken());
     expect(message).toMatch(/fragment shader compile failed/);
     expect(message).toMatch(/undefinedThing/);
     expect(message).toMatch(/>5\|\s+c = vec4\(undefinedThing\);/);
   });
 
   it('dispose() frees every GL object it made', async () => {
-    const result = await page.evaluate(async () => {
+    const result = await context.page.evaluate(async () => {
       const before = window.liveObjects();
       const renderer = window.lib.createBlackHole(document.createElement('canvas'), { time: 0 });
       await renderer.ready;

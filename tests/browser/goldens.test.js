@@ -6,8 +6,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { connect, openPage, renderInPage } from './harness.js';
+import { describe, expect, it } from 'vitest';
+import { usePage, renderInPage } from './harness.js';
 import { GOLDEN_SCENES, GOLDEN_SIZE } from './scenes.js';
 import { ROOT } from './server.js';
 
@@ -24,21 +24,11 @@ if (UPDATE && process.env.CI) throw new Error('UPDATE_GOLDENS is refused in CI: 
 const toPng = ({ width, height, data }) => Object.assign(new PNG({ width, height }), { data: Buffer.from(data) });
 
 describe('golden images', () => {
-  let browser;
-  let page;
-  let errors;
-  beforeAll(async () => {
-    browser = await connect();
-    ({ page, errors } = await openPage(browser));
-  });
-  afterAll(async () => {
-    await page?.close();
-    await browser?.disconnect();
-  });
+  const context = usePage();
 
   it.each(Object.keys(GOLDEN_SCENES))('%s', async (name) => {
-    const image = await renderInPage(page, GOLDEN_SIZE.width, GOLDEN_SIZE.height, GOLDEN_SCENES[name]);
-    expect(errors).toEqual([]);
+    const image = await renderInPage(context.page, GOLDEN_SIZE.width, GOLDEN_SIZE.height, GOLDEN_SCENES[name]);
+    expect(context.errors).toEqual([]);
     const file = path.join(GOLDEN_DIR, `${name}.png`);
     if (UPDATE) {
       fs.writeFileSync(file, PNG.sync.write(toPng(image)));

@@ -2,7 +2,7 @@
 // test on any page error, and one-call rendering through tests/pages/render.html.
 
 import puppeteer from 'puppeteer';
-import { inject } from 'vitest';
+import { afterAll, beforeAll, inject } from 'vitest';
 
 export async function connect() {
   return puppeteer.connect({ browserWSEndpoint: inject('browserEndpoint') });
@@ -20,6 +20,23 @@ export async function openPage(browser, pagePath = '/tests/pages/render.html') {
   await page.goto(`${inject('serverUrl')}${pagePath}`);
   await page.waitForFunction('window.harnessReady === true');
   return { page, errors };
+}
+
+/**
+ * Registers the suite's page: opened before its tests on the shared browser,
+ * closed after them. Returns { page, errors } filled in once it is open.
+ */
+export function usePage(pagePath) {
+  const context = { browser: null, page: null, errors: [] };
+  beforeAll(async () => {
+    context.browser = await connect();
+    Object.assign(context, await openPage(context.browser, pagePath));
+  });
+  afterAll(async () => {
+    await context.page?.close();
+    await context.browser?.disconnect();
+  });
+  return context;
 }
 
 /** Renders `options` at width×height in the page; returns { width, height, data: Uint8Array (RGBA, top row first), stats }. */

@@ -1,32 +1,22 @@
 // Small analytic pixel tests beside the goldens: tiny canvases with an exact
 // or physically necessary answer.
 
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
 import { orbitPosition } from '../../src/physics/camera.js';
 import { expectedFateImage } from './fate.js';
-import { connect, openPage, pixel, renderInPage } from './harness.js';
+import { usePage, pixel, renderInPage } from './harness.js';
 
 const BLACK = [0, 0, 0, 255];
 
 describe('analytic pixels', () => {
-  let browser;
-  let page;
-  let errors;
-  beforeAll(async () => {
-    browser = await connect();
-    ({ page, errors } = await openPage(browser));
-  });
-  afterAll(async () => {
-    expect(errors).toEqual([]);
-    await page?.close();
-    await browser?.disconnect();
-  });
+  const context = usePage();
+  afterAll(() => expect(context.errors).toEqual([]));
 
   it('the pixel aimed at the hole is black, in colour and in the fate view', async () => {
     const camera = { position: orbitPosition(20, 60, 10), fov: 30 };
     for (const quality of ['seed', 'default']) {
-      expect(pixel(await renderInPage(page, 1, 1, { camera, quality, time: 0 }), 0, 0)).toEqual(BLACK);
-      expect(pixel(await renderInPage(page, 1, 1, { camera, quality, output: 'fate' }), 0, 0)).toEqual(BLACK);
+      expect(pixel(await renderInPage(context.page, 1, 1, { camera, quality, time: 0 }), 0, 0)).toEqual(BLACK);
+      expect(pixel(await renderInPage(context.page, 1, 1, { camera, quality, output: 'fate' }), 0, 0)).toEqual(BLACK);
     }
   });
 
@@ -38,8 +28,8 @@ describe('analytic pixels', () => {
     const view = (r0) => ({
       time: 0, effects: { disk: false }, camera: { position: [0, 0, r0], target: [0, 0, 2 * r0], fov: 20, model: 'coordinate' },
     });
-    const near = await renderInPage(page, 32, 32, view(30));
-    const far = await renderInPage(page, 32, 32, view(1e4));
+    const near = await renderInPage(context.page, 32, 32, view(30));
+    const far = await renderInPage(context.page, 32, 32, view(1e4));
     let maxDiff = 0;
     let lit = 0;
     for (let i = 0; i < near.data.length; i++) {
@@ -52,7 +42,7 @@ describe('analytic pixels', () => {
 
   it('the fate view of the classic scene has its expected classes where the CPU says', async () => {
     const options = { quality: 'seed', output: 'fate', camera: { position: orbitPosition(20, 85), fov: 45 } };
-    const image = await renderInPage(page, 33, 19, options);
+    const image = await renderInPage(context.page, 33, 19, options);
     const cpu = expectedFateImage(options, 33, 19);
     expect(pixel(image, 16, 9)).toEqual(BLACK); // the shadow's centre
     expect(pixel(image, 0, 0)).toEqual([0, 0, 255, 255]); // sky in the corner
@@ -74,8 +64,8 @@ describe('analytic pixels', () => {
       }
       return sum;
     };
-    const withDoppler = sides(await renderInPage(page, 96, 54, base));
-    const without = sides(await renderInPage(page, 96, 54, { ...base, effects: { ...base.effects, doppler: false } }));
+    const withDoppler = sides(await renderInPage(context.page, 96, 54, base));
+    const without = sides(await renderInPage(context.page, 96, 54, { ...base, effects: { ...base.effects, doppler: false } }));
     const luminance = (s) => s[0] + s[1] + s[2];
     expect(luminance(withDoppler.left) / luminance(withDoppler.right)).toBeGreaterThan(1.5);
     expect(withDoppler.left[2] / withDoppler.left[0]).toBeGreaterThan(withDoppler.right[2] / withDoppler.right[0]);

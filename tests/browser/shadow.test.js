@@ -3,10 +3,10 @@
 // covers more than a hemisphere, it looks straight away and measures the
 // escape cone instead); the edge is found along the image's central row.
 
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { shadowAngularRadius } from '../../src/physics/shadow.js';
 import { R_PHOTON } from '../../src/physics/constants.js';
-import { connect, openPage, renderInPage } from './harness.js';
+import { usePage, renderInPage } from './harness.js';
 
 const SIZE = 241; // odd, so the centre pixel looks exactly along the axis
 /**
@@ -29,17 +29,7 @@ const edgeAngle = (image, tanHalf, inside) => {
 };
 
 describe('shadow size', () => {
-  let browser;
-  let page;
-  let errors;
-  beforeAll(async () => {
-    browser = await connect();
-    ({ page, errors } = await openPage(browser));
-  });
-  afterAll(async () => {
-    await page?.close();
-    await browser?.disconnect();
-  });
+  const context = usePage();
 
   const cases = [
     [1.2, 'static', 'high'], [2, 'static', 'high'], [6, 'static', 'high'], [20, 'static', 'high'], [100, 'static', 'high'],
@@ -53,10 +43,10 @@ describe('shadow size', () => {
     const tanHalf = Math.tan((fov * Math.PI) / 360);
     const position = [0, 0, r0];
     const target = inside ? [0, 0, 0] : [0, 0, 2 * r0];
-    const image = await renderInPage(page, SIZE, SIZE, {
+    const image = await renderInPage(context.page, SIZE, SIZE, {
       output: 'fate', quality, effects: { disk: false }, camera: { position, target, fov, model },
     });
-    expect(errors).toEqual([]);
+    expect(context.errors).toEqual([]);
     const measured = edgeAngle(image, tanHalf, inside);
     const slack = EDGE_SLACK[quality] * edge + measured.pixel;
     expect(edge).toBeGreaterThan(measured.last - slack);

@@ -4,12 +4,12 @@
 // on pixels that straddle a boundary between classes; directions to the
 // bounds below. The day the GLSL and the JS drift apart, this fails.
 
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { orbitPosition } from '../../src/physics/camera.js';
 import { decodeDirection } from '../../src/physics/encode.js';
 import { cross, dot } from '../../src/physics/vec3.js';
 import { compareFates, expectedFateImage } from './fate.js';
-import { connect, openPage, renderInPage } from './harness.js';
+import { usePage, renderInPage } from './harness.js';
 
 const WIDTH = 96;
 const HEIGHT = 54;
@@ -36,22 +36,12 @@ const SCENES = {
 };
 
 describe('GLSL twin of the physics core', () => {
-  let browser;
-  let page;
-  let errors;
-  beforeAll(async () => {
-    browser = await connect();
-    ({ page, errors } = await openPage(browser));
-  });
-  afterAll(async () => {
-    await page?.close();
-    await browser?.disconnect();
-  });
+  const context = usePage();
 
   it.each(Object.keys(SCENES))('%s', async (name) => {
     const options = { ...SCENES[name], output: 'fate' };
-    const actual = await renderInPage(page, WIDTH, HEIGHT, options);
-    expect(errors).toEqual([]);
+    const actual = await renderInPage(context.page, WIDTH, HEIGHT, options);
+    expect(context.errors).toEqual([]);
     const expected = expectedFateImage(options, WIDTH, HEIGHT);
     const result = compareFates(actual, expected);
     expect(result.interior, `pixels off any boundary differ: ${JSON.stringify(result.interiorPixels)}`).toBe(0);
@@ -59,7 +49,7 @@ describe('GLSL twin of the physics core', () => {
     if (name.startsWith('budget')) expect(expected.data.some((v, i) => i % 4 === 0 && v === 255)).toBe(true);
 
     // The sky direction of every ray both twins call escaped.
-    const directions = await renderInPage(page, WIDTH, HEIGHT, { ...SCENES[name], output: 'direction' });
+    const directions = await renderInPage(context.page, WIDTH, HEIGHT, { ...SCENES[name], output: 'direction' });
     const angles = [];
     expected.traces.forEach((trace, i) => {
       if (trace.fate !== 'escaped' || actual.data[i * 4 + 2] !== 255) return;
