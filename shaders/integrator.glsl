@@ -25,14 +25,16 @@ float stepSize(vec3 p) {
 }
 
 // Distance along the unit direction d from p into the sphere |x| = R, or −1
-// when the line misses it or points away. Written as c / (−pd + √disc) so a
-// far camera does not lose the answer to cancellation.
+// when the line misses it or points away. disc = R² − |p⊥|² from the part of
+// p across the line: pd² − (|p|² − R²) would subtract two numbers of size r0²
+// and, in float32 at r0 = 1e5, lose the answer. The root is written as
+// c / (−pd + √disc) to avoid cancellation too.
 float distanceToSphere(vec3 p, vec3 d, float R) {
   float pd = dot(p, d);
-  float c = dot(p, p) - R * R;
-  float disc = pd * pd - c;
+  vec3 perp = p - pd * d;
+  float disc = R * R - dot(perp, perp);
   if (pd >= 0.0 || disc < 0.0) return -1.0;
-  return c / (-pd + sqrt(disc));
+  return (dot(p, p) - R * R) / (-pd + sqrt(disc));
 }
 
 // The velocity on arriving at p (radius R) along the straight asymptote from
@@ -45,4 +47,11 @@ vec3 enterSphere(vec3 p, vec3 v, float h2, float r0) {
   vec3 vt = v - vr * rhat;
   float vrNew = -sqrt(vr * vr + h2 * (1.0 / (R * R * R) - 1.0 / (r0 * r0 * r0)));
   return vt + vrNew * rhat;
+}
+
+// The exact fate of a ray leaving radius r0 with b² = h²/(1 − h²/r0³) (article §3):
+// below bc nothing turns it round, so it falls in if it starts inward; above bc
+// it turns on its own side of the photon sphere. True for "falls in".
+bool exactFate(float r0, bool inward, float b2) {
+  return b2 < B_CRIT * B_CRIT ? inward : r0 <= R_PHOTON;
 }

@@ -25,6 +25,8 @@ void main() {
   vec3 v = cameraRay(pixel);
   vec3 hv = cross(p, v);
   float h2 = dot(hv, hv);  // conserved along the ray: computed once
+  float r0 = length(p);
+  bool inward = dot(p, v) < 0.0;
 
   int fate = FATE_UNDECIDED;
   bool crossedDisk = false;
@@ -33,13 +35,13 @@ void main() {
 
   // A camera beyond the escape radius goes straight to that sphere: the bending
   // left out there is below what the march ignores past it (≈ 3b³/8r⁴).
-  if (length(p) > ESCAPE_RADIUS) {
+  if (r0 > ESCAPE_RADIUS) {
     float s = distanceToSphere(p, v, ESCAPE_RADIUS);
     if (s < 0.0) {
       fate = FATE_ESCAPED;
     } else {
       vec3 pn = p + v * s;
-      vec3 vn = enterSphere(pn, v, h2, length(p));
+      vec3 vn = enterSphere(pn, v, h2, r0);
 #ifdef EFFECT_DISK
       if (p.y != 0.0 && sign(p.y) != sign(pn.y)) {
         float rc = length(mix(p, pn, p.y / (p.y - pn.y)).xz);
@@ -88,8 +90,19 @@ void main() {
 #endif
   }
 
+#ifdef FATE_GUARD
+  // Near bc the march's own error decides the outcome: a fate that contradicts
+  // the exact capture criterion is reported as undecided, not drawn wrong.
+  bool fallsIn = exactFate(r0, inward, h2 / (1.0 - h2 / (r0 * r0 * r0)));
+  if (fate != FATE_UNDECIDED && (fate == FATE_HORIZON) != fallsIn) fate = FATE_UNDECIDED;
+#endif
+
+  // A ray whose state went NaN or infinite is a bug, never a silent colour:
+  // the fate view marks it white (an impossible class) and the colour view magenta.
+  bool broken = any(isnan(p)) || any(isinf(p)) || any(isnan(v)) || any(isinf(v));
 #if defined(OUTPUT_FATE)
-  fragColor = vec4(fate == FATE_UNDECIDED ? 1.0 : 0.0, crossedDisk ? 1.0 : 0.0, fate == FATE_ESCAPED ? 1.0 : 0.0, 1.0);
+  fragColor = broken ? vec4(1.0)
+    : vec4(fate == FATE_UNDECIDED ? 1.0 : 0.0, crossedDisk ? 1.0 : 0.0, fate == FATE_ESCAPED ? 1.0 : 0.0, 1.0);
 #elif defined(OUTPUT_DIRECTION)
   fragColor = fate == FATE_ESCAPED ? encodeDirection(normalize(v)) : vec4(0.0);
 #else
@@ -98,6 +111,7 @@ void main() {
 #ifdef EFFECT_TONEMAP
   color = acesTonemap(color);
 #endif
-  fragColor = vec4(srgbEncode(clamp(color, 0.0, 1.0)), 1.0);
+  broken = broken || any(isnan(color)) || any(isinf(color));
+  fragColor = broken ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(srgbEncode(clamp(color, 0.0, 1.0)), 1.0);
 #endif
 }

@@ -34,6 +34,7 @@ export function buildDefines({ quality, cameraModel, effects, output }) {
     `#define DISK_STEP ${glslFloat(quality.diskStep)}`,
     `#define MAX_STEPS ${quality.maxSteps}`,
   );
+  if (quality.fateGuard) lines.push('#define FATE_GUARD');
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
   if (output !== 'color') lines.push(`#define OUTPUT_${output.toUpperCase()}`);
   const on = EFFECT_NAMES.filter((name) => effects[name]);

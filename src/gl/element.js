@@ -160,6 +160,11 @@ export function defineBlackHoleView(name = 'black-hole-view') {
         }
         this.pointers.set(e.pointerId, next);
       }, opts);
+      // After a context loss the renderer rebuilds itself on 'webglcontextrestored';
+      // the element then draws again (a task later, once the renderer's own listener has run).
+      this.canvas.addEventListener('webglcontextrestored', () => {
+        setTimeout(() => this.renderer?.ready.then(() => this.schedule(), (error) => this.fail(error)));
+      }, opts);
       this.addEventListener('wheel', (e) => {
         if (!this.renderer || !this.view) return;
         e.preventDefault();

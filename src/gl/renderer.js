@@ -41,19 +41,41 @@ export function createBlackHole(canvas, options = {}) {
   });
   if (!gl) throw new WebGLUnavailableError();
 
-  const parallel = gl.getExtension('KHR_parallel_shader_compile');
-  const cache = createProgramCache(gl, PROGRAM_CACHE_SIZE);
-  const bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
-  const vertexArray = gl.createVertexArray();
-  gl.bindVertexArray(vertexArray);
-  gl.bindBuffer(gl.ARRAY_BUFFER, bufferInfo.attribs.position.buffer);
-  gl.enableVertexAttribArray(0);
-  gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
-  gl.bindVertexArray(null);
+  // Everything that lives on the GL context, made again after a context loss.
+  let parallel;
+  let cache;
+  let bufferInfo;
+  let vertexArray;
+  function createResources() {
+    parallel = gl.getExtension('KHR_parallel_shader_compile');
+    cache = createProgramCache(gl, PROGRAM_CACHE_SIZE);
+    bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
+    vertexArray = gl.createVertexArray();
+    gl.bindVertexArray(vertexArray);
+    gl.bindBuffer(gl.ARRAY_BUFFER, bufferInfo.attribs.position.buffer);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+    gl.bindVertexArray(null);
+  }
+  createResources();
+
+  // A lost context (GPU reset, too many contexts) keeps its options: render()
+  // draws nothing until the browser restores it, then everything is rebuilt.
+  const onLost = (event) => {
+    event.preventDefault(); // asks the browser to restore the context
+    stats.contextLost = true;
+  };
+  const onRestored = () => {
+    stats.contextLost = false;
+    createResources();
+    current = entryFor();
+  };
+  canvas.addEventListener('webglcontextlost', onLost);
+  canvas.addEventListener('webglcontextrestored', onRestored);
 
   const clockStart = now();
   const syncPixel = new Uint8Array(4);
-  const stats = { frameMs: 0, compileMs: 0, programKey: '', width: 0, height: 0, frames: 0 };
+  const stats = { frameMs: 0, compileMs: 0, programKey: '', width: 0, height: 0, frames: 0, contextLost: false };
   let current = null; // the cache entry the options ask for
   let loop = null;
   let disposed = false;
@@ -200,6 +222,8 @@ export function createBlackHole(canvas, options = {}) {
       if (disposed) return;
       renderer.stop();
       disposed = true;
+      canvas.removeEventListener('webglcontextlost', onLost);
+      canvas.removeEventListener('webglcontextrestored', onRestored);
       cache.clear();
       gl.deleteBuffer(bufferInfo.attribs.position.buffer);
       gl.deleteVertexArray(vertexArray);

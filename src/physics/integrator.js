@@ -5,7 +5,7 @@
 // h = |x × v| is conserved. Rays are traced backwards from the camera.
 // The march is velocity Verlet with the adaptive step of the quality preset.
 
-import { DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from './constants.js';
+import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON, R_PHOTON } from './constants.js';
 import { resolveQuality } from './presets.js';
 import { addScaled, cross, dot, isFiniteVec3, length, mix, normalize } from './vec3.js';
 
@@ -37,12 +37,14 @@ export function stepSize(p, rule, disk) {
  */
 export function distanceToSphere(p, d, R) {
   const pd = dot(p, d);
-  const c = dot(p, p) - R * R;
-  const disc = pd * pd - c;
+  // disc = R² − |p⊥|², with p⊥ the part of p across the line. The textbook
+  // pd² − (|p|² − R²) subtracts two numbers of size r0², which in float32 at
+  // r0 = 1e5 leaves nothing of the answer (the stability suite's far camera).
+  const perp = addScaled(p, d, -pd);
+  const disc = R * R - dot(perp, perp);
   if (pd >= 0 || disc < 0) return null;
-  // The smaller root, written to avoid cancellation when the camera is far away:
-  // s = −pd − √disc = c / (−pd + √disc).
-  return c / (-pd + Math.sqrt(disc));
+  // The nearer root −pd − √disc, written as c / (−pd + √disc) to avoid cancellation.
+  return (dot(p, p) - R * R) / (-pd + Math.sqrt(disc));
 }
 
 /**
@@ -57,6 +59,17 @@ export function enterSphere(p, v, h2, r0) {
   const vt = addScaled(v, rhat, -vr);
   const vrNew = -Math.sqrt(vr * vr + h2 * (1 / (R * R * R) - 1 / (r0 * r0 * r0)));
   return addScaled(vt, rhat, vrNew);
+}
+
+/**
+ * The exact fate of a ray leaving radius r0 with impact parameter b (article §3;
+ * twin: exactFate): below bc nothing turns it round, so it falls in if it starts
+ * inward; above bc it turns at a radius on its own side of the photon sphere,
+ * escaping from outside and falling in from inside.
+ */
+export function exactFate(r0, inward, b) {
+  if (b < B_CRIT) return inward ? 'horizon' : 'escaped';
+  return r0 > R_PHOTON ? 'escaped' : 'horizon';
 }
 
 function resolveDisk(disk) {
@@ -97,18 +110,25 @@ export function traceRay(origin, direction, options = {}) {
   const b = Math.sqrt(h2 / (1 - h2 / (r0 * r0 * r0)));
   const diskCrossings = [];
   const path = record ? [[...p]] : undefined;
-  const result = (fate, steps) => ({
-    fate,
-    steps,
-    position: p,
-    direction: normalize(v),
-    velocity: v,
-    skyDirection: fate === 'escaped' ? normalize(v) : null,
-    diskCrossings,
-    path,
-    h: Math.sqrt(h2),
-    b,
-  });
+  const inward = dot(p, v) < 0;
+  // Near bc the march's own error decides the outcome (the seed's steps act as
+  // if bc were ~0.6% smaller): with the guard on, such a ray is undecided, not wrong.
+  const guard = (fate) => (rule.fateGuard && fate !== 'undecided' && fate !== exactFate(r0, inward, b) ? 'undecided' : fate);
+  const result = (marched, steps) => {
+    const fate = guard(marched);
+    return {
+      fate,
+      steps,
+      position: p,
+      direction: normalize(v),
+      velocity: v,
+      skyDirection: fate === 'escaped' ? normalize(v) : null,
+      diskCrossings,
+      path,
+      h: Math.sqrt(h2),
+      b,
+    };
+  };
 
   if (r0 < R_HORIZON) return result('horizon', 0);
   // A camera beyond the escape radius: out there the bending left is below what

@@ -1,7 +1,9 @@
 // Quality presets, shared by the shader (through the define header) and the
 // CPU twin. A preset says how a ray is marched: the step rule of article §4,
 //   dt = clamp(stepFactor·r, minStep, maxStep),  dt = min(dt, diskStep) in the disk slab,
-// the step budget, and which camera model it implies when the scene names none.
+// the step budget, which camera model it implies when the scene names none, and
+// whether the fate guard is on: a march whose outcome contradicts the exact
+// capture criterion (exactFate in integrator.js) reports the ray as undecided.
 //
 // 'seed' is the stepping of the document the project grew from and stays
 // unchanged forever as the baseline every measurement is compared against.
@@ -17,6 +19,7 @@ export const QUALITY_PRESETS = freeze({
     diskStep: 0.085,
     maxSteps: 380,
     cameraModel: 'coordinate',
+    fateGuard: false,
   }),
   // The same Verlet march on a physical camera with a coarser and a finer step
   // rule. Their parameters are provisional: the accuracy-and-cost benchmark
@@ -29,6 +32,7 @@ export const QUALITY_PRESETS = freeze({
     diskStep: 0.12,
     maxSteps: 260,
     cameraModel: 'static',
+    fateGuard: true,
   }),
   default: freeze({
     method: 'verlet',
@@ -38,6 +42,7 @@ export const QUALITY_PRESETS = freeze({
     diskStep: 0.07,
     maxSteps: 600,
     cameraModel: 'static',
+    fateGuard: true,
   }),
   high: freeze({
     method: 'verlet',
@@ -47,6 +52,7 @@ export const QUALITY_PRESETS = freeze({
     diskStep: 0.04,
     maxSteps: 1400,
     cameraModel: 'static',
+    fateGuard: true,
   }),
 });
 
@@ -71,7 +77,8 @@ export function resolveQuality(quality = 'default') {
   if (quality === null || typeof quality !== 'object') {
     throw new TypeError(`quality: expected a preset name or an object of step parameters, got ${String(quality)}`);
   }
-  const rule = { name: 'custom', ...QUALITY_PRESETS.seed, cameraModel: 'static', ...quality };
+  const rule = { name: 'custom', ...QUALITY_PRESETS.seed, cameraModel: 'static', fateGuard: true, ...quality };
+  if (typeof rule.fateGuard !== 'boolean') throw new TypeError(`quality.fateGuard: expected true or false, got ${String(rule.fateGuard)}`);
   if (rule.method !== 'verlet') {
     throw new RangeError(`quality.method: unknown method "${rule.method}"; expected 'verlet'`);
   }

@@ -6,7 +6,8 @@
 import { describe, expect, it } from 'vitest';
 import { shadowAngularRadius } from '../../src/physics/shadow.js';
 import { R_PHOTON } from '../../src/physics/constants.js';
-import { usePage, renderInPage } from './harness.js';
+import { usePage } from './harness.js';
+import { measureShadowEdge } from './shadowEdge.js';
 
 const SIZE = 241; // odd, so the centre pixel looks exactly along the axis
 /**
@@ -15,18 +16,6 @@ const SIZE = 241; // odd, so the centre pixel looks exactly along the axis
  * plus one pixel.
  */
 const EDGE_SLACK = { high: 0.002, seed: 0.008 };
-
-const edgeAngle = (image, tanHalf, inside) => {
-  // Walk out from the centre along the middle row until the class changes.
-  const y = (SIZE - 1) / 2;
-  const escaped = (x) => image.data[(y * SIZE + x) * 4 + 2] === 255;
-  const centre = (SIZE - 1) / 2;
-  let x = centre;
-  while (x < SIZE - 1 && escaped(x + 1) === escaped(centre)) x++;
-  const angleAt = (px) => Math.atan(Math.abs(((2 * (px + 0.5)) / SIZE - 1) * tanHalf));
-  expect(escaped(centre)).toBe(!inside);
-  return { last: angleAt(x), first: angleAt(x + 1), pixel: angleAt(x + 1) - angleAt(x) };
-};
 
 describe('shadow size', () => {
   const context = usePage();
@@ -37,19 +26,18 @@ describe('shadow size', () => {
   ];
   it.each(cases)('r0 = %s, %s camera, %s preset', async (r0, model, quality) => {
     const expected = shadowAngularRadius(r0, model);
-    const inside = r0 >= R_PHOTON; // looking at the hole we start inside the shadow
-    const edge = inside ? expected : Math.PI - expected; // the escape cone's half-angle, looking away
-    const fov = Math.min(170, ((2.6 * edge) * 180) / Math.PI);
-    const tanHalf = Math.tan((fov * Math.PI) / 360);
-    const position = [0, 0, r0];
-    const target = inside ? [0, 0, 0] : [0, 0, 2 * r0];
-    const image = await renderInPage(context.page, SIZE, SIZE, {
-      output: 'fate', quality, effects: { disk: false }, camera: { position, target, fov, model },
-    });
+    // Look at the hole, or inside the photon sphere straight away from it, so the edge is in view.
+    const look = r0 >= R_PHOTON ? 0 : Math.PI;
+    const offset = Math.abs(expected - look);
+    const fov = Math.min(170, (2.6 * offset * 180) / Math.PI);
+    const { edges, pixel } = await measureShadowEdge(context.page, { r0, look, fov, model, quality, size: SIZE });
     expect(context.errors).toEqual([]);
-    const measured = edgeAngle(image, tanHalf, inside);
-    const slack = EDGE_SLACK[quality] * edge + measured.pixel;
-    expect(edge).toBeGreaterThan(measured.last - slack);
-    expect(edge).toBeLessThan(measured.first + slack);
+    // The middle row crosses the edge twice, symmetric about the view's centre.
+    expect(edges).toHaveLength(2);
+    const edge = edges[1];
+    const slack = EDGE_SLACK[quality] * offset + pixel;
+    const distance = (a) => Math.abs(a - look);
+    expect(offset).toBeGreaterThan(Math.min(distance(edge.inside), distance(edge.outside)) - slack);
+    expect(offset).toBeLessThan(Math.max(distance(edge.inside), distance(edge.outside)) + slack);
   });
 });

@@ -4,7 +4,7 @@
 // headroom of about 1.5×): honest numbers, not targets.
 import { describe, expect, it } from 'vitest';
 import {
-  B_CRIT, PRESET_NAMES, cross, diskRedshift, exactRay, localToCoordinate, traceRay,
+  B_CRIT, PRESET_NAMES, QUALITY_PRESETS, cross, diskRedshift, exactFate, exactRay, localToCoordinate, traceRay,
 } from './physics.js';
 import { num, oracle, planarRay } from './oracle.js';
 
@@ -50,6 +50,17 @@ describe.each(PRESET_NAMES)("preset '%s'", (quality) => {
     }
   });
 
+  it('never gets a ray near the cone’s edge wrong when its fate guard is on: right or undecided', () => {
+    if (!QUALITY_PRESETS[quality].fateGuard) return;
+    for (const c of oracle.capture_escape.cases) {
+      const theta = num(c.theta);
+      const origin = [c.r0, 0, 0];
+      const d = [Math.cos(theta), 0, Math.sin(theta)];
+      const direction = c.convention === 'local' ? localToCoordinate(origin, d) : d;
+      expect([c.fate, 'undecided'], `r0=${c.r0} θ=${c.theta_deg}°`).toContain(fateOf(trace(origin, direction)));
+    }
+  });
+
   it(`bends escaping rays (b ≥ 1.5 bc) to within ${DIRECTION_ERROR[quality]} rad of the exact direction`, () => {
     for (const row of oracle.deflection_finite.filter((r) => r.fate === 'escape' && num(r.b_over_bc) >= 1.5)) {
       const { origin, direction } = planarRay(row.r0, num(row.theta_coord));
@@ -83,6 +94,18 @@ describe.each(PRESET_NAMES)("preset '%s'", (quality) => {
     const v2 = t.velocity.reduce((s, x) => s + x * x, 0);
     const invB2 = (v2 - (t.h * t.h) / r ** 3) / (t.h * t.h);
     expect(Math.abs(invB2 * t.b * t.b - 1)).toBeLessThan(FIRST_INTEGRAL_DRIFT[quality]);
+  });
+});
+
+describe('the exact capture criterion', () => {
+  it('gives the oracle’s fate for every finite ray and every cone case', () => {
+    for (const row of oracle.deflection_finite) {
+      const fate = exactFate(row.r0, row.sr < 0, num(row.b));
+      expect(fateOf({ fate }), `r0=${row.r0} b/bc=${row.b_over_bc}`).toBe(row.fate);
+    }
+    for (const c of oracle.capture_escape.cases) {
+      expect(fateOf({ fate: exactFate(c.r0, num(c.theta) > Math.PI / 2, num(c.b)) }), `r0=${c.r0} θ=${c.theta_deg}`).toBe(c.fate);
+    }
   });
 });
 
