@@ -27,8 +27,9 @@ float stepSize(vec3 p) {
 // Distance along the unit direction d from p into the sphere |x| = R, or −1
 // when the line misses it or points away. disc = R² − |p⊥|² from the part of
 // p across the line: pd² − (|p|² − R²) would subtract two numbers of size r0²
-// and, in float32 at r0 = 1e5, lose the answer. The root is written as
-// c / (−pd + √disc) to avoid cancellation too.
+// and in float32 beyond r0 ≈ 2e5 miss the sphere at random (guarded by
+// tests/stability/shadow.test.js). The root is c / (−pd + √disc), free of
+// cancellation too.
 float distanceToSphere(vec3 p, vec3 d, float R) {
   float pd = dot(p, d);
   vec3 perp = p - pd * d;

@@ -38,8 +38,8 @@ export function stepSize(p, rule, disk) {
 export function distanceToSphere(p, d, R) {
   const pd = dot(p, d);
   // disc = R² − |p⊥|², with p⊥ the part of p across the line. The textbook
-  // pd² − (|p|² − R²) subtracts two numbers of size r0², which in float32 at
-  // r0 = 1e5 leaves nothing of the answer (the stability suite's far camera).
+  // pd² − (|p|² − R²) subtracts two numbers of size r0², and in the float32
+  // twin beyond r0 ≈ 2e5 misses the sphere at random.
   const perp = addScaled(p, d, -pd);
   const disc = R * R - dot(perp, perp);
   if (pd >= 0 || disc < 0) return null;

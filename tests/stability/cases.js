@@ -1,0 +1,19 @@
+// The hard cases the stability suite renders, each defined by its options alone.
+
+import { orbitPosition } from '../../src/physics/camera.js';
+
+export const HARD_CAMERAS = {
+  'r0 = 1.01, looking out': { camera: { position: [0, 0.2, 1.0], target: [0, 2, 10], fov: 90 } },
+  'r0 = 1.2, inside the photon sphere': { camera: { position: orbitPosition(1.2, 80), target: [0, 0, 0], fov: 120 } },
+  'r0 = 1.49': { camera: { position: orbitPosition(1.49, 80), target: [3, 0, 0], fov: 120 } },
+  'r0 = 1.5 exactly': { camera: { position: [0, 0, 1.5], target: [3, 0, 1.5], fov: 120 } },
+  'r0 = 2.5, inside the disk’s inner edge': { camera: { position: orbitPosition(2.5, 88), fov: 100 } },
+  'in the disk plane': { camera: { position: [0, 0, 20], fov: 50 } },
+  'inside the disk slab': { camera: { position: [0, 0.05, 8], fov: 70 } },
+  'on the axis, looking down it': { camera: { position: [0, 20, 0], up: [0, 0, -1], fov: 50 } },
+  'r0 = 1e3': { camera: { position: orbitPosition(1e3, 80, 30), fov: 1.2 } },
+  'r0 = 1e3, wide view (most rays miss the escape sphere)': { camera: { position: orbitPosition(1e3, 80, 30), fov: 30 } },
+  'r0 = 1e4': { camera: { position: orbitPosition(1e4, 80, 30), fov: 0.12 } },
+  'narrow 1° field on the photon ring': { camera: { position: orbitPosition(20, 80), target: [0, 2.62, 0], fov: 1 } },
+  'wide 150° field': { camera: { position: orbitPosition(12, 80), fov: 150 } },
+};
