@@ -68,7 +68,7 @@ export function createBlackHole(canvas, options = {}) {
   const onRestored = () => {
     stats.contextLost = false;
     createResources();
-    current = entryFor();
+    current = null;
   };
   canvas.addEventListener('webglcontextlost', onLost);
   canvas.addEventListener('webglcontextrestored', onRestored);
@@ -76,7 +76,10 @@ export function createBlackHole(canvas, options = {}) {
   const clockStart = now();
   const syncPixel = new Uint8Array(4);
   const stats = { frameMs: 0, compileMs: 0, programKey: '', width: 0, height: 0, frames: 0, contextLost: false };
-  let current = null; // the cache entry the options ask for
+  // The cache entry the options ask for, looked up (and compiled) only when a
+  // frame or `ready` needs it: a burst of set() calls costs no compiles.
+  let current = null;
+  const program = () => (current ??= entryFor());
   let loop = null;
   let disposed = false;
 
@@ -154,27 +157,29 @@ export function createBlackHole(canvas, options = {}) {
     if (disposed) throw new Error('createBlackHole: render() after dispose()');
     if (gl.isContextLost()) return false;
     const started = now();
-    if (!current.poll()) return false; // still compiling: the previous frame stays on screen
-    if (current.error) throw current.error;
+    const entry = program();
+    if (!entry.poll()) return false; // still compiling: the previous frame stays on screen
+    if (entry.error) throw entry.error;
     resize();
     const { width, height } = canvas;
     gl.viewport(0, 0, width, height);
-    gl.useProgram(current.program);
-    setUniforms(current.programInfo, uniforms(width, height));
+    gl.useProgram(entry.program);
+    setUniforms(entry.programInfo, uniforms(width, height));
     gl.bindVertexArray(vertexArray);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindVertexArray(null);
     // A one-off frame is timed to completion: reading one pixel waits for the
     // GPU (gl.finish() need not). The loop times frame intervals instead.
     if (!loop) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
-    Object.assign(stats, { programKey: current.key, compileMs: current.compileMs, width, height, frames: stats.frames + 1 });
+    Object.assign(stats, { programKey: entry.key, compileMs: entry.compileMs, width, height, frames: stats.frames + 1 });
     if (!loop) stats.frameMs = now() - started;
     return true;
   }
 
   const renderer = {
     get ready() {
-      return current.ready;
+      if (disposed) return Promise.reject(new Error('createBlackHole: disposed'));
+      return program().ready;
     },
     get options() {
       return opts;
@@ -186,7 +191,7 @@ export function createBlackHole(canvas, options = {}) {
       const resolved = validateOptions(merged); // throws before anything changes
       opts = merged;
       scene = resolved;
-      current = entryFor();
+      current = null;
       return renderer;
     },
     render,
@@ -230,6 +235,6 @@ export function createBlackHole(canvas, options = {}) {
       current = null;
     },
   };
-  current = entryFor();
+  program(); // start compiling the first program now
   return renderer;
 }
