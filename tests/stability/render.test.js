@@ -52,3 +52,32 @@ describe('hard cases render without broken pixels or speckles', () => {
     expect(context.errors).toEqual([]);
   });
 });
+
+describe('the photon ring under a 1° field of view', () => {
+  const context = usePage();
+  // Looking at the top of the shadow's edge from r0 = 20: the disk's lensed
+  // image runs across the frame as a bright band some pixels thick. Every
+  // column must cross it, with no column dropping out of it.
+  const options = (quality) => ({
+    quality, time: 5, effects: { stars: false, galaxy: false }, camera: { position: [0, 3.473, 19.696], target: [0, 2.62, 0], fov: 1 },
+  });
+
+  it.each(['seed', 'default', 'high'])('is continuous (%s)', async (quality) => {
+    const image = await renderInPage(context.page, 192, 108, options(quality));
+    const peaks = [];
+    for (let x = 0; x < image.width; x++) {
+      let peak = 0;
+      for (let y = 0; y < image.height; y++) {
+        const i = (y * image.width + x) * 4;
+        peak = Math.max(peak, 0.2126 * image.data[i] + 0.7152 * image.data[i + 1] + 0.0722 * image.data[i + 2]);
+      }
+      peaks.push(peak);
+    }
+    const sorted = [...peaks].sort((a, b) => a - b);
+    expect(sorted[Math.floor(sorted.length / 2)]).toBeGreaterThan(60);
+    for (let x = 2; x < peaks.length - 2; x++) {
+      const around = [peaks[x - 2], peaks[x - 1], peaks[x + 1], peaks[x + 2]].sort((a, b) => a - b);
+      expect(peaks[x], `column ${x}`).toBeGreaterThan(0.5 * (around[1] + around[2]) / 2);
+    }
+  });
+});
