@@ -72,3 +72,29 @@ vec3 diskEmission(vec3 p, vec3 rayDirection, float density) {
 #endif
   return planckChromaticity(g * T) * brightness * density;
 }
+
+// Light from the Verlet step p → pn, taken as a homogeneous slab of gas:
+// column Σ = ∫ρ ds, optical depth κΣ, and the exact solution of the transfer
+// equation across it.
+void diskSegmentLight(vec3 p, vec3 pn, vec3 vn, inout vec3 radiance, inout float transmittance) {
+  float column = diskColumn(p, pn);
+  if (column <= 1e-6) return;
+  vec3 q = nearestToPlane(p, pn);
+  float sigma = diskSurfaceDensity(q) * column;
+  if (sigma <= 0.0) return;
+  float absorbed = 1.0 - exp(-DISK_OPACITY * sigma);
+  radiance += transmittance * diskEmission(q, vn, 1.0) * absorbed / DISK_OPACITY;
+  transmittance *= 1.0 - absorbed;
+}
+
+// Light from a crossing of the disk plane at `point` with unit direction n
+// (the plane march, which lands a step on each crossing): the whole vertical
+// profile at once, a column σ√π/|n_y| of gas (capped for grazing rays).
+void diskCrossingLight(vec3 point, vec3 n, inout vec3 radiance, inout float transmittance) {
+  float surface = diskSurfaceDensity(point);
+  if (surface <= 0.0) return;
+  float column = min(0.5 * uDiskHalfThickness * 1.7724538509055159 / max(abs(n.y), 1e-3), 2.0 * uDiskOuter);
+  float absorbed = 1.0 - exp(-DISK_OPACITY * surface * column);
+  radiance += transmittance * diskEmission(point, n, 1.0) * absorbed / DISK_OPACITY;
+  transmittance *= 1.0 - absorbed;
+}

@@ -3,6 +3,8 @@
 // a = −(3/2) h² x / r⁵ with h = |x × v| conserved, marched by velocity Verlet
 // with the preset's adaptive step (STEP_FACTOR, MIN_STEP, MAX_STEP, DISK_STEP).
 
+#ifndef METHOD_PLANE  // the Verlet march's pieces; the plane march has its own (plane.glsl)
+
 vec3 accel(vec3 p, float h2) {
   float r2 = dot(p, p);
   float r = sqrt(r2);
@@ -49,6 +51,8 @@ vec3 enterSphere(vec3 p, vec3 v, float h2, float r0) {
   float vrNew = -sqrt(vr * vr + h2 * (1.0 / (R * R * R) - 1.0 / (r0 * r0 * r0)));
   return vt + vrNew * rhat;
 }
+
+#endif
 
 // The exact fate of a ray leaving radius r0 with b² = h²/(1 − h²/r0³) (article §3):
 // below bc nothing turns it round, so it falls in if it starts inward; above bc

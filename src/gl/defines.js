@@ -27,13 +27,16 @@ const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, PLAN
 export function buildDefines({ quality, cameraModel, effects, output }) {
   const lines = ['#version 300 es', 'precision highp float;', 'precision highp int;'];
   for (const [name, value] of Object.entries(PHYSICS)) lines.push(`#define ${name} ${glslFloat(value)}`);
-  lines.push(
-    `#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`,
-    `#define MIN_STEP ${glslFloat(quality.minStep)}`,
-    `#define MAX_STEP ${glslFloat(quality.maxStep)}`,
-    `#define DISK_STEP ${glslFloat(quality.diskStep)}`,
-    `#define MAX_STEPS ${quality.maxSteps}`,
-  );
+  lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
+  if (quality.method === 'plane') {
+    lines.push('#define METHOD_PLANE', `#define U_FLOOR ${glslFloat(quality.uFloor)}`);
+  } else {
+    lines.push(
+      `#define MIN_STEP ${glslFloat(quality.minStep)}`,
+      `#define MAX_STEP ${glslFloat(quality.maxStep)}`,
+      `#define DISK_STEP ${glslFloat(quality.diskStep)}`,
+    );
+  }
   if (quality.fateGuard) lines.push('#define FATE_GUARD');
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
   if (output !== 'color') lines.push(`#define OUTPUT_${output.toUpperCase()}`);

@@ -7,7 +7,8 @@
 
 import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON, R_PHOTON } from './constants.js';
 import { resolveQuality } from './presets.js';
-import { addScaled, cross, dot, isFiniteVec3, length, mix, normalize } from './vec3.js';
+import { addScaled, cross, dot, isFiniteVec3, length, mix, normalize, scale } from './vec3.js';
+import { marchPlane } from './plane.js';
 
 /** a = −1.5 h² x / r⁵ (twin: accel in integrator.glsl). */
 export function accel(p, h2) {
@@ -72,6 +73,22 @@ export function exactFate(r0, inward, b) {
   return r0 > R_PHOTON ? 'escaped' : 'horizon';
 }
 
+/** A ray along a radius (h = 0): straight in to the horizon, or straight out to the sky. */
+function marchRadial(p, v, record) {
+  const inward = dot(p, v) < 0;
+  const position = inward ? scale(normalize(p), R_HORIZON) : p;
+  return {
+    fate: inward ? 'horizon' : 'escaped',
+    steps: 1,
+    position,
+    direction: v,
+    velocity: v,
+    skyDirection: inward ? null : v,
+    diskCrossings: [], // a radius meets y = 0 only at the centre, behind the horizon
+    path: record ? [[...p], position] : undefined,
+  };
+}
+
 function resolveDisk(disk) {
   if (disk === null || disk === false) return null;
   return { ...DISK_DEFAULTS, ...(disk || {}) };
@@ -131,6 +148,10 @@ export function traceRay(origin, direction, options = {}) {
   };
 
   if (r0 < R_HORIZON) return result('horizon', 0);
+  if (rule.method === 'plane') {
+    const marched = marchPlane(origin, v, rule, { maxSteps, record }) ?? marchRadial(p, v, record);
+    return { ...marched, fate: guard(marched.fate), h: Math.sqrt(h2), b };
+  }
   // A camera beyond the escape radius: out there the bending left is below what
   // the march itself ignores past escapeRadius (≈ 3b³/8r⁴), so the ray goes
   // straight to the sphere instead of spending its step budget on empty space.

@@ -21,48 +21,31 @@ export const QUALITY_PRESETS = freeze({
     cameraModel: 'coordinate',
     fateGuard: false,
   }),
-  // The same Verlet march on a physical camera with a coarser and a finer step
-  // rule. Their parameters are provisional: the accuracy-and-cost benchmark
-  // chooses the final methods and numbers.
-  draft: freeze({
-    method: 'verlet',
-    stepFactor: 0.2,
-    minStep: 0.03,
-    maxStep: 1.0,
-    diskStep: 0.12,
-    maxSteps: 260,
-    cameraModel: 'static',
-    fateGuard: true,
-  }),
-  default: freeze({
-    method: 'verlet',
-    stepFactor: 0.08,
-    minStep: 0.015,
-    maxStep: 0.6,
-    diskStep: 0.07,
-    maxSteps: 600,
-    cameraModel: 'static',
-    fateGuard: true,
-  }),
-  high: freeze({
-    method: 'verlet',
-    stepFactor: 0.04,
-    minStep: 0.008,
-    maxStep: 0.4,
-    diskStep: 0.04,
-    maxSteps: 1400,
-    cameraModel: 'static',
-    fateGuard: true,
-  }),
+  // The presets below march in the ray's plane (src/physics/plane.js) with
+  // RK4 in φ. Their step factors come from the benchmark (bench/, README):
+  // on its three scenes 'draft' takes ~1/5 of the seed's steps and is still
+  // 5–500× more accurate, 'default' is ≥ 80× more accurate on every error
+  // the benchmark measures, 'high' keeps the sky below 1e-6 rad on screen,
+  // and 'reference' (for the CPU: figures, tests) is good to ~1e-9.
+  draft: freeze({ method: 'plane', stepFactor: 0.3, uFloor: 0.05, maxSteps: 200, cameraModel: 'static', fateGuard: true }),
+  default: freeze({ method: 'plane', stepFactor: 0.15, uFloor: 0.05, maxSteps: 400, cameraModel: 'static', fateGuard: true }),
+  high: freeze({ method: 'plane', stepFactor: 0.06, uFloor: 0.05, maxSteps: 1000, cameraModel: 'static', fateGuard: true }),
+  reference: freeze({ method: 'plane', stepFactor: 0.01, uFloor: 0.05, maxSteps: 20000, cameraModel: 'static', fateGuard: true }),
 });
 
 export const PRESET_NAMES = Object.freeze(Object.keys(QUALITY_PRESETS));
 
-const STEP_KEYS = ['stepFactor', 'minStep', 'maxStep', 'diskStep', 'maxSteps'];
+/** The parameters each method takes (all positive numbers). */
+const METHOD_KEYS = {
+  verlet: ['stepFactor', 'minStep', 'maxStep', 'diskStep', 'maxSteps'],
+  plane: ['stepFactor', 'uFloor', 'maxSteps'],
+};
+const METHODS = Object.keys(METHOD_KEYS);
 
 /**
  * A preset name or an explicit step rule → a complete, validated step rule.
- * Explicit rules may give any subset of the keys; the rest come from 'seed'.
+ * Explicit rules name a method ('verlet' unless given) and any subset of its
+ * parameters; the rest come from the first preset of that method.
  */
 export function resolveQuality(quality = 'default') {
   if (typeof quality === 'string') {
@@ -77,18 +60,27 @@ export function resolveQuality(quality = 'default') {
   if (quality === null || typeof quality !== 'object') {
     throw new TypeError(`quality: expected a preset name or an object of step parameters, got ${String(quality)}`);
   }
-  const rule = { name: 'custom', ...QUALITY_PRESETS.seed, cameraModel: 'static', fateGuard: true, ...quality };
-  if (typeof rule.fateGuard !== 'boolean') throw new TypeError(`quality.fateGuard: expected true or false, got ${String(rule.fateGuard)}`);
-  if (rule.method !== 'verlet') {
-    throw new RangeError(`quality.method: unknown method "${rule.method}"; expected 'verlet'`);
+  const method = quality.method ?? 'verlet';
+  if (!METHODS.includes(method)) {
+    throw new RangeError(`quality.method: unknown method "${method}"; expected one of ${METHODS.map((m) => `'${m}'`).join(', ')}`);
   }
-  for (const key of STEP_KEYS) {
+  const keys = METHOD_KEYS[method];
+  const base = PRESET_NAMES.map((n) => QUALITY_PRESETS[n]).find((p) => p.method === method);
+  const defaults = Object.fromEntries(keys.map((k) => [k, base[k]]));
+  const rule = { name: 'custom', cameraModel: 'static', fateGuard: true, ...defaults, ...quality, method };
+  if (typeof rule.fateGuard !== 'boolean') throw new TypeError(`quality.fateGuard: expected true or false, got ${String(rule.fateGuard)}`);
+  for (const key of Object.keys(quality)) {
+    if (!['name', 'method', 'cameraModel', 'fateGuard', ...keys].includes(key)) {
+      throw new RangeError(`quality.${key}: not a parameter of the '${method}' method; expected ${keys.join(', ')}`);
+    }
+  }
+  for (const key of keys) {
     const value = rule[key];
     if (typeof value !== 'number' || !Number.isFinite(value) || value <= 0) {
       throw new RangeError(`quality.${key}: expected a positive finite number, got ${String(value)}`);
     }
   }
-  if (rule.minStep > rule.maxStep) {
+  if (method === 'verlet' && rule.minStep > rule.maxStep) {
     throw new RangeError(`quality: minStep (${rule.minStep}) must not exceed maxStep (${rule.maxStep})`);
   }
   rule.maxSteps = Math.floor(rule.maxSteps);

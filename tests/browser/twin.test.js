@@ -28,11 +28,14 @@ const MAX_P99_ANGLE = 2e-4;
 const SCENES = {
   'seed, classic view': { quality: 'seed', camera: { position: orbitPosition(20, 85) } },
   'default, classic view': { camera: { position: orbitPosition(20, 85) } },
+  'draft, classic view': { quality: 'draft', camera: { position: orbitPosition(20, 85) } },
+  'reference, tilted': { quality: 'reference', camera: { position: orbitPosition(16, 70, 25), fov: 50 } },
   'near camera r0 = 6': { quality: 'default', camera: { position: orbitPosition(6, 75, 30), fov: 90 } },
   'far camera r0 = 100': { quality: 'default', camera: { position: orbitPosition(100, 80, -20), fov: 12 } },
   'photon ring close-up, high': { quality: 'high', camera: { position: orbitPosition(20, 60), target: [2.6, 0, 0], fov: 8 } },
   'no disk': { quality: 'seed', effects: { disk: false }, camera: { position: orbitPosition(12, 40), fov: 60 } },
-  'budget runs out (undecided)': { quality: { stepFactor: 0.12, minStep: 0.02, maxStep: 0.7, diskStep: 0.085, maxSteps: 120 }, camera: { position: orbitPosition(20, 85) } },
+  'budget runs out (undecided), Verlet': { quality: { stepFactor: 0.12, minStep: 0.02, maxStep: 0.7, diskStep: 0.085, maxSteps: 120 }, camera: { position: orbitPosition(20, 85) } },
+  'budget runs out (undecided), plane': { quality: { method: 'plane', maxSteps: 25 }, camera: { position: orbitPosition(20, 85) } },
 };
 
 describe('GLSL twin of the physics core', () => {

@@ -1,7 +1,9 @@
-// The ray march (src/physics/integrator.js, twin of shaders/integrator.glsl)
-// at every quality preset against the exact reference. The bounds are the
-// errors measured for each preset (worst case over the oracle's rows, with
-// headroom of about 1.5×): honest numbers, not targets.
+// The ray march (src/physics/integrator.js and plane.js, twins of
+// shaders/verlet.glsl and plane.glsl) at every quality preset against the
+// exact reference. The bounds are the errors measured for each preset (worst
+// case over the oracle's rows, with headroom of about 1.5–3×): honest numbers,
+// not targets. The Verlet march stops at r = 40 and is compared with the exact
+// direction there; the plane march runs out to infinity and is compared there.
 import { describe, expect, it } from 'vitest';
 import {
   B_CRIT, PRESET_NAMES, QUALITY_PRESETS, cross, diskRedshift, exactFate, exactRay, localToCoordinate, traceRay,
@@ -9,18 +11,21 @@ import {
 import { num, oracle, planarRay } from './oracle.js';
 
 /** Escape-direction error (rad) at the escape radius, rays with b ≥ 1.5 bc. */
-const DIRECTION_ERROR = { seed: 3e-3, draft: 1e-2, default: 1.2e-3, high: 3e-4 };
+const DIRECTION_ERROR = { seed: 3e-3, draft: 1.5e-4, default: 1e-5, high: 3e-7, reference: 3e-10 };
 /** Relative error of the first (direct-image) disk-crossing radius. */
-const CROSSING_ERROR = { seed: 8e-3, draft: 3e-2, default: 4e-3, high: 1.5e-3 };
+const CROSSING_ERROR = { seed: 8e-3, draft: 5e-5, default: 4e-6, high: 1e-7, reference: 1e-10 };
 /** Error of g = ν_obs/ν_emit at that crossing, with the march's direction there (static camera). */
-const CROSSING_G_ERROR = { seed: 4e-2, draft: 0.12, default: 2e-2, high: 5e-3 };
-/** Relative drift of the first integral (|v|² − h²/r³)/h² = 1/b² over a ray at 1.5 bc. */
-const FIRST_INTEGRAL_DRIFT = { seed: 2e-4, draft: 1.3e-3, default: 2e-5, high: 2e-6 };
+const CROSSING_G_ERROR = { seed: 4e-2, draft: 4e-4, default: 3e-5, high: 1e-6, reference: 1e-9 };
 /**
- * Rays 1e-3 rad from the critical cone's edge: decided right only by 'high'.
- * The coarser steps act as if bc were about 0.5% smaller (see the accuracy issue).
+ * Relative drift of the first integral over a ray at 1.5 bc: (|v|² − h²/r³)/h²
+ * = 1/b² for Verlet, (du/dφ)² + u² − u³ = 1/b² for the plane march.
  */
-const RESOLVES_CONE_EDGE = { seed: false, draft: false, default: false, high: true };
+const FIRST_INTEGRAL_DRIFT = { seed: 2e-4, draft: 8e-6, default: 3e-7, high: 3e-9, reference: 1e-12 };
+/**
+ * Rays 1e-3 rad from the critical cone's edge: decided right by every plane
+ * preset; the seed's Verlet steps act as if bc were about 0.6% smaller.
+ */
+const RESOLVES_CONE_EDGE = { seed: false, draft: true, default: true, high: true, reference: true };
 /** Velocity Verlet conserves x × v exactly for a central force: only round-off remains. */
 const ANGULAR_MOMENTUM_DRIFT = 1e-13;
 
@@ -66,7 +71,8 @@ describe.each(PRESET_NAMES)("preset '%s'", (quality) => {
       const { origin, direction } = planarRay(row.r0, num(row.theta_coord));
       const t = trace(origin, direction);
       const exact = exactRay({ r0: row.r0, eps: num(row.b_over_bc) - 1, sr: row.sr });
-      const error = Math.abs(wrap(polar(t.direction) - exact.velocityDirectionAt(norm(t.position))));
+      const reference = t.orbit ? exact.phiTotal : exact.velocityDirectionAt(norm(t.position));
+      const error = Math.abs(wrap(polar(t.direction) - reference));
       expect(error, `r0=${row.r0} b/bc=${row.b_over_bc}`).toBeLessThan(DIRECTION_ERROR[quality]);
     }
   });
@@ -83,15 +89,21 @@ describe.each(PRESET_NAMES)("preset '%s'", (quality) => {
     }
   });
 
-  it('conserves h = |x × v| to round-off and tracks the first integral', () => {
+  it('conserves what it must and tracks the first integral', () => {
     const b = 1.5 * B_CRIT;
     const t = traceRay([0, 0, 30], [b / 30, 0, -Math.sqrt(1 - (b / 30) ** 2)], { quality, disk: null, record: true });
     expect(t.fate).toBe('escaped');
+    if (t.orbit) {
+      // The plane march keeps h exactly (the plane is fixed); its (u, du/dφ) carry the first integral.
+      const { u, w } = t.orbit;
+      expect(Math.abs((w * w + u * u - u ** 3) * t.b * t.b - 1)).toBeLessThan(FIRST_INTEGRAL_DRIFT[quality]);
+      return;
+    }
     // The path records positions only; the final state carries the velocity.
     const hEnd = norm(cross(t.position, t.velocity));
     expect(Math.abs(hEnd - t.h) / t.h).toBeLessThan(ANGULAR_MOMENTUM_DRIFT);
     const r = norm(t.position);
-    const v2 = t.velocity.reduce((s, x) => s + x * x, 0);
+    const v2 = t.velocity.reduce((acc, x) => acc + x * x, 0);
     const invB2 = (v2 - (t.h * t.h) / r ** 3) / (t.h * t.h);
     expect(Math.abs(invB2 * t.b * t.b - 1)).toBeLessThan(FIRST_INTEGRAL_DRIFT[quality]);
   });
@@ -110,17 +122,17 @@ describe('the exact capture criterion', () => {
 });
 
 describe('the march, across presets and special rays', () => {
-  it('is more accurate at finer presets (r0 = 30, b = 3 bc)', () => {
+  it('is more accurate at finer presets (r0 = 30, b = 3 bc), the seed last', () => {
     const row = oracle.deflection_finite.find((r) => r.r0 === 30 && r.b_over_bc === '3');
     const exact = exactRay({ r0: 30, eps: 2, sr: -1 });
     const error = (quality) => {
       const { origin, direction } = planarRay(30, num(row.theta_coord));
       const t = traceRay(origin, direction, { quality, disk: null });
-      return Math.abs(wrap(polar(t.direction) - exact.velocityDirectionAt(norm(t.position))));
+      const reference = t.orbit ? exact.phiTotal : exact.velocityDirectionAt(norm(t.position));
+      return Math.abs(wrap(polar(t.direction) - reference));
     };
-    expect(error('high')).toBeLessThan(error('default'));
-    expect(error('default')).toBeLessThan(error('seed'));
-    expect(error('seed')).toBeLessThan(error('draft'));
+    const order = ['reference', 'high', 'default', 'draft', 'seed'].map(error);
+    for (let i = 1; i < order.length; i++) expect(order[i - 1]).toBeLessThan(order[i]);
   });
 
   it('marches a ray aimed straight at the hole (h = 0) into the horizon without NaN', () => {

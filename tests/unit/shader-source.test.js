@@ -45,7 +45,8 @@ describe('define header', () => {
 
   it('writes the seed preset’s step rule exactly', () => {
     const { header } = buildDefines(scene());
-    expect(header).toContain('#define STEP_FACTOR 0.12\n#define MIN_STEP 0.02\n#define MAX_STEP 0.7\n#define DISK_STEP 0.085\n#define MAX_STEPS 380\n');
+    expect(header).toContain('#define STEP_FACTOR 0.12\n#define MAX_STEPS 380\n#define MIN_STEP 0.02\n#define MAX_STEP 0.7\n#define DISK_STEP 0.085\n');
+    expect(header).not.toContain('METHOD_PLANE');
   });
 
   it.each(EFFECT_NAMES)('switching %s changes the header and the program key', (name) => {

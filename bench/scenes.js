@@ -1,0 +1,12 @@
+// The benchmark's fixed scenes (the accuracy-and-cost issue): the full disk
+// scene at r0 = 20, a near camera at r0 = 6 and a far camera at r0 = 100.
+
+import { orbitPosition } from '../src/physics/camera.js';
+
+export const BENCH_SIZE = { width: 640, height: 360 };
+
+export const BENCH_SCENES = {
+  'full disk, r0 = 20': { time: 4, camera: { position: orbitPosition(20, 85), fov: 45 } },
+  'near camera, r0 = 6': { time: 4, camera: { position: orbitPosition(6, 80, 25), fov: 80 } },
+  'far camera, r0 = 100': { time: 4, camera: { position: orbitPosition(100, 82, -15), fov: 10 } },
+};

@@ -1,0 +1,94 @@
+// The ray in its own plane (article §4, "a better march"); twin of
+// src/physics/plane.js. Every ray stays in the plane of its start position e₁
+// and direction; there u = 1/r obeys u'' + u = (3/2)u² in the azimuth φ,
+// integrated with RK4 and rebuilt as x = (1/u)(cos φ e₁ + sin φ e₂). Steps
+// land exactly on the disk plane's crossings (φ = first + kπ), and a ray
+// escapes where u reaches 0, at infinity, with no bending left undone.
+
+vec2 rk4Step(vec2 s, float dphi) {
+  // s = (u, w = du/dφ); u'' = 1.5u² − u.
+  vec2 k1 = vec2(s.y, 1.5 * s.x * s.x - s.x);
+  vec2 a = s + 0.5 * dphi * k1;
+  vec2 k2 = vec2(a.y, 1.5 * a.x * a.x - a.x);
+  vec2 b = s + 0.5 * dphi * k2;
+  vec2 k3 = vec2(b.y, 1.5 * b.x * b.x - b.x);
+  vec2 c = s + dphi * k3;
+  vec2 k4 = vec2(c.y, 1.5 * c.x * c.x - c.x);
+  return s + (dphi / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+// At most STEP_FACTOR, shorter where u changes fast against its own size.
+float planeStep(float u, float w) {
+  float su = max(u, U_FLOOR);
+  return STEP_FACTOR * inversesqrt(1.0 + (w / su) * (w / su));
+}
+
+// Newton on u(φ∞) = 0 from (u, w) at φ, each iterate an RK4 step from the same start.
+vec3 skyAt(vec3 e1, vec3 e2, vec2 s, float phi) {
+  float dphi = -s.x / s.y;
+  for (int i = 0; i < 2; i++) {
+    vec2 e = rk4Step(s, dphi);
+    dphi -= e.x / e.y;
+  }
+  float phiInf = phi + dphi;
+  return cos(phiInf) * e1 + sin(phiInf) * e2;
+}
+
+March marchPlane(vec3 origin, vec3 d) {
+  March m = March(FATE_UNDECIDED, false, vec3(0.0), 1.0, d);
+  float r0 = length(origin);
+  vec3 e1 = origin / r0;
+  float vr = dot(d, e1);
+  vec3 t = d - vr * e1;
+  float s = length(t);
+  if (s < 1e-7) {
+    // h = 0: along a radius, straight in or straight out (a radius meets y = 0 only behind the horizon).
+    m.fate = vr < 0.0 ? FATE_HORIZON : FATE_ESCAPED;
+    return m;
+  }
+  vec3 e2 = t / s;
+  vec2 state = vec2(1.0 / r0, -(vr / s) / r0);
+  float phi = 0.0;
+  // Crossings of y = 0 at first + kπ; an orbit in the disk plane never crosses it.
+  bool crosses = length(vec2(e1.y, e2.y)) >= 1e-7;
+  float first = atan(e2.y, e1.y) + 1.5707963267948966;
+  float k = floor((1e-6 - first) / 3.141592653589793) + 1.0;
+  float crossing = crosses ? first + k * 3.141592653589793 : 1e30;
+  for (int i = 0; i < MAX_STEPS; i++) {
+    float dphi = planeStep(state.x, state.y);
+    bool landing = phi + dphi >= crossing;
+    if (landing) dphi = crossing - phi;
+    vec2 next = rk4Step(state, dphi);
+    if (next.x <= 0.0) {
+      m.fate = FATE_ESCAPED;
+      m.direction = skyAt(e1, e2, state, phi);
+      return m;
+    }
+    state = next;
+    phi += dphi;
+    if (landing) {
+      vec3 er = cos(phi) * e1 + sin(phi) * e2;
+      vec3 ephi = cos(phi) * e2 - sin(phi) * e1;
+      float r = 1.0 / state.x;
+#ifdef EFFECT_DISK
+      if (r >= uDiskInner && r <= uDiskOuter) {
+        m.crossedDisk = true;
+#if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
+        vec3 point = vec3(er.x * r, 0.0, er.z * r);
+        diskCrossingLight(point, normalize(-state.y * er + state.x * ephi), m.radiance, m.transmittance);
+#endif
+      }
+#endif
+      k += 1.0;
+      crossing = first + k * 3.141592653589793;
+    }
+    if (state.x > 1.0 / R_HORIZON) {
+      m.fate = FATE_HORIZON;
+      return m;
+    }
+#if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
+    if (m.transmittance < 0.002) break;  // opaque gas hides the rest of the ray
+#endif
+  }
+  return m;
+}

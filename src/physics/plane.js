@@ -1,0 +1,137 @@
+// The ray in its own plane (article §4, "a better march"); twin of
+// shaders/plane.glsl. Every Schwarzschild light ray stays in the plane of its
+// starting position and direction. There, with u = 1/r as a function of the
+// azimuth φ, the orbit equation u'' + u = (3/2)u² is a smooth 2-D ODE:
+// integrate it with classical RK4 in φ and rebuild the 3-D position exactly,
+// x = (1/u)(cos φ e₁ + sin φ e₂). This beats the 3-D Verlet march on three
+// counts: no error off the plane, the disk plane's crossings are known in
+// advance (φ_c + kπ) so a step lands exactly on each, and a ray escapes where
+// u reaches 0 (infinity) rather than at a finite radius, so no bending is left undone.
+
+import { R_HORIZON } from './constants.js';
+import { addScaled, dot, length, normalize, scale } from './vec3.js';
+
+/** u'' = (3/2)u² − u. */
+const accelU = (u) => 1.5 * u * u - u;
+
+/**
+ * One classical RK4 step of (u, w = du/dφ) over dφ (twin: rk4Step).
+ * Returns [u, w] after the step.
+ */
+export function rk4Step(u, w, dphi) {
+  const k1u = w;
+  const k1w = accelU(u);
+  const k2u = w + 0.5 * dphi * k1w;
+  const k2w = accelU(u + 0.5 * dphi * k1u);
+  const k3u = w + 0.5 * dphi * k2w;
+  const k3w = accelU(u + 0.5 * dphi * k2u);
+  const k4u = w + dphi * k3w;
+  const k4w = accelU(u + dphi * k3u);
+  return [u + (dphi / 6) * (k1u + 2 * k2u + 2 * k3u + k4u), w + (dphi / 6) * (k1w + 2 * k2w + 2 * k3w + k4w)];
+}
+
+/**
+ * The step in φ (twin: planeStep): at most `stepFactor`, and shorter where u
+ * changes fast against its own size (a steep fall or climb), so that u grows
+ * by at most a factor ~(1 + stepFactor) per step. `uFloor` keeps the steps of
+ * a ray running out to u = 0 from shrinking without end.
+ */
+export function planeStep(u, w, rule) {
+  const scaleU = Math.max(u, rule.uFloor);
+  return rule.stepFactor / Math.sqrt(1 + (w / scaleU) ** 2);
+}
+
+/** The orbital plane's basis and the ray's start in it: { e1, e2, u, w } or null for a radial ray. */
+export function planeOf(origin, direction) {
+  const r0 = length(origin);
+  const e1 = scale(origin, 1 / r0);
+  const d = normalize(direction);
+  const vr = dot(d, e1);
+  const tangential = addScaled(d, e1, -vr);
+  const s = length(tangential);
+  if (s < 1e-12) return null; // h = 0: the ray runs along a radius and has no plane of its own
+  return { e1, e2: scale(tangential, 1 / s), u: 1 / r0, w: -(vr / s) / r0, r0 };
+}
+
+/**
+ * Where the orbital plane meets y = 0: y(φ) ∝ e₁.y cos φ + e₂.y sin φ vanishes
+ * at φ = first + kπ (twin: firstCrossing). Returns { first, k } with k the
+ * index of the first crossing after the start, or null when the orbit lies in
+ * the disk plane (then it never crosses it).
+ */
+export function firstCrossing(e1, e2, margin = 1e-9) {
+  if (Math.hypot(e1[1], e2[1]) < 1e-12) return null;
+  const first = Math.atan2(e2[1], e1[1]) + Math.PI / 2;
+  return { first, k: Math.floor((margin - first) / Math.PI) + 1 };
+}
+
+/** Position and unit direction at (u, w, φ) in the plane. */
+export function planeState(plane, u, w, phi) {
+  const c = Math.cos(phi);
+  const s = Math.sin(phi);
+  const er = addScaled(scale(plane.e1, c), plane.e2, s);
+  const ephi = addScaled(scale(plane.e1, -s), plane.e2, c);
+  return { position: scale(er, 1 / u), direction: normalize(addScaled(scale(er, -w), ephi, u)) };
+}
+
+/**
+ * The direction at infinity of a ray that reaches u = 0 within the next step
+ * from (u, w) at φ: Newton's method on u(φ∞) = 0, each iterate an RK4 step
+ * from the same start, so φ∞ carries RK4's accuracy (twin: skyAt).
+ */
+export function skyAt(plane, u, w, phi) {
+  let dphi = -u / w;
+  for (let i = 0; i < 2; i++) {
+    const [ue, we] = rk4Step(u, w, dphi);
+    dphi -= ue / we;
+  }
+  const phiInf = phi + dphi;
+  return addScaled(scale(plane.e1, Math.cos(phiInf)), plane.e2, Math.sin(phiInf));
+}
+
+/**
+ * March a ray in its plane. Returns the same shape as traceRay's march:
+ * { fate, steps, position, direction, skyDirection, diskCrossings, path },
+ * plus `orbit`, the last integrated { u, w = du/dφ, φ } (for an escaped
+ * ray, the step before it reached infinity).
+ */
+export function marchPlane(origin, direction, rule, { maxSteps, record }) {
+  const plane = planeOf(origin, direction);
+  const diskCrossings = [];
+  if (!plane) return null;
+  const path = record ? [[...origin]] : undefined;
+  let { u, w } = plane;
+  let phi = 0;
+  const crossings = firstCrossing(plane.e1, plane.e2);
+  let k = crossings?.k ?? 0;
+  const crossingAt = (index) => (crossings ? crossings.first + index * Math.PI : Infinity);
+  let crossing = crossingAt(k);
+  for (let step = 1; step <= maxSteps; step++) {
+    let dphi = planeStep(u, w, rule);
+    const landing = phi + dphi >= crossing;
+    if (landing) dphi = crossing - phi;
+    const [un, wn] = rk4Step(u, w, dphi);
+    if (un <= 0) {
+      // Out to infinity within this step: find φ∞ where u = 0 and look along ê_r(φ∞).
+      const sky = skyAt(plane, u, w, phi);
+      const last = planeState(plane, u, w, phi);
+      if (record) path.push(addScaled(last.position, sky, 0)); // the last finite point
+      return { fate: 'escaped', steps: step, position: last.position, direction: sky, velocity: sky, skyDirection: sky, diskCrossings, path, orbit: { u, w, phi } };
+    }
+    u = un;
+    w = wn;
+    phi += dphi;
+    const state = planeState(plane, u, w, phi);
+    if (record) path.push(state.position);
+    if (landing) {
+      const point = [...state.position];
+      point[1] = 0;
+      diskCrossings.push({ point, r: 1 / u, direction: state.direction });
+      k += 1;
+      crossing = crossingAt(k);
+    }
+    if (u > 1 / R_HORIZON) return { fate: 'horizon', steps: step, ...state, velocity: state.direction, skyDirection: null, diskCrossings, path, orbit: { u, w, phi } };
+  }
+  const state = planeState(plane, u, w, phi);
+  return { fate: 'undecided', steps: maxSteps, ...state, velocity: state.direction, skyDirection: null, diskCrossings, path, orbit: { u, w, phi } };
+}
