@@ -9,7 +9,7 @@ export default [
     rules: { 'no-unused-vars': ['error', { argsIgnorePattern: '^_' }], eqeqeq: 'error', 'no-var': 'error', 'prefer-const': 'error' },
   },
   {
-    files: ['tests/**', 'scripts/**', 'vite.config.js', 'eslint.config.js', '.puppeteerrc.cjs'],
+    files: ['tests/**', 'scripts/**', 'bench/**', 'vite.config.js', 'eslint.config.js', '.puppeteerrc.cjs'],
     languageOptions: { globals: { ...globals.node, ...globals.browser } },
   },
   { files: ['**/*.cjs'], languageOptions: { sourceType: 'commonjs' } },

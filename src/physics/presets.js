@@ -29,7 +29,7 @@ export const QUALITY_PRESETS = freeze({
   // and 'reference' (for the CPU: figures, tests) is good to ~1e-9.
   draft: freeze({ method: 'plane', stepFactor: 0.3, uFloor: 0.05, maxSteps: 200, cameraModel: 'static', fateGuard: true }),
   default: freeze({ method: 'plane', stepFactor: 0.15, uFloor: 0.05, maxSteps: 400, cameraModel: 'static', fateGuard: true }),
-  high: freeze({ method: 'plane', stepFactor: 0.06, uFloor: 0.05, maxSteps: 1000, cameraModel: 'static', fateGuard: true }),
+  high: freeze({ method: 'plane', stepFactor: 0.08, uFloor: 0.05, maxSteps: 800, cameraModel: 'static', fateGuard: true }),
   reference: freeze({ method: 'plane', stepFactor: 0.01, uFloor: 0.05, maxSteps: 20000, cameraModel: 'static', fateGuard: true }),
 });
 

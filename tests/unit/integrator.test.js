@@ -11,16 +11,16 @@ import {
 import { num, oracle, planarRay } from './oracle.js';
 
 /** Escape-direction error (rad) at the escape radius, rays with b ≥ 1.5 bc. */
-const DIRECTION_ERROR = { seed: 3e-3, draft: 1.5e-4, default: 1e-5, high: 3e-7, reference: 3e-10 };
+const DIRECTION_ERROR = { seed: 3e-3, draft: 1.5e-4, default: 1e-5, high: 1e-6, reference: 3e-10 };
 /** Relative error of the first (direct-image) disk-crossing radius. */
-const CROSSING_ERROR = { seed: 8e-3, draft: 5e-5, default: 4e-6, high: 1e-7, reference: 1e-10 };
+const CROSSING_ERROR = { seed: 8e-3, draft: 5e-5, default: 4e-6, high: 4e-7, reference: 1e-10 };
 /** Error of g = ν_obs/ν_emit at that crossing, with the march's direction there (static camera). */
-const CROSSING_G_ERROR = { seed: 4e-2, draft: 4e-4, default: 3e-5, high: 1e-6, reference: 1e-9 };
+const CROSSING_G_ERROR = { seed: 4e-2, draft: 4e-4, default: 3e-5, high: 3e-6, reference: 1e-9 };
 /**
  * Relative drift of the first integral over a ray at 1.5 bc: (|v|² − h²/r³)/h²
  * = 1/b² for Verlet, (du/dφ)² + u² − u³ = 1/b² for the plane march.
  */
-const FIRST_INTEGRAL_DRIFT = { seed: 2e-4, draft: 8e-6, default: 3e-7, high: 3e-9, reference: 1e-12 };
+const FIRST_INTEGRAL_DRIFT = { seed: 2e-4, draft: 8e-6, default: 3e-7, high: 2e-8, reference: 1e-12 };
 /**
  * Rays 1e-3 rad from the critical cone's edge: decided right by every plane
  * preset; the seed's Verlet steps act as if bc were about 0.6% smaller.

@@ -1,0 +1,63 @@
+// npm run bench: what accuracy costs in time. For each quality preset on the
+// fixed scenes of bench/scenes.js: the median frame time in headless Chromium
+// (SwiftShader, 640×360) with its ratio to 'seed' from the same run, and from
+// the CPU twin on a pixel grid of the same scenes the errors of
+// bench/accuracy.js and the steps per pixel. Prints a Markdown table and
+// writes bench/results.json.
+
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launchChrome } from '../tests/browser/chrome.js';
+import { startServer } from '../tests/browser/server.js';
+import { PRESET_NAMES } from '../src/physics/presets.js';
+import { measureAccuracy } from './accuracy.js';
+import { BENCH_SCENES, BENCH_SIZE } from './scenes.js';
+
+const FRAMES = Number(process.env.BENCH_FRAMES ?? 7);
+const GRID = { width: 64, height: 36 };
+const here = path.dirname(fileURLToPath(import.meta.url));
+
+const { server, url } = await startServer();
+const { browser } = await launchChrome();
+const page = await browser.newPage();
+page.on('pageerror', (error) => console.error('page error:', error.message));
+await page.goto(`${url}/tests/pages/bench.html`);
+await page.waitForFunction('window.harnessReady === true');
+const version = await browser.version();
+
+const results = { machine: `${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, ${version}, SwiftShader`, date: new Date().toISOString(), frames: FRAMES, size: BENCH_SIZE, grid: GRID, scenes: {} };
+const started = Date.now();
+for (const [scene, options] of Object.entries(BENCH_SCENES)) {
+  results.scenes[scene] = {};
+  // Interleave presets frame-set by frame-set so that machine noise hits them alike.
+  for (const quality of PRESET_NAMES) {
+    const timing = await page.evaluate((w, h, o, n) => window.timeScene(w, h, o, n), BENCH_SIZE.width, BENCH_SIZE.height, { ...options, quality }, FRAMES);
+    const accuracy = measureAccuracy(options, quality, GRID);
+    results.scenes[scene][quality] = { frameMs: timing.median, frameTimes: timing.times, compileMs: timing.compileMs, ...accuracy };
+    process.stderr.write(`  ${scene} / ${quality}: ${timing.median.toFixed(1)} ms\n`);
+  }
+  const seed = results.scenes[scene].seed.frameMs;
+  for (const quality of PRESET_NAMES) results.scenes[scene][quality].timeRatio = results.scenes[scene][quality].frameMs / seed;
+}
+results.seconds = (Date.now() - started) / 1000;
+await browser.close();
+server.close();
+
+const e = (x) => (x === 0 ? '0' : x.toExponential(1));
+const lines = [
+  `Machine: ${results.machine}. Frame: ${BENCH_SIZE.width}×${BENCH_SIZE.height}, median of ${FRAMES}. Errors: CPU twin on a ${GRID.width}×${GRID.height} grid, rays with |b/bc − 1| ≥ 1e-3.`,
+  '',
+  '| scene | preset | ms/frame | × seed | steps mean / max | sky error on screen, max (rad) | shadow edge (rel.) | 1st crossing r (rel., max) | 2nd crossing r (rel., max) |',
+  '| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
+];
+for (const [scene, byPreset] of Object.entries(results.scenes)) {
+  for (const [quality, m] of Object.entries(byPreset)) {
+    lines.push(`| ${scene} | ${quality} | ${m.frameMs.toFixed(1)} | ${m.timeRatio.toFixed(2)} | ${m.steps.mean.toFixed(0)} / ${m.steps.max} | ${e(m.sky.max)} | ${e(m.shadowEdge)} | ${e(m.crossing0.max)} | ${e(m.crossing1.max)} |`);
+  }
+}
+const table = lines.join('\n');
+console.log(table);
+fs.writeFileSync(path.join(here, 'results.json'), `${JSON.stringify({ ...results, table }, null, 2)}\n`);
+console.log(`\nwrote bench/results.json in ${results.seconds.toFixed(0)} s`);
