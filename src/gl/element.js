@@ -6,6 +6,8 @@
 import { orbitPosition } from '../physics/camera.js';
 import { parseAttributes, VIEW_ATTRIBUTES } from './attributes.js';
 import { createBlackHole } from './renderer.js';
+import { estimateSteps } from '../physics/estimate.js';
+import { QUALITY_PRESETS } from '../physics/presets.js';
 
 const STYLE = `
 :host { display: block; position: relative; aspect-ratio: 16 / 9; background: #000; outline: none; touch-action: none; }
@@ -14,6 +16,12 @@ canvas { display: block; width: 100%; height: 100%; }
 .message { position: absolute; inset: 0; display: none; align-items: center; justify-content: center; padding: 1em;
   color: #f3d9c4; font: 14px/1.4 system-ui, sans-serif; text-align: center; white-space: pre-wrap; }
 :host([data-state="error"]) .message { display: flex; }
+.readout { position: absolute; right: 0.5em; bottom: 0.5em; display: none; max-width: 16em; padding: 0.3em 0.6em;
+  background: rgba(10, 10, 14, 0.8); color: #e9e4dc; border-radius: 4px; font: 12px/1.5 ui-monospace, monospace; }
+:host([readout]) .readout { display: block; }
+.readout summary { cursor: pointer; }
+.readout dl { display: grid; grid-template-columns: auto auto; gap: 0 0.8em; margin: 0.3em 0 0; }
+.readout dd { margin: 0; text-align: right; }
 `;
 const MOTION_SCALE = 0.5;   // resolution while the camera moves
 const REFINE_AFTER_MS = 180;
@@ -24,13 +32,17 @@ export function defineBlackHoleView(name = 'black-hole-view') {
 
   class BlackHoleView extends HTMLElement {
     static get observedAttributes() {
-      return VIEW_ATTRIBUTES;
+      return [...VIEW_ATTRIBUTES, 'readout'];
     }
 
     constructor() {
       super();
       const root = this.attachShadow({ mode: 'open' });
-      root.innerHTML = `<style>${STYLE}</style><canvas part="canvas"></canvas><div class="message" role="alert"></div>`;
+      root.innerHTML = `<style>${STYLE}</style><canvas part="canvas"></canvas><div class="message" role="alert"></div>
+        <details class="readout" part="readout"><summary>renderer</summary><dl>
+          <dt>preset</dt><dd data-field="quality"></dd><dt>steps per pixel</dt><dd data-field="steps"></dd>
+          <dt>frame</dt><dd data-field="frame"></dd><dt>GPU time</dt><dd data-field="gpu"></dd></dl></details>`;
+      this.readoutFields = Object.fromEntries([...root.querySelectorAll('[data-field]')].map((el) => [el.dataset.field, el]));
       this.canvas = root.querySelector('canvas');
       this.messageBox = root.querySelector('.message');
       this.renderer = null;
@@ -114,8 +126,26 @@ export function defineBlackHoleView(name = 'black-hole-view') {
           this.fail(error);
           return;
         }
+        this.updateReadout();
         if (this.animated) this.schedule();
       });
+    }
+
+    /** The readout: preset, steps per pixel (CPU twin, coarse grid, redone when the view settles), frame and GPU time. */
+    updateReadout() {
+      if (!this.hasAttribute('readout') || !this.renderer) return;
+      const { stats, options } = this.renderer;
+      const f = this.readoutFields;
+      f.quality.textContent = stats.quality;
+      f.frame.textContent = `${stats.frameMs.toFixed(1)} ms`;
+      f.gpu.textContent = stats.gpuMs === null ? 'no timer query' : `${stats.gpuMs.toFixed(2)} ms`;
+      const key = JSON.stringify([options.camera, options.quality, options.effects.disk]);
+      if (key !== this.stepsKey && !this.moving) {
+        this.stepsKey = key;
+        const camera = { ...options.camera, model: options.camera.model ?? QUALITY_PRESETS[stats.quality]?.cameraModel ?? 'static' };
+        const { mean, max } = estimateSteps(camera, options.quality, options.effects.disk ? options.disk : null);
+        f.steps.textContent = `${mean.toFixed(0)} mean, ${max} max`;
+      }
     }
 
     moveCamera(change) {

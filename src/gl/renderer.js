@@ -10,6 +10,7 @@ import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from './options.js';
 import { createProgramCache, startProgram } from './program.js';
 import { fragmentSource, vertexSource } from './shaderSource.js';
 import { shearClocks } from './shear.js';
+import { createGpuTimer } from './gpuTimer.js';
 
 /** Thrown when the browser offers no WebGL2 context. */
 export class WebGLUnavailableError extends Error {
@@ -46,7 +47,9 @@ export function createBlackHole(canvas, options = {}) {
   let cache;
   let bufferInfo;
   let vertexArray;
+  let timer;
   function createResources() {
+    timer = createGpuTimer(gl);
     parallel = gl.getExtension('KHR_parallel_shader_compile');
     cache = createProgramCache(gl, PROGRAM_CACHE_SIZE);
     bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
@@ -75,7 +78,9 @@ export function createBlackHole(canvas, options = {}) {
 
   const clockStart = now();
   const syncPixel = new Uint8Array(4);
-  const stats = { frameMs: 0, compileMs: 0, programKey: '', width: 0, height: 0, frames: 0, contextLost: false };
+  // frameMs: a one-off render() to completion, or the loop's smoothed frame interval;
+  // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null.
+  const stats = { frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', width: 0, height: 0, frames: 0, contextLost: false };
   // The cache entry the options ask for, looked up (and compiled) only when a
   // frame or `ready` needs it: a burst of set() calls costs no compiles.
   let current = null;
@@ -166,12 +171,15 @@ export function createBlackHole(canvas, options = {}) {
     gl.useProgram(entry.program);
     setUniforms(entry.programInfo, uniforms(width, height));
     gl.bindVertexArray(vertexArray);
+    timer.poll();
+    const query = timer.begin();
     gl.drawArrays(gl.TRIANGLES, 0, 3);
+    timer.end(query);
     gl.bindVertexArray(null);
     // A one-off frame is timed to completion: reading one pixel waits for the
     // GPU (gl.finish() need not). The loop times frame intervals instead.
     if (!loop) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
-    Object.assign(stats, { programKey: entry.key, compileMs: entry.compileMs, width, height, frames: stats.frames + 1 });
+    Object.assign(stats, { programKey: entry.key, compileMs: entry.compileMs, width, height, frames: stats.frames + 1, gpuMs: timer.lastMs, quality: scene.quality.name });
     if (!loop) stats.frameMs = now() - started;
     return true;
   }
@@ -230,6 +238,7 @@ export function createBlackHole(canvas, options = {}) {
       canvas.removeEventListener('webglcontextlost', onLost);
       canvas.removeEventListener('webglcontextrestored', onRestored);
       cache.clear();
+      timer.dispose();
       gl.deleteBuffer(bufferInfo.attribs.position.buffer);
       gl.deleteVertexArray(vertexArray);
       current = null;

@@ -1,2 +1,52 @@
-// The article page's entry: loading the renderer defines <black-hole-view>.
+// The article page: loading the renderer defines <black-hole-view>; the
+// parameters table drives the controls and the URL; figures mount when
+// scrolled into view and update from one state object.
+
 import '../index.js';
+import * as accuracyFigure from '../../figures/accuracy.js';
+import * as costFigure from '../../figures/cost.js';
+import { measurePresetCosts } from './measureCost.js';
+import { PARAMETERS, control, readState, writeState } from './params.js';
+
+const state = { ...readState(), costs: {} };
+const mounted = [];
+
+function setState(change) {
+  Object.assign(state, change);
+  writeState(state);
+  document.getElementById('hero-view').setAttribute('quality', state.quality);
+  for (const figure of mounted) figure.update(state);
+}
+
+/** Mount `module` into `element` the first time it scrolls into view. */
+function mountWhenVisible(element, module, then) {
+  const observer = new IntersectionObserver(([entry]) => {
+    if (!entry.isIntersecting) return;
+    observer.disconnect();
+    const figure = module.mount(element, state);
+    mounted.push(figure);
+    then?.(figure);
+  });
+  observer.observe(element);
+}
+
+async function measure(button) {
+  button.disabled = true;
+  button.textContent = 'measuring…';
+  state.costs = {};
+  try {
+    await measurePresetCosts({ onResult: (quality, cost) => setState({ costs: { ...state.costs, [quality]: cost } }) });
+  } finally {
+    button.disabled = false;
+    button.textContent = 'measure again';
+  }
+}
+
+const controls = document.getElementById('controls');
+for (const parameter of PARAMETERS) controls.append(control(parameter, state[parameter.name], (value) => setState({ [parameter.name]: value })));
+setState({});
+
+mountWhenVisible(document.getElementById('figure-accuracy-plot'), accuracyFigure);
+const button = document.getElementById('measure-cost');
+button.addEventListener('click', () => measure(button));
+mountWhenVisible(document.getElementById('figure-cost-plot'), costFigure, () => measure(button));

@@ -11,3 +11,4 @@ export { deflectionFromInfinity, deflectionAtEpsilon, closestApproach, turningRo
 export { carlsonRF, ellipticKc, ellipticF } from './elliptic.js';
 export { planckChromaticity, acesTonemap, srgbEncode, PLANCK_T_MIN, PLANCK_T_MAX } from './color.js';
 export { encodeDirection, decodeDirection } from './encode.js';
+export { estimateSteps } from './estimate.js';

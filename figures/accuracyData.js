@@ -1,0 +1,49 @@
+// The numbers behind the accuracy figure, computed on the CPU with the
+// physics core: for each method and a sweep of its step factor, the mean
+// steps per ray and the worst sky-direction error at infinity (against the
+// exact reference) over a fan of rays from r0 = 20 with b from 1.05 bc to 7 bc.
+
+import { B_CRIT } from '../src/physics/constants.js';
+import { exactRay } from '../src/physics/exact.js';
+import { traceRay } from '../src/physics/integrator.js';
+import { QUALITY_PRESETS } from '../src/physics/presets.js';
+
+const R0 = 20;
+const B_OVER_BC = [1.05, 1.1, 1.3, 1.6, 2, 3, 5, 7];
+
+export const SWEEPS = {
+  verlet: { label: 'Verlet in 3-D (the seed’s march)', factors: [0.4, 0.24, 0.12, 0.06, 0.03], rule: (k) => ({ method: 'verlet', stepFactor: k, minStep: k / 6, maxStep: 0.7 * (k / 0.12), diskStep: 0.085, maxSteps: 20000 }) },
+  plane: { label: 'RK4 in the ray’s plane', factors: [0.6, 0.4, 0.3, 0.15, 0.08, 0.04, 0.02], rule: (k) => ({ method: 'plane', stepFactor: k, uFloor: 0.05, maxSteps: 20000 }) },
+};
+
+function fan() {
+  return B_OVER_BC.map((ratio) => {
+    const b = ratio * B_CRIT;
+    const sinTheta = 1 / (R0 * Math.sqrt(1 / (b * b) + 1 / R0 ** 3));
+    const exact = exactRay({ r0: R0, eps: ratio - 1, sr: -1 });
+    return { origin: [R0, 0, 0], direction: [-Math.sqrt(1 - sinTheta * sinTheta), 0, sinTheta], phiInf: exact.phiTotal };
+  });
+}
+
+/** { steps, error } of one step rule over the fan. */
+export function measureRule(rule, rays = fan()) {
+  let steps = 0;
+  let error = 0;
+  for (const ray of rays) {
+    const t = traceRay(ray.origin, ray.direction, { quality: rule, disk: null });
+    steps += t.steps;
+    const angle = Math.atan2(t.direction[2], t.direction[0]) - ray.phiInf;
+    error = Math.max(error, Math.abs(Math.atan2(Math.sin(angle), Math.cos(angle))));
+  }
+  return { steps: steps / rays.length, error: Math.max(error, 1e-16) };
+}
+
+/** Every sweep's curve and every preset's point. */
+export function accuracyCurves() {
+  const rays = fan();
+  const curves = Object.fromEntries(
+    Object.entries(SWEEPS).map(([method, sweep]) => [method, { label: sweep.label, points: sweep.factors.map((k) => measureRule(sweep.rule(k), rays)) }]),
+  );
+  const presets = Object.fromEntries(Object.keys(QUALITY_PRESETS).map((name) => [name, { method: QUALITY_PRESETS[name].method, ...measureRule(name, rays) }]));
+  return { curves, presets };
+}
