@@ -5,8 +5,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { usePage } from './harness.js';
 
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
-
 describe('<black-hole-view> interaction', () => {
   const context = usePage('/tests/pages/element.html');
   beforeAll(() => context.page.setViewport({ width: 400, height: 400 }));
@@ -18,16 +16,19 @@ describe('<black-hole-view> interaction', () => {
     await context.page.mouse.move(160, 90);
     await context.page.mouse.down();
     await context.page.mouse.move(200, 70, { steps: 4 });
+    // Right after a move the renderer is set to half resolution (checked before the refine timer can run).
     const moving = await context.page.evaluate(() => window.state('one'));
     await context.page.mouse.up();
-    await sleep(60);
-    const during = await context.page.evaluate(() => window.state('one'));
+    expect(moving.moving).toBe(true);
+    expect(moving.pixelRatio).toBe(0.5);
     expect(moving.azimuth).toBeLessThan(before.azimuth); // dragging right turns the camera left round the hole
     expect(moving.inclination).toBeGreaterThan(before.inclination); // dragging up lowers the camera, as orbit controls do
-    expect(during.buffer).toEqual([160, 90]);
-    await sleep(400);
+    // Once the motion stops it refines to full resolution by itself.
+    await context.page.waitForFunction(() => {
+      const s = window.state('one');
+      return !s.moving && s.pixelRatio === 1 && s.buffer[0] === 320 && s.buffer[1] === 180;
+    }, { timeout: 10000 });
     const after = await context.page.evaluate(() => window.state('one'));
-    expect(after.buffer).toEqual([320, 180]);
     expect(after.state).toBe('ready');
     const other = await context.page.evaluate(() => window.state('two'));
     expect(other.azimuth).toBe(0); // the second element did not move
@@ -38,7 +39,7 @@ describe('<black-hole-view> interaction', () => {
     const before = await context.page.evaluate(() => window.state('two'));
     await context.page.mouse.move(160, 180 + 90);
     await context.page.mouse.wheel({ deltaY: -100 });
-    await sleep(30);
+    await context.page.waitForFunction((d) => window.state('two').distance < d, {}, before.distance);
     const zoomed = await context.page.evaluate(() => window.state('two'));
     expect(zoomed.distance).toBeLessThan(before.distance);
     await context.page.focus('#two');
