@@ -2,8 +2,8 @@
 // fixed scenes of bench/scenes.js: the median frame time in headless Chromium
 // (SwiftShader, 640×360) with its ratio to 'seed' from the same run, and from
 // the CPU twin on a pixel grid of the same scenes the errors of
-// bench/accuracy.js and the steps per pixel. Prints a Markdown table and
-// writes bench/results.json.
+// bench/accuracy.js and the steps per pixel; then what each effect switch
+// saves on the full scene. Prints Markdown tables and writes bench/results.json.
 
 import fs from 'node:fs';
 import os from 'node:os';
@@ -12,6 +12,7 @@ import { fileURLToPath } from 'node:url';
 import { launchChrome } from '../tests/browser/chrome.js';
 import { startServer } from '../tests/browser/server.js';
 import { PRESET_NAMES } from '../src/physics/presets.js';
+import { EFFECT_NAMES } from '../src/gl/options.js';
 import { measureAccuracy } from './accuracy.js';
 import { BENCH_SCENES, BENCH_SIZE } from './scenes.js';
 
@@ -41,6 +42,17 @@ for (const [scene, options] of Object.entries(BENCH_SCENES)) {
   const seed = results.scenes[scene].seed.frameMs;
   for (const quality of PRESET_NAMES) results.scenes[scene][quality].timeRatio = results.scenes[scene][quality].frameMs / seed;
 }
+// What each effect costs: the full scene at 'default' with one switch off at a
+// time, as a ratio to the full program timed in the same run, and each variant's compile time.
+const fullScene = { ...BENCH_SCENES['full disk, r0 = 20'], quality: 'default' };
+const time = (options) => page.evaluate((w, h, o, n) => window.timeScene(w, h, o, n), BENCH_SIZE.width, BENCH_SIZE.height, options, FRAMES);
+const full = await time(fullScene);
+results.effects = { full: { frameMs: full.median, compileMs: full.compileMs } };
+for (const name of EFFECT_NAMES) {
+  const variant = await time({ ...fullScene, effects: { [name]: false } });
+  results.effects[name] = { frameMs: variant.median, ratio: variant.median / full.median, compileMs: variant.compileMs };
+  process.stderr.write(`  full scene without ${name}: ${variant.median.toFixed(1)} ms\n`);
+}
 results.seconds = (Date.now() - started) / 1000;
 await browser.close();
 server.close();
@@ -57,6 +69,17 @@ for (const [scene, byPreset] of Object.entries(results.scenes)) {
     lines.push(`| ${scene} | ${quality} | ${m.frameMs.toFixed(1)} | ${m.timeRatio.toFixed(2)} | ${m.steps.mean.toFixed(0)} / ${m.steps.max} | ${e(m.sky.max)} | ${e(m.shadowEdge)} | ${e(m.crossing0.max)} | ${e(m.crossing1.max)} |`);
   }
 }
+lines.push(
+  '',
+  `Effects on the full scene at 'default' (full program: ${results.effects.full.frameMs.toFixed(1)} ms/frame, compiled in ${results.effects.full.compileMs.toFixed(0)} ms):`,
+  '',
+  '| switched off | ms/frame | × full | compile ms |',
+  '| --- | ---: | ---: | ---: |',
+  ...EFFECT_NAMES.map((name) => {
+    const m = results.effects[name];
+    return `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(2)} | ${m.compileMs.toFixed(0)} |`;
+  }),
+);
 const table = lines.join('\n');
 console.log(table);
 fs.writeFileSync(path.join(here, 'results.json'), `${JSON.stringify({ ...results, table }, null, 2)}\n`);

@@ -22,10 +22,12 @@ vec3 planckChromaticity(float T) {
   return max(toRgb * XYZ, 0.0);
 }
 
+#ifdef EFFECT_TONEMAP
 // ACES filmic curve, Narkowicz's fit.
 vec3 acesTonemap(vec3 x) {
   return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
 }
+#endif
 
 vec3 srgbEncode(vec3 x) {
   return mix(12.92 * x, 1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, x));

@@ -3,6 +3,8 @@
 // momentum along +y. Temperature follows T ∝ r^(−3/4); the texture is fractal
 // noise sheared by the differential rotation Ω = √(M/r³).
 
+#ifdef EFFECT_DISK  // none of this is compiled without a disk
+
 const float DISK_TWO_PI = 6.283185307179586;
 const float DISK_STREAK_CELLS = 24.0;  // noise cells around the orbit: long streaks along φ
 const float DISK_RING_CELLS = 10.0;    // noise cells per unit of ln r: narrower across than along
@@ -26,8 +28,13 @@ float diskSurfaceDensity(vec3 p) {
   float edges = smoothstep(uDiskInner, uDiskInner * 1.08, rho) * (1.0 - smoothstep(uDiskOuter * 0.7, uDiskOuter, rho));
   // φ grows along the gas's motion: with angular momentum +y, x̂ moves towards −ẑ.
   float phi = atan(-p.z, p.x);
+#ifdef EFFECT_DISK_ANIMATION
   float streaks = uShearWeight.x * shearedStreaks(rho, phi, uShearTime.x, 11)
                 + uShearWeight.y * shearedStreaks(rho, phi, uShearTime.y, 23);
+#else
+  // A still disk: one texture, no clocks; the first clock's picture at the moment its weight is 1.
+  float streaks = shearedStreaks(rho, phi, 0.5 * SHEAR_PERIOD, 11);
+#endif
   float clumps = smoothstep(0.2, 0.9, streaks);
   return edges * (0.2 + 1.8 * clumps * clumps);
 }
@@ -73,6 +80,7 @@ vec3 diskEmission(vec3 p, vec3 rayDirection, float density) {
   return planckChromaticity(g * T) * brightness * density;
 }
 
+#ifdef EFFECT_DISK_VOLUME
 // Light from the Verlet step p → pn, taken as a homogeneous slab of gas:
 // column Σ = ∫ρ ds, optical depth κΣ, and the exact solution of the transfer
 // equation across it.
@@ -86,15 +94,43 @@ void diskSegmentLight(vec3 p, vec3 pn, vec3 vn, inout vec3 radiance, inout float
   radiance += transmittance * diskEmission(q, vn, 1.0) * absorbed / DISK_OPACITY;
   transmittance *= 1.0 - absorbed;
 }
+#endif
 
 // Light from a crossing of the disk plane at `point` with unit direction n
 // (the plane march, which lands a step on each crossing): the whole vertical
 // profile at once, a column σ√π/|n_y| of gas (capped for grazing rays).
+// With EFFECT_DISK_VOLUME the column is gathered from DISK_VOLUME_SAMPLES points
+// along the ray's chord through the slab, so an oblique ray sees the texture
+// at the heights and radii it really passes; without, from the crossing alone.
+#ifdef EFFECT_DISK_VOLUME
+const int DISK_VOLUME_SAMPLES = 4;
+#endif
+
 void diskCrossingLight(vec3 point, vec3 n, inout vec3 radiance, inout float transmittance) {
+  float sigma = 0.5 * uDiskHalfThickness;
+  float slant = max(abs(n.y), 1e-3);
+  float column = min(sigma * 1.7724538509055159 / slant, 2.0 * uDiskOuter);
+#ifdef EFFECT_DISK_VOLUME
+  // The chord spans |y| < 2σ; sample its middle points, each weighted by the
+  // Gaussian profile, normalised so the total column stays σ√π/|n_y|.
+  float chord = min(4.0 * sigma / slant, 2.0 * uDiskOuter);
+  float surface = 0.0;
+  float weights = 0.0;
+  for (int i = 0; i < DISK_VOLUME_SAMPLES; i++) {
+    float s = ((float(i) + 0.5) / float(DISK_VOLUME_SAMPLES) - 0.5) * chord;
+    vec3 q = point + n * s;
+    float weight = exp(-(q.y / sigma) * (q.y / sigma));
+    surface += weight * diskSurfaceDensity(q);
+    weights += weight;
+  }
+  surface /= weights;
+#else
   float surface = diskSurfaceDensity(point);
+#endif
   if (surface <= 0.0) return;
-  float column = min(0.5 * uDiskHalfThickness * 1.7724538509055159 / max(abs(n.y), 1e-3), 2.0 * uDiskOuter);
   float absorbed = 1.0 - exp(-DISK_OPACITY * surface * column);
   radiance += transmittance * diskEmission(point, n, 1.0) * absorbed / DISK_OPACITY;
   transmittance *= 1.0 - absorbed;
 }
+
+#endif  // EFFECT_DISK

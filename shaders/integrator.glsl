@@ -3,7 +3,7 @@
 // a = −(3/2) h² x / r⁵ with h = |x × v| conserved, marched by velocity Verlet
 // with the preset's adaptive step (STEP_FACTOR, MIN_STEP, MAX_STEP, DISK_STEP).
 
-#ifndef METHOD_PLANE  // the Verlet march's pieces; the plane march has its own (plane.glsl)
+#if defined(EFFECT_LENSING) && !defined(METHOD_PLANE)  // the Verlet march's pieces; the plane march has its own (plane.glsl)
 
 vec3 accel(vec3 p, float h2) {
   float r2 = dot(p, p);

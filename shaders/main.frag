@@ -29,7 +29,9 @@ struct March {
 #include "disk.glsl"
 #include "sky.glsl"
 #include "encode.glsl"
-#ifdef METHOD_PLANE
+#if !defined(EFFECT_LENSING)
+#include "straight.glsl"
+#elif defined(METHOD_PLANE)
 #include "plane.glsl"
 #else
 #include "verlet.glsl"
@@ -39,13 +41,15 @@ void main() {
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
   vec3 p = uCameraPosition;
   vec3 v = cameraRay(pixel);
-#ifdef METHOD_PLANE
+#if !defined(EFFECT_LENSING)
+  March m = marchStraight(p, v);
+#elif defined(METHOD_PLANE)
   March m = marchPlane(p, v);
 #else
   March m = marchVerlet(p, v);
 #endif
 
-#ifdef FATE_GUARD
+#if defined(FATE_GUARD) && defined(EFFECT_LENSING)
   // Near bc the march's own error decides the outcome: a fate that contradicts
   // the exact capture criterion is reported as undecided, not drawn wrong.
   vec3 hv = cross(p, v);

@@ -18,6 +18,7 @@ float hash1(ivec3 cell) {
   return hash3(cell).x;
 }
 
+#ifdef EFFECT_DISK
 // Value noise on a lattice that repeats every `period` cells along x, so the
 // disk texture closes on itself around the hole.
 float periodicNoise(vec2 x, float period, int seed) {
@@ -45,7 +46,9 @@ float periodicFbm(vec2 x, float period, int seed) {
   }
   return sum / 0.96875;  // Σ 0.5^k for k = 1..5: normalised to [0, 1]
 }
+#endif
 
+#ifdef EFFECT_GALAXY
 float valueNoise3(vec3 x, int seed) {
   vec3 i = floor(x);
   vec3 f = x - i;
@@ -62,3 +65,4 @@ float valueNoise3(vec3 x, int seed) {
   return mix(mix(mix(n000, n100, u.x), mix(n010, n110, u.x), u.y),
              mix(mix(n001, n101, u.x), mix(n011, n111, u.x), u.y), u.z);
 }
+#endif

@@ -5,9 +5,13 @@
 // n̂ the physical photon's direction (the traced ray reversed) in that frame.
 // The switches split g into its gravitational and Doppler parts.
 
+#ifdef EFFECT_DISK  // only the disk's light is shifted
+
+#ifdef EFFECT_DOPPLER
 float orbitalSpeed(float r) {
   return sqrt(MASS / (r - 2.0 * MASS));
 }
+#endif
 
 float diskRedshift(vec3 point, vec3 rayDirection) {
   float g = 1.0;
@@ -22,3 +26,5 @@ float diskRedshift(vec3 point, vec3 rayDirection) {
 #endif
   return g;
 }
+
+#endif  // EFFECT_DISK

@@ -2,6 +2,7 @@
 // band, looked up with the ray's direction at infinity, so lensing bends
 // them for free.
 
+#ifdef EFFECT_STARS
 const int STAR_LAYERS = 2;
 const float STAR_CELLS[2] = float[2](36.0, 80.0);     // cells across one radian
 const float STAR_CHANCE[2] = float[2](0.07, 0.1);    // chance that a cell holds a star
@@ -32,7 +33,9 @@ vec3 starLayer(vec3 d, int layer) {
   }
   return sum;
 }
+#endif
 
+#ifdef EFFECT_GALAXY
 vec3 galacticBand(vec3 d) {
   vec3 normal = normalize(vec3(0.25, 1.0, 0.4));
   float latitude = dot(d, normal);
@@ -40,6 +43,7 @@ vec3 galacticBand(vec3 d) {
   float dust = 0.6 * valueNoise3(d * 5.0, 3) + 0.4 * valueNoise3(d * 11.0, 5);
   return vec3(0.55, 0.5, 0.62) * 0.05 * band * dust * dust;
 }
+#endif
 
 vec3 sky(vec3 d) {
   vec3 color = vec3(0.0);

@@ -41,7 +41,17 @@ March marchVerlet(vec3 p, vec3 v) {
 #ifdef EFFECT_DISK
     m.crossedDisk = m.crossedDisk || crossesAnnulus(p, pn);
 #if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
+#ifdef EFFECT_DISK_VOLUME
     diskSegmentLight(p, pn, vn, m.radiance, m.transmittance);
+#else
+    // A thin disk: all its light where the step crosses the plane.
+    if (p.y != 0.0 && sign(p.y) != sign(pn.y)) {
+      float t = p.y / (p.y - pn.y);
+      vec3 q = mix(p, pn, t);
+      q.y = 0.0;
+      diskCrossingLight(q, normalize(mix(v, vn, t)), m.radiance, m.transmittance);
+    }
+#endif
 #endif
 #endif
     p = pn;

@@ -4,7 +4,7 @@
 // switched-on effect. Code for a switched-off effect is removed by the
 // preprocessor, not skipped at run time. The header is also the program's cache key.
 
-import { B_CRIT, ESCAPE_RADIUS, MASS, R_HORIZON, R_ISCO, R_PHOTON } from '../physics/constants.js';
+import { B_CRIT, ESCAPE_RADIUS, MASS, R_HORIZON, R_ISCO, R_PHOTON, SHEAR_PERIOD } from '../physics/constants.js';
 import { PLANCK_T_MAX, PLANCK_T_MIN } from '../physics/color.js';
 import { EFFECT_NAMES } from './options.js';
 
@@ -18,7 +18,7 @@ export function glslFloat(x) {
 /** effects.gravitationalRedshift → EFFECT_GRAVITATIONAL_REDSHIFT */
 export const effectDefine = (name) => `EFFECT_${name.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase()}`;
 
-const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, PLANCK_T_MIN, PLANCK_T_MAX };
+const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEAR_PERIOD, PLANCK_T_MIN, PLANCK_T_MAX };
 
 /**
  * { quality (resolved step rule), cameraModel, effects, output } → { header, key }.

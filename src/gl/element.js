@@ -19,6 +19,8 @@ canvas { display: block; width: 100%; height: 100%; }
 .readout { position: absolute; right: 0.5em; bottom: 0.5em; display: none; max-width: 16em; padding: 0.3em 0.6em;
   background: rgba(10, 10, 14, 0.8); color: #e9e4dc; border-radius: 4px; font: 12px/1.5 ui-monospace, monospace; }
 :host([readout]) .readout { display: block; }
+:host([data-state="compiling"])::after { content: 'compiling…'; position: absolute; left: 0.6em; top: 0.5em;
+  padding: 0.1em 0.5em; border-radius: 3px; background: rgba(10, 10, 14, 0.75); color: #e9e4dc; font: 12px system-ui, sans-serif; }
 .readout summary { cursor: pointer; }
 .readout dl { display: grid; grid-template-columns: auto auto; gap: 0 0.8em; margin: 0.3em 0 0; }
 .readout dd { margin: 0; text-align: right; }

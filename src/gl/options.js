@@ -6,9 +6,17 @@ import { CAMERA_DEFAULTS, CAMERA_MODELS, cameraBasis } from '../physics/camera.j
 import { resolveQuality } from '../physics/presets.js';
 import { length } from '../physics/vec3.js';
 
-/** Effect switches; each one becomes an EFFECT_* define when on. */
+/**
+ * Effect switches; each one becomes an EFFECT_* define when on, and the code
+ * of one that is off is not compiled. lensing: off traces straight rays (for
+ * comparison); diskVolume: off takes the disk as a thin sheet at each
+ * crossing; diskAnimation: off freezes the texture (one noise layer, no clocks).
+ */
 export const EFFECT_DEFAULTS = Object.freeze({
+  lensing: true,
   disk: true,
+  diskVolume: true,
+  diskAnimation: true,
   doppler: true,
   beaming: true,
   gravitationalRedshift: true,

@@ -203,6 +203,11 @@ export function createBlackHole(canvas, options = {}) {
       return renderer;
     },
     render,
+    /** The complete sources of the program the current options ask for (define header included). */
+    get source() {
+      const { header } = buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output });
+      return { vertex: vertexSource(), fragment: fragmentSource(header) };
+    },
     readPixels() {
       const { width, height } = canvas;
       const data = new Uint8Array(width * height * 4);

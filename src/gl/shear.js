@@ -4,10 +4,9 @@
 // apart, and cross-fade with weights sin² and cos²: each copy restarts while
 // its weight is zero. The wrapping is done here, in double precision.
 
-import { DISK_TIME_SCALE } from '../physics/constants.js';
+import { DISK_TIME_SCALE, SHEAR_PERIOD } from '../physics/constants.js';
 
-/** Restart period of each texture clock, in rs/c (about 52 s of wall time). */
-export const SHEAR_PERIOD = 240;
+export { SHEAR_PERIOD };
 
 /** Seconds → { times: [t1, t2] (rs/c, each in [0, SHEAR_PERIOD)), weights: [w1, w2] }. */
 export function shearClocks(seconds) {

@@ -31,5 +31,12 @@ export const DISK_DEFAULTS = Object.freeze({
  */
 export const DISK_TIME_SCALE = 4.6;
 
+/**
+ * Restart period of each of the disk texture's two clocks, in rs/c (about
+ * 52 s of wall time; see src/gl/shear.js). A still disk (diskAnimation off)
+ * shows the texture as it is half a period into a clock.
+ */
+export const SHEAR_PERIOD = 240;
+
 /** Unit vector of the disk gas's angular momentum (and of "up"): +y. */
 export const DISK_AXIS = Object.freeze([0, 1, 0]);

@@ -9,6 +9,7 @@ import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON, R_PHOTON } from './con
 import { resolveQuality } from './presets.js';
 import { addScaled, cross, dot, isFiniteVec3, length, mix, normalize, scale } from './vec3.js';
 import { marchPlane } from './plane.js';
+import { marchStraight } from './straight.js';
 
 /** a = −1.5 h² x / r⁵ (twin: accel in integrator.glsl). */
 export function accel(p, h2) {
@@ -107,6 +108,7 @@ function planeCrossing(p, v, pn, vn) {
  * Trace one ray backwards from `origin` along the coordinate direction `direction`.
  * Returns { fate, steps, position, direction, velocity, skyDirection, diskCrossings, path?, h, b }:
  * `velocity` is the unnormalised final v, `h` and `b` the ray's angular momentum and impact parameter.
+ * `options.lensing: false` traces the straight line instead (the renderer's lensing switch).
  */
 export function traceRay(origin, direction, options = {}) {
   if (!isFiniteVec3(origin)) throw new TypeError(`traceRay: origin must be three finite numbers, got ${JSON.stringify(origin)}`);
@@ -148,6 +150,7 @@ export function traceRay(origin, direction, options = {}) {
   };
 
   if (r0 < R_HORIZON) return result('horizon', 0);
+  if (options.lensing === false) return { ...marchStraight(origin, v, { record }), h: Math.sqrt(h2), b };
   if (rule.method === 'plane') {
     const marched = marchPlane(origin, v, rule, { maxSteps, record }) ?? marchRadial(p, v, record);
     return { ...marched, fate: guard(marched.fate), h: Math.sqrt(h2), b };

@@ -23,7 +23,7 @@ export function traceScene(options, width, height) {
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
       const { origin, direction } = cameraRay(camera, width, height, x + 0.5, y + 0.5);
-      traces.push(traceRay(origin, direction, { quality: scene.quality, disk }));
+      traces.push(traceRay(origin, direction, { quality: scene.quality, disk, lensing: opts.effects.lensing }));
     }
   }
   return { traces, disk };

@@ -17,7 +17,7 @@ describe('renderer options', () => {
 
   it.each([
     [{ quality: 'ultra' }, /quality: unknown preset "ultra"; expected one of 'seed', 'draft', 'default', 'high'/],
-    [{ effects: { lensflare: true } }, /effects: unknown option "lensflare"; expected one of 'disk'/],
+    [{ effects: { lensflare: true } }, /effects: unknown option "lensflare"; expected one of 'lensing', 'disk'/],
     [{ effects: { disk: 'yes' } }, /effects.disk: expected true or false/],
     [{ camera: { position: [0, 0, 0.5] } }, /camera.position: r = 0.5 is inside the horizon/],
     [{ camera: { position: [0, NaN, 20] } }, /camera.position: expected three finite numbers/],

@@ -1,0 +1,60 @@
+// Each effect switch removes its code by the preprocessor: the source the
+// compiler is handed (the define header plus the shaders, preprocessed)
+// carries the effect's code when it is on and none of it when it is off.
+// (tests/browser/effects.test.js checks the compiled program shrinks too.)
+
+import { describe, expect, it } from 'vitest';
+import { buildDefines } from '../../src/gl/defines.js';
+import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/gl/options.js';
+import { fragmentSource } from '../../src/gl/shaderSource.js';
+import { resolveQuality } from '../../src/physics/presets.js';
+import { preprocess } from './preprocess.js';
+
+/** Code that only the effect needs: present when it is on, absent when it is off. */
+const MARKERS = {
+  lensing: ['accel(', 'distanceToSphere'],
+  disk: ['diskSurfaceDensity', 'diskEmission', 'periodicFbm'],
+  diskVolume: ['DISK_VOLUME_SAMPLES', 'diskSegmentLight'],
+  diskAnimation: ['uShearWeight.x', 'uShearTime.y'],
+  doppler: ['orbitalSpeed'],
+  beaming: ['g * g * g'],
+  gravitationalRedshift: ['* uObserverFactorInv'],
+  stars: ['starLayer'],
+  galaxy: ['galacticBand', 'valueNoise3'],
+  tonemap: ['acesTonemap'],
+};
+
+/** The preprocessed fragment source, comments stripped (they may name what they describe). */
+const compiled = (effects, quality = 'default') =>
+  preprocess(fragmentSource(buildDefines({ quality: resolveQuality(quality), cameraModel: 'static', effects, output: 'color' }).header))
+    .text.replace(/\/\/.*$/gm, '');
+
+describe('switched-off effects are not compiled', () => {
+  it('every effect has markers', () => {
+    expect(Object.keys(MARKERS).sort()).toEqual([...EFFECT_NAMES].sort());
+  });
+
+  it.each(EFFECT_NAMES)('%s', (name) => {
+    // Verlet for the markers that live in its march (the accel law, the volumetric step).
+    const quality = ['lensing', 'diskVolume'].includes(name) ? 'seed' : 'default';
+    const on = compiled({ ...EFFECT_DEFAULTS }, quality);
+    const off = compiled({ ...EFFECT_DEFAULTS, [name]: false }, quality);
+    for (const marker of MARKERS[name]) {
+      expect(on, `${marker} with ${name} on`).toContain(marker);
+      expect(off, `${marker} with ${name} off`).not.toContain(marker);
+    }
+  });
+
+  it('a view of lensed stars alone carries no disk code at all', () => {
+    const stars = compiled({ ...Object.fromEntries(EFFECT_NAMES.map((n) => [n, false])), lensing: true, stars: true });
+    for (const marker of [...MARKERS.disk, ...MARKERS.doppler, ...MARKERS.galaxy, 'diskCrossingLight', 'planeStep']) {
+      if (marker === 'planeStep') expect(stars).toContain(marker);
+      else expect(stars).not.toContain(marker);
+    }
+  });
+
+  it('the preprocessor here follows #if/#elif/#else/#endif', () => {
+    const src = '#define A\n#if defined(A) && !defined(B)\nyes\n#elif defined(B)\nno1\n#else\nno2\n#endif\n#ifndef A\nno3\n#endif';
+    expect(preprocess(src).text).toBe('#define A\nyes');
+  });
+});
