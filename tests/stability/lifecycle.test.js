@@ -25,6 +25,14 @@ describe('renderer lifecycle under stress', () => {
     expect(result.after).toEqual(result.baseline);
   });
 
+  it('reuses cached programs, evicts and deletes beyond the bound, and leaks nothing', async () => {
+    const result = await context.page.evaluate(() => window.cacheBehaviour());
+    expect(result.toggles).toBe(2); // a hundred toggles between two scenes: two compiles
+    expect(result.variants).toBe(11); // nine more variants: one compile each
+    expect(result.livePrograms).toBe(8); // the cache's bound; the rest were deleted
+    expect(result.after).toEqual(result.baseline);
+  });
+
   it('runs ten renderers on one page, then frees all they made', async () => {
     const result = await context.page.evaluate(() => window.tenRenderers());
     expect(result.distinct).toBe(10);
