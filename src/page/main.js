@@ -1,8 +1,11 @@
 // The article page: loading the renderer defines <black-hole-view>; the
 // parameters table drives the controls and the URL; figures mount when
-// scrolled into view and update from one state object.
+// scrolled into view and update from one state object. Math is typeset and
+// shader excerpts are filled in once, at load.
 
 import '../index.js';
+import { fillExcerpts } from './excerpts.js';
+import { typesetMath } from './math.js';
 import * as accuracyFigure from '../../figures/accuracy.js';
 import * as costFigure from '../../figures/cost.js';
 import { measurePresetCosts } from './measureCost.js';
@@ -15,6 +18,9 @@ function setState(change) {
   Object.assign(state, change);
   writeState(state);
   document.getElementById('hero-view').setAttribute('quality', state.quality);
+  // The shift section's renderer compiles only the shifts that are on.
+  const off = ['doppler', 'beaming', 'gravitationalRedshift'].filter((name) => !state[name]);
+  document.getElementById('shift-view').setAttribute('effects', off.map((name) => `-${name}`).join(' '));
   for (const figure of mounted) figure.update(state);
 }
 
@@ -42,8 +48,11 @@ async function measure(button) {
   }
 }
 
-const controls = document.getElementById('controls');
-for (const parameter of PARAMETERS) controls.append(control(parameter, state[parameter.name], (value) => setState({ [parameter.name]: value })));
+typesetMath();
+fillExcerpts();
+for (const parameter of PARAMETERS) {
+  document.getElementById(parameter.group).append(control(parameter, state[parameter.name], (value) => setState({ [parameter.name]: value })));
+}
 setState({});
 
 mountWhenVisible(document.getElementById('figure-accuracy-plot'), accuracyFigure);

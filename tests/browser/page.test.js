@@ -53,6 +53,28 @@ describe('the article page', () => {
       expect(await page.$eval('#figure-accuracy-plot .preset.current', (el) => el.dataset.preset)).toBe('draft');
       await page.select('select[name="quality"]', 'default');
       expect(await page.evaluate(() => location.search)).toBe('');
+
+      // All the math is typeset; the code excerpts are the shader's own text.
+      const text = await page.evaluate(() => ({
+        tex: document.querySelectorAll('[data-tex]').length,
+        typeset: document.querySelectorAll('[data-tex] .katex').length,
+        excerpts: [...document.querySelectorAll('[data-excerpt]')].map((el) => el.textContent),
+      }));
+      expect(text.tex).toBeGreaterThan(20);
+      expect(text.typeset).toBe(text.tex);
+      expect(text.excerpts.every((code) => code.length > 40 && code.trim().endsWith('}'))).toBe(true);
+
+      // The shift section's switches compile its renderer without them, and go into the URL.
+      await page.click('input[name="doppler"]');
+      expect(await page.$eval('#shift-view', (el) => el.getAttribute('effects'))).toBe('-doppler');
+      expect(await page.evaluate(() => location.search)).toBe('?doppler=0');
+      // Each section's renderer compiles only what it shows.
+      const keys = await page.evaluate(async () => {
+        const views = [...document.querySelectorAll('black-hole-view')];
+        for (const view of views) view.scrollIntoView();
+        return views.map((view) => view.renderer?.source && view.getAttribute('effects'));
+      });
+      expect(keys).toContain('none lensing stars galaxy tonemap');
       expect(problems).toEqual([]);
     } finally {
       await page.close();
