@@ -8,6 +8,7 @@ import { fillExcerpts } from './excerpts.js';
 import { typesetMath } from './math.js';
 import * as accuracyFigure from '../../figures/accuracy.js';
 import * as costFigure from '../../figures/cost.js';
+import * as impactFigure from '../../figures/impactParameter.js';
 import { measurePresetCosts } from './measureCost.js';
 import { PARAMETERS, control, readState, writeState } from './params.js';
 
@@ -55,6 +56,7 @@ for (const parameter of PARAMETERS) {
 }
 setState({});
 
+mountWhenVisible(document.getElementById('figure-impact-plot'), impactFigure);
 mountWhenVisible(document.getElementById('figure-accuracy-plot'), accuracyFigure);
 const button = document.getElementById('measure-cost');
 button.addEventListener('click', () => measure(button));

@@ -8,14 +8,20 @@ export const PARAMETERS = [
   { name: 'doppler', label: 'Doppler shift', type: 'toggle', default: true, group: 'shift-controls' },
   { name: 'beaming', label: 'Beaming (g³)', type: 'toggle', default: true, group: 'shift-controls' },
   { name: 'gravitationalRedshift', label: 'Gravitational redshift', type: 'toggle', default: true, group: 'shift-controls' },
+  // Arrow keys step by `step`, and by `fineStep` within `fineWithin` of 1, where the fate flips.
+  { name: 'b', label: 'Impact parameter b/bc', type: 'range', default: 1.05, min: 0.2, max: 2.5, step: 0.01, fineStep: 0.0005, fineWithin: 0.05, unit: 'bc', group: 'impact-controls' },
 ];
 
 const parse = (p, text) => {
   if (text === null) return p.default;
   if (p.type === 'toggle') return text === '1' ? true : text === '0' ? false : p.default;
+  if (p.type === 'range') {
+    const value = Number(text);
+    return Number.isFinite(value) ? Math.min(p.max, Math.max(p.min, value)) : p.default;
+  }
   return p.options.includes(text) ? text : p.default;
 };
-const format = (p, value) => (p.type === 'toggle' ? (value ? '1' : '0') : value);
+const format = (p, value) => (p.type === 'toggle' ? (value ? '1' : '0') : String(value));
 
 /** The state in the URL's query, falling back to the defaults for anything missing or invalid. */
 export function readState(search = location.search) {
@@ -31,10 +37,33 @@ export function writeState(state) {
   history.replaceState(null, '', `${location.pathname}${search ? `?${search}` : ''}${location.hash}`);
 }
 
-/** A labelled control for a parameter (a <select> or a checkbox), calling onChange(value). */
+/** The keyboard step of a range parameter at `value`: fine near the parameter's sensitive point. */
+export const keyStep = (p, value) => (Math.abs(value - 1) < p.fineWithin ? p.fineStep : p.step);
+
+function rangeControl(parameter, value, onChange, label) {
+  const input = Object.assign(document.createElement('input'), {
+    type: 'range', name: parameter.name, min: parameter.min, max: parameter.max, step: 'any', value,
+  });
+  input.setAttribute('aria-label', parameter.label);
+  input.addEventListener('input', () => onChange(Number(input.value)));
+  input.addEventListener('keydown', (event) => {
+    const direction = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1 }[event.key];
+    if (!direction) return;
+    event.preventDefault();
+    const current = Number(input.value);
+    const next = Math.min(parameter.max, Math.max(parameter.min, current + direction * keyStep(parameter, current)));
+    input.value = String(Number((Math.round(next / parameter.fineStep) * parameter.fineStep).toFixed(6)));
+    onChange(Number(input.value));
+  });
+  label.append(`${parameter.label} `, input);
+  return label;
+}
+
+/** A labelled control for a parameter (a <select>, a checkbox or a slider), calling onChange(value). */
 export function control(parameter, value, onChange) {
   const label = document.createElement('label');
   label.className = 'control';
+  if (parameter.type === 'range') return rangeControl(parameter, value, onChange, label);
   if (parameter.type === 'toggle') {
     const box = Object.assign(document.createElement('input'), { type: 'checkbox', name: parameter.name, checked: value });
     box.addEventListener('change', () => onChange(box.checked));
