@@ -27,8 +27,13 @@ export function mount(element, state) {
   svgEl('rect', { x: 0, y: 0, width: W, height: 330 }, clip);
   const paths = svgEl('g', { 'clip-path': 'url(#impact-paths-clip)' }, svg);
   const fan = svgEl('g', { class: 'fan' }, paths);
+  let integrated = 0; // rays traced so far: the fan once, then one per change of b
+  const trace = (b) => {
+    integrated++;
+    return photonPath(b);
+  };
   for (const ratio of FAN) {
-    const ray = photonPath(ratio * B_CRIT);
+    const ray = trace(ratio * B_CRIT);
     svgEl('path', { d: clipped(ray.path), class: `ray ${ray.fate === 'falls in' ? 'captured' : 'escaped'}` }, fan);
   }
   const [cx, cy] = toPanel([0, 0]);
@@ -59,7 +64,7 @@ export function mount(element, state) {
   function update(next) {
     if (next.b === shown) return; // only the slider's ray depends on the state
     shown = next.b;
-    const ray = photonPath(next.b * B_CRIT);
+    const ray = trace(next.b * B_CRIT);
     highlighted.setAttribute('d', clipped(ray.path));
     highlighted.classList.toggle('captured', ray.fate === 'falls in');
     const y = plotY(1 / (ray.b * ray.b));
@@ -90,6 +95,9 @@ export function mount(element, state) {
     update,
     destroy() {
       element.replaceChildren();
+    },
+    get integrated() {
+      return integrated;
     },
   };
 }
