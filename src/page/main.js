@@ -9,6 +9,12 @@ import { typesetMath } from './math.js';
 import * as accuracyFigure from '../../figures/accuracy.js';
 import * as costFigure from '../../figures/cost.js';
 import * as impactFigure from '../../figures/impactParameter.js';
+import * as sideViewFigure from '../../figures/sideView.js';
+import * as wavefrontsFigure from '../../figures/wavefronts.js';
+import * as aberrationFigure from '../../figures/aberration.js';
+import * as diskMapFigure from '../../figures/diskMap.js';
+import * as flatCurvedFigure from '../../figures/flatCurved.js';
+import * as sphereFigure from '../../figures/sphereGeodesics.js';
 import { measurePresetCosts } from './measureCost.js';
 import { PARAMETERS, control, readState, writeState } from './params.js';
 
@@ -56,7 +62,13 @@ for (const parameter of PARAMETERS) {
 }
 setState({});
 
+mountWhenVisible(document.getElementById('figure-sphere-plot'), sphereFigure);
+mountWhenVisible(document.getElementById('figure-flat-curved-plot'), flatCurvedFigure);
 mountWhenVisible(document.getElementById('figure-impact-plot'), impactFigure);
+mountWhenVisible(document.getElementById('figure-side-plot'), sideViewFigure);
+mountWhenVisible(document.getElementById('figure-wavefronts-plot'), wavefrontsFigure);
+mountWhenVisible(document.getElementById('figure-aberration-plot'), aberrationFigure);
+mountWhenVisible(document.getElementById('figure-disk-map-plot'), diskMapFigure);
 mountWhenVisible(document.getElementById('figure-accuracy-plot'), accuracyFigure);
 const button = document.getElementById('measure-cost');
 button.addEventListener('click', () => measure(button));

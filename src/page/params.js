@@ -10,6 +10,9 @@ export const PARAMETERS = [
   { name: 'gravitationalRedshift', label: 'Gravitational redshift', type: 'toggle', default: true, group: 'shift-controls' },
   // Arrow keys step by `step`, and by `fineStep` within `fineWithin` of 1, where the fate flips.
   { name: 'b', label: 'Impact parameter b/bc', type: 'range', default: 1.05, min: 0.2, max: 2.5, step: 0.01, fineStep: 0.0005, fineWithin: 0.05, unit: 'bc', group: 'impact-controls' },
+  { name: 'height', label: 'Camera height above the disk', type: 'range', default: 1.2, min: 0.2, max: 4, step: 0.1, fineStep: 0.1, fineWithin: 0, unit: 'rs', group: 'side-controls' },
+  { name: 'v', label: 'Source speed v/c', type: 'range', default: 0.5, min: 0, max: 0.95, step: 0.01, fineStep: 0.01, fineWithin: 0, unit: 'c', group: 'doppler-controls' },
+  { name: 'inclination', label: 'Camera inclination', type: 'range', default: 70, min: 5, max: 89, step: 1, fineStep: 1, fineWithin: 0, unit: '°', group: 'disk-map-controls' },
 ];
 
 const parse = (p, text) => {

@@ -12,3 +12,4 @@ export { carlsonRF, ellipticKc, ellipticF } from './elliptic.js';
 export { planckChromaticity, acesTonemap, srgbEncode, PLANCK_T_MIN, PLANCK_T_MAX } from './color.js';
 export { encodeDirection, decodeDirection } from './encode.js';
 export { estimateSteps } from './estimate.js';
+export { wavefronts, aberrate } from './doppler.js';

@@ -47,3 +47,89 @@ describe('figure A: accuracy against steps', () => {
     expect(presets.default.steps).toBeLessThan(presets.seed.steps);
   });
 });
+
+describe('figures 5 and 6: Doppler and aberration', async () => {
+  const { wavefronts, aberrate } = await import('../../src/physics/doppler.js');
+
+  it('places each wavefront where the source was when it sent it', () => {
+    const fronts = wavefronts(0.5, 5, 2);
+    fronts.forEach((f, i) => {
+      expect(f.t).toBe(-2 * (i + 1));
+      expect(f.cx).toBeCloseTo(0.5 * f.t, 14); // the source's position then
+      expect(f.r).toBeCloseTo(-f.t, 14); // light has travelled c·|t| since
+    });
+    // Ahead of the source the fronts are (1 − v) apart, behind it (1 + v): the Doppler ratio 3 at v = c/2.
+    const ahead = fronts[1].cx + fronts[1].r - (fronts[0].cx + fronts[0].r);
+    const behind = fronts[0].cx - fronts[0].r - (fronts[1].cx - fronts[1].r);
+    expect(behind / ahead).toBeCloseTo(3, 12);
+  });
+
+  it('aberrates as the Lorentz transformation of the photon’s momentum does', () => {
+    const beta = 0.5;
+    const gamma = 1 / Math.sqrt(1 - beta * beta);
+    for (let i = 0; i < 12; i++) {
+      const t = -Math.PI + (2 * Math.PI * (i + 0.5)) / 12;
+      // (E, px, py) = (1, cos t, sin t) boosted along x.
+      const E = gamma * (1 + beta * Math.cos(t));
+      const px = gamma * (Math.cos(t) + beta);
+      const py = Math.sin(t);
+      const { theta, doppler } = aberrate(t, beta);
+      expect(theta).toBeCloseTo(Math.atan2(py, px), 12);
+      expect(doppler).toBeCloseTo(E, 12);
+    }
+    expect(aberrate(0, 0.5).doppler / aberrate(Math.PI, 0.5).doppler).toBeCloseTo(3, 12);
+    expect(() => aberrate(0, 1)).toThrow(/β must lie in/);
+  });
+});
+
+describe('figures 1, 2, 4 and 7', async () => {
+  const { flatAndCurved, IMPACT } = await import('../../figures/flatCurvedData.js');
+  const { meridian } = await import('../../figures/sphereGeodesics.js');
+  const { sideViewRays } = await import('../../figures/sideViewData.js');
+  const { diskMap } = await import('../../figures/diskMapData.js');
+  const { exactRay } = await import('../../src/physics/exact.js');
+  const { traceRay } = await import('../../src/physics/integrator.js');
+
+  it('figure 1 bends its ray as the exact orbit does', () => {
+    const { curved } = flatAndCurved();
+    expect(allFinite(curved)).toBe(true);
+    const r0 = Math.hypot(60, IMPACT);
+    const t = traceRay([-60, 0, IMPACT], [1, 0, 0], { quality: 'reference', disk: null });
+    const exact = exactRay({ r0, b: t.b, sr: -1 });
+    // φ runs from the start's direction towards the motion, clockwise in this (x, z) picture.
+    const expected = Math.atan2(IMPACT, -60) - exact.phiTotal;
+    const angle = Math.atan2(t.skyDirection[2], t.skyDirection[0]);
+    expect(Math.abs(Math.atan2(Math.sin(angle - expected), Math.cos(angle - expected)))).toBeLessThan(1e-8);
+  });
+
+  it('figure 2’s walkers start apart and meet at the pole', () => {
+    const a = meridian(-0.22);
+    const b = meridian(0.22);
+    expect(Math.hypot(a[0][0] - b[0][0], a[0][1] - b[0][1])).toBeGreaterThan(40);
+    expect(a.at(-1)[0]).toBeCloseTo(b.at(-1)[0], 9);
+    expect(a.at(-1)[1]).toBeCloseTo(b.at(-1)[1], 9);
+  });
+
+  it('figure 4 sorts its rays as traceRay does: far-side rays come over the top or from under', () => {
+    const rays = sideViewRays(1.2);
+    const far = rays.filter((r) => r.kind === 'far');
+    expect(far.some((r) => r.from === 'above')).toBe(true);
+    expect(far.some((r) => r.from === 'below')).toBe(true);
+    for (const r of far) expect(r.landing[0]).toBeLessThan(0);
+    for (const r of rays.filter((x) => x.kind === 'near')) expect(r.landing[0]).toBeGreaterThan(0);
+    expect(allFinite(rays.map((r) => r.path))).toBe(true);
+  });
+
+  it('figure 7 brightens and blues the approaching side, within the oracle’s bounds at the ISCO', () => {
+    const patches = diskMap(85);
+    const left = patches.filter((p) => p.x < -2.5 && Math.abs(p.z) < 1.5);
+    const right = patches.filter((p) => p.x > 2.5 && Math.abs(p.z) < 1.5);
+    const mean = (list, f) => list.reduce((s, p) => s + f(p), 0) / list.length;
+    expect(mean(left, (p) => p.g)).toBeGreaterThan(mean(right, (p) => p.g));
+    expect(mean(left, (p) => p.rgb[2] / Math.max(1, p.rgb[0]))).toBeGreaterThan(mean(right, (p) => p.rgb[2] / Math.max(1, p.rgb[0])));
+    for (const p of patches) {
+      expect(p.g).toBeGreaterThan(Math.SQRT2 / 3 - 1e-9); // |λ| ≤ b_max: √2/3 ≤ g ≤ √2 at r = 3, looser further out
+      expect(p.rgb.every((c) => c >= 0 && c <= 255)).toBe(true);
+    }
+  });
+});

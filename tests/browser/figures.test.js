@@ -1,0 +1,50 @@
+// Every figure on the page mounts when scrolled into view (the asides'
+// figures once the aside is opened), draws SVG with no NaN, has a title for
+// its text alternative, and answers its control.
+
+import { describe, expect, it } from 'vitest';
+import { inject } from 'vitest';
+import { connect } from './harness.js';
+
+const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-map'];
+
+describe('the page’s figures', () => {
+  it('all mount, with finite geometry and a text alternative, and follow their controls', async () => {
+    const browser = await connect();
+    const page = await browser.newPage();
+    const problems = [];
+    page.on('pageerror', (error) => problems.push(error.message));
+    try {
+      await page.setViewport({ width: 800, height: 900 });
+      await page.goto(`${inject('serverUrl')}/dist/index.html`);
+      await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
+      for (const id of FIGURES) {
+        await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
+        await page.waitForSelector(`#${id} svg`, { timeout: 20000 });
+        const svg = await page.$eval(`#${id} svg`, (el) => ({ html: el.innerHTML, title: el.querySelector('title')?.textContent ?? '' }));
+        expect(svg.html, id).not.toMatch(/NaN|Infinity/);
+        expect(svg.title.length, id).toBeGreaterThan(20);
+        expect(await page.$eval(`#${id} figcaption`, (el) => el.textContent.trim().length), id).toBeGreaterThan(40);
+      }
+      // The speed slider redraws figures 5 and 6; the camera height figure 4; the inclination figure 7.
+      const title = (id) => page.$eval(`#${id} svg title`, (el) => el.textContent);
+      const set = (name, value) => page.evaluate((n, v) => {
+        const input = document.querySelector(`input[name="${n}"]`);
+        input.value = String(v);
+        input.dispatchEvent(new Event('input'));
+      }, name, value);
+      await set('v', 0.8);
+      expect(await title('figure-wavefronts')).toMatch(/0\.80 c/);
+      expect(await title('figure-aberration')).toMatch(/0\.80 c/);
+      await set('height', 2.5);
+      expect(await title('figure-side')).toMatch(/2\.5 above/);
+      await set('inclination', 30);
+      expect(await title('figure-disk-map')).toMatch(/inclination 30°/);
+      expect(await page.evaluate(() => location.search)).toBe('?height=2.5&v=0.8&inclination=30');
+      expect(problems).toEqual([]);
+    } finally {
+      await page.close();
+      await browser.disconnect();
+    }
+  });
+});
