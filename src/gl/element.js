@@ -97,7 +97,9 @@ export function defineBlackHoleView(name = 'black-hole-view') {
         this.basePixelRatio = all.pixelRatio;
         if (!this.renderer) this.renderer = createBlackHole(this.canvas, all);
         else this.renderer.set(all);
-        this.animated = !this.hasAttribute('time');
+        // A reader who asks for less motion gets a still disk unless a page sets its own time.
+        const still = globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
+        this.animated = !this.hasAttribute('time') && !still;
         this.dataset.state = 'compiling';
         const renderer = this.renderer;
         renderer.ready.then(() => {

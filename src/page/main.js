@@ -58,8 +58,19 @@ async function measure(button) {
 typesetMath();
 fillExcerpts();
 for (const parameter of PARAMETERS) {
+  if (!parameter.group) continue;
   document.getElementById(parameter.group).append(control(parameter, state[parameter.name], (value) => setState({ [parameter.name]: value })));
 }
+// The main renderer's camera comes from the URL and goes back into it as the reader orbits.
+const hero = document.getElementById('hero-view');
+hero.setAttribute('distance', state.distance);
+hero.setAttribute('inclination', state.elevation);
+hero.setAttribute('azimuth', state.azimuth);
+hero.addEventListener('black-hole-camera', (event) => {
+  const round = (x) => Number(x.toFixed(2));
+  Object.assign(state, { distance: round(event.detail.distance), elevation: round(event.detail.inclination), azimuth: round(event.detail.azimuth) });
+  writeState(state);
+});
 setState({});
 
 mountWhenVisible(document.getElementById('figure-sphere-plot'), sphereFigure);

@@ -1,0 +1,54 @@
+// Golden screenshots of each figure at a fixed size (the live cost figure
+// aside: its numbers are timings). `npm run test:update` rewrites them; a
+// failure writes actual, expected and diff PNGs to tests/output/figures/.
+
+import fs from 'node:fs';
+import path from 'node:path';
+import pixelmatch from 'pixelmatch';
+import { PNG } from 'pngjs';
+import { describe, expect, it } from 'vitest';
+import { inject } from 'vitest';
+import { connect } from './harness.js';
+import { ROOT } from './server.js';
+
+const PIXEL_THRESHOLD = 0.1;
+const MAX_MISMATCH_FRACTION = 0.005;
+const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-map'];
+const DIR = path.join(ROOT, 'tests/goldens/figures');
+const OUT = path.join(ROOT, 'tests/output/figures');
+const UPDATE = process.env.UPDATE_GOLDENS === '1';
+
+describe('figure goldens', () => {
+  it.each([FIGURES])('match at 720 px wide', async (...ids) => {
+    const browser = await connect();
+    const page = await browser.newPage();
+    try {
+      await page.setViewport({ width: 720, height: 900, deviceScaleFactor: 1 });
+      await page.goto(`${inject('serverUrl')}/dist/index.html`);
+      await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
+      for (const id of ids) {
+        await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
+        await page.waitForSelector(`#${id} .figure-body svg`, { timeout: 20000 });
+        const shot = PNG.sync.read(await (await page.$(`#${id} .figure-body`)).screenshot());
+        const file = path.join(DIR, `${id}.png`);
+        if (UPDATE) {
+          fs.writeFileSync(file, PNG.sync.write(shot));
+          continue;
+        }
+        expect(fs.existsSync(file), `no golden for ${id}: run npm run test:update and look at it`).toBe(true);
+        const expected = PNG.sync.read(fs.readFileSync(file));
+        expect([shot.width, shot.height], id).toEqual([expected.width, expected.height]);
+        const diff = new PNG({ width: shot.width, height: shot.height });
+        const mismatched = pixelmatch(shot.data, expected.data, diff.data, shot.width, shot.height, { threshold: PIXEL_THRESHOLD });
+        if (mismatched / (shot.width * shot.height) > MAX_MISMATCH_FRACTION) {
+          fs.mkdirSync(OUT, { recursive: true });
+          for (const [suffix, png] of [['actual', shot], ['expected', expected], ['diff', diff]]) fs.writeFileSync(path.join(OUT, `${id}-${suffix}.png`), PNG.sync.write(png));
+        }
+        expect(mismatched / (shot.width * shot.height), `${id}: see tests/output/figures/`).toBeLessThanOrEqual(MAX_MISMATCH_FRACTION);
+      }
+    } finally {
+      await page.close();
+      await browser.disconnect();
+    }
+  });
+});
