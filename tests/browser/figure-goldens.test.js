@@ -26,9 +26,13 @@ describe('figure goldens', () => {
       await page.setViewport({ width: 720, height: 900, deviceScaleFactor: 1 });
       await page.goto(`${inject('serverUrl')}/dist/index.html`);
       await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
+      // Mount every figure first and let the fonts settle, so nothing moves while the shots are taken.
       for (const id of ids) {
         await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
-        await page.waitForSelector(`#${id} .figure-body svg`, { timeout: 20000 });
+        await page.waitForSelector(`#${id} .figure-body svg`, { timeout: 30000 });
+      }
+      await page.evaluate(() => document.fonts.ready);
+      for (const id of ids) {
         const shot = PNG.sync.read(await (await page.$(`#${id} .figure-body`)).screenshot());
         const file = path.join(DIR, `${id}.png`);
         if (UPDATE) {
