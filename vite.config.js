@@ -20,10 +20,14 @@ export default defineConfig(({ mode }) => {
     base: './',
     build: { outDir: 'dist', emptyOutDir: true },
     test: {
-      include: ['tests/**/*.test.js'],
-      globalSetup: ['tests/browser/setup.js'],
       testTimeout: 120000,
       hookTimeout: 120000,
+      // Unit tests run in Node alone; the browser and stability suites share one
+      // Chromium and one static server, started by the global setup.
+      projects: [
+        { extends: true, test: { name: 'unit', include: ['tests/unit/**/*.test.js'] } },
+        { extends: true, test: { name: 'browser', include: ['tests/browser/**/*.test.js', 'tests/stability/**/*.test.js'], globalSetup: ['tests/browser/setup.js'] } },
+      ],
     },
   };
 });
