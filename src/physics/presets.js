@@ -1,6 +1,8 @@
 // Quality presets, shared by the shader (through the define header) and the
-// CPU twin. A preset says how a ray is marched: the step rule of article §4,
+// CPU twin. A preset says how a ray is marched (article §4): its method and
+// step rule, for 'verlet'
 //   dt = clamp(stepFactor·r, minStep, maxStep),  dt = min(dt, diskStep) in the disk slab,
+// and for 'plane' dφ = stepFactor / √(1 + (u'/max(u, uFloor))²) (src/physics/plane.js);
 // the step budget, which camera model it implies when the scene names none, and
 // whether the fate guard is on: a march whose outcome contradicts the exact
 // capture criterion (exactFate in integrator.js) reports the ray as undecided.
