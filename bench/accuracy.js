@@ -20,7 +20,7 @@
 import { B_CRIT } from '../src/physics/constants.js';
 import { cameraRay } from '../src/physics/camera.js';
 import { exactRay } from '../src/physics/exact.js';
-import { traceRay } from '../src/physics/integrator.js';
+import { impactParameter, traceRay } from '../src/physics/integrator.js';
 import { resolveQuality } from '../src/physics/presets.js';
 import { planeOf } from '../src/physics/plane.js';
 import { addScaled, cross, dot, length, normalize, scale, sub } from '../src/physics/vec3.js';
@@ -33,8 +33,7 @@ const CROSSING_MAX_R = 40;
 function exactPicture(origin, direction) {
   const plane = planeOf(origin, direction);
   const r0 = length(origin);
-  const h = length(cross(origin, normalize(direction)));
-  const b = Math.sqrt((h * h) / (1 - (h * h) / r0 ** 3));
+  const { b } = impactParameter(origin, direction);
   const sr = dot(origin, direction) < 0 ? -1 : 1;
   const ray = exactRay({ r0, b, sr });
   const sky = ray.fate === 'escape' ? addScaled(scale(plane.e1, Math.cos(ray.phiTotal)), plane.e2, Math.sin(ray.phiTotal)) : null;

@@ -7,7 +7,6 @@ import { orbitPosition } from '../physics/camera.js';
 import { parseAttributes, VIEW_ATTRIBUTES } from './attributes.js';
 import { createBlackHole } from './renderer.js';
 import { estimateSteps } from '../physics/estimate.js';
-import { QUALITY_PRESETS } from '../physics/presets.js';
 
 const STYLE = `
 :host { display: block; position: relative; aspect-ratio: 16 / 9; background: #000; outline: none; touch-action: none; }
@@ -146,7 +145,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       const key = JSON.stringify([options.camera, options.quality, options.effects.disk]);
       if (key !== this.stepsKey && !this.moving) {
         this.stepsKey = key;
-        const camera = { ...options.camera, model: options.camera.model ?? QUALITY_PRESETS[stats.quality]?.cameraModel ?? 'static' };
+        const camera = { ...options.camera, model: stats.cameraModel };
         const { mean, max } = estimateSteps(camera, options.quality, options.effects.disk ? options.disk : null);
         f.steps.textContent = `${mean.toFixed(0)} mean, ${max} max`;
       }

@@ -80,7 +80,7 @@ export function createBlackHole(canvas, options = {}) {
   const syncPixel = new Uint8Array(4);
   // frameMs: a one-off render() to completion, or the loop's smoothed frame interval;
   // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null.
-  const stats = { frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', width: 0, height: 0, frames: 0, contextLost: false };
+  const stats = { frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false };
   // The cache entry the options ask for, looked up (and compiled) only when a
   // frame or `ready` needs it: a burst of set() calls costs no compiles.
   let current = null;
@@ -88,8 +88,10 @@ export function createBlackHole(canvas, options = {}) {
   let loop = null;
   let disposed = false;
 
+  const currentDefines = () => buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output });
+
   function entryFor() {
-    const defines = buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output });
+    const defines = currentDefines();
     const cached = cache.get(defines.header);
     if (cached) return cached;
     const started = now();
@@ -179,7 +181,7 @@ export function createBlackHole(canvas, options = {}) {
     // A one-off frame is timed to completion: reading one pixel waits for the
     // GPU (gl.finish() need not). The loop times frame intervals instead.
     if (!loop) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
-    Object.assign(stats, { programKey: entry.key, compileMs: entry.compileMs, width, height, frames: stats.frames + 1, gpuMs: timer.lastMs, quality: scene.quality.name });
+    Object.assign(stats, { programKey: entry.key, compileMs: entry.compileMs, width, height, frames: stats.frames + 1, gpuMs: timer.lastMs, quality: scene.quality.name, cameraModel: scene.cameraModel });
     if (!loop) stats.frameMs = now() - started;
     return true;
   }
@@ -205,7 +207,7 @@ export function createBlackHole(canvas, options = {}) {
     render,
     /** The complete sources of the program the current options ask for (define header included). */
     get source() {
-      const { header } = buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output });
+      const { header } = currentDefines();
       return { vertex: vertexSource(), fragment: fragmentSource(header) };
     },
     readPixels() {

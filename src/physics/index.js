@@ -3,7 +3,7 @@
 
 export * from './constants.js';
 export { QUALITY_PRESETS, PRESET_NAMES, resolveQuality } from './presets.js';
-export { traceRay, accel, stepSize, insideDiskSlab, distanceToSphere, enterSphere, exactFate, crossesDiskAnnulus } from './integrator.js';
+export { traceRay, accel, stepSize, insideDiskSlab, distanceToSphere, enterSphere, exactFate, impactParameter, crossesDiskAnnulus } from './integrator.js';
 export { cameraRay, cameraBasis, orbitPosition, localToCoordinate, coordinateToLocal, CAMERA_MODELS, CAMERA_DEFAULTS } from './camera.js';
 export { diskRedshift, orbitalSpeed, observerFactor } from './redshift.js';
 export { shadowAngularRadius } from './shadow.js';

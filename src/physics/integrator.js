@@ -1,9 +1,10 @@
-// The ray march of article §4, the CPU twin of shaders/integrator.glsl.
+// The ray march of article §4: traceRay and the seed's velocity-Verlet march,
+// the CPU twins of shaders/integrator.glsl and verlet.glsl. (The plane march
+// is src/physics/plane.js, twin of plane.glsl; straight rays straight.js.)
 //
 // A photon in Schwarzschild spacetime (rs = 1) moves in a flat embedding
 // under the exactly equivalent central force a = −(3/2) h² x / r⁵, where
 // h = |x × v| is conserved. Rays are traced backwards from the camera.
-// The march is velocity Verlet with the adaptive step of the quality preset.
 
 import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON, R_PHOTON } from './constants.js';
 import { resolveQuality } from './presets.js';
@@ -35,7 +36,7 @@ export function stepSize(p, rule, disk) {
 
 /**
  * Distance along the unit direction d from p to the sphere |x| = R, entering
- * it; null when the straight line misses the sphere or leaves it (twin: advanceToSphere).
+ * it; null when the straight line misses the sphere or leaves it (twin: distanceToSphere).
  */
 export function distanceToSphere(p, d, R) {
   const pd = dot(p, d);
@@ -72,6 +73,17 @@ export function enterSphere(p, v, h2, r0) {
 export function exactFate(r0, inward, b) {
   if (b < B_CRIT) return inward ? 'horizon' : 'escaped';
   return r0 > R_PHOTON ? 'escaped' : 'horizon';
+}
+
+/**
+ * h = |x × v̂| and the impact parameter b of the ray from `origin` along
+ * `direction`, from the first integral 1/b² = (|v|² − h²/r³)/h² with |v| = 1.
+ */
+export function impactParameter(origin, direction) {
+  const hv = cross(origin, normalize(direction));
+  const h2 = dot(hv, hv);
+  const r0 = length(origin);
+  return { h2, b: Math.sqrt(h2 / (1 - h2 / (r0 * r0 * r0))) };
 }
 
 /** A ray along a radius (h = 0): straight in to the horizon, or straight out to the sky. */
@@ -120,41 +132,47 @@ export function traceRay(origin, direction, options = {}) {
   const maxSteps = options.maxSteps ?? rule.maxSteps;
   const record = Boolean(options.record);
 
-  let p = [...origin];
-  let v = normalize(direction);
-  const hv = cross(p, v);
-  const h2 = dot(hv, hv); // conserved along the ray: computed once
-  // Impact parameter from the first integral 1/b² = (|v|² − h²/r³)/h² (|v| = 1 here).
-  const r0 = length(p);
-  const b = Math.sqrt(h2 / (1 - h2 / (r0 * r0 * r0)));
-  const diskCrossings = [];
-  const path = record ? [[...p]] : undefined;
-  const inward = dot(p, v) < 0;
+  const v = normalize(direction);
+  const { h2, b } = impactParameter(origin, v); // h² is conserved along the ray: computed once
+  const r0 = length(origin);
+  const inward = dot(origin, v) < 0;
   // Near bc the march's own error decides the outcome (the seed's steps act as
   // if bc were ~0.6% smaller): with the guard on, such a ray is undecided, not wrong.
   const guard = (fate) => (rule.fateGuard && fate !== 'undecided' && fate !== exactFate(r0, inward, b) ? 'undecided' : fate);
-  const result = (marched, steps) => {
-    const fate = guard(marched);
-    return {
-      fate,
-      steps,
-      position: p,
-      direction: normalize(v),
-      velocity: v,
-      skyDirection: fate === 'escaped' ? normalize(v) : null,
-      diskCrossings,
-      path,
-      h: Math.sqrt(h2),
-      b,
-    };
-  };
+  const extras = { h: Math.sqrt(h2), b };
 
-  if (r0 < R_HORIZON) return result('horizon', 0);
-  if (options.lensing === false) return { ...marchStraight(origin, v, { record }), h: Math.sqrt(h2), b };
-  if (rule.method === 'plane') {
-    const marched = marchPlane(origin, v, rule, { maxSteps, record }) ?? marchRadial(p, v, record);
-    return { ...marched, fate: guard(marched.fate), h: Math.sqrt(h2), b };
+  if (r0 < R_HORIZON) {
+    // A start inside the horizon has nowhere to go.
+    return { fate: 'horizon', steps: 0, position: [...origin], direction: v, velocity: v, skyDirection: null, diskCrossings: [], path: record ? [[...origin]] : undefined, ...extras };
   }
+  if (options.lensing === false) return { ...marchStraight(origin, v, { record }), ...extras };
+  const marched = rule.method === 'plane'
+    ? marchPlane(origin, v, rule, { maxSteps, record }) ?? marchRadial(origin, v, record)
+    : marchVerlet(origin, v, h2, rule, disk, { maxSteps, record, escapeRadius });
+  return { ...marched, fate: guard(marched.fate), ...extras };
+}
+
+/**
+ * The seed's march: velocity Verlet on the force law with the preset's
+ * adaptive step, stopping inside the horizon or outward past `escapeRadius`
+ * (twin: marchVerlet in verlet.glsl).
+ */
+function marchVerlet(origin, direction, h2, rule, disk, { maxSteps, record, escapeRadius }) {
+  let p = [...origin];
+  let v = direction;
+  const r0 = length(p);
+  const diskCrossings = [];
+  const path = record ? [[...p]] : undefined;
+  const result = (fate, steps) => ({
+    fate,
+    steps,
+    position: p,
+    direction: normalize(v),
+    velocity: v,
+    skyDirection: fate === 'escaped' ? normalize(v) : null,
+    diskCrossings,
+    path,
+  });
   // A camera beyond the escape radius: out there the bending left is below what
   // the march itself ignores past escapeRadius (≈ 3b³/8r⁴), so the ray goes
   // straight to the sphere instead of spending its step budget on empty space.

@@ -106,32 +106,36 @@ export function marchPlane(origin, direction, rule, { maxSteps, record }) {
   let k = crossings?.k ?? 0;
   const crossingAt = (index) => (crossings ? crossings.first + index * Math.PI : Infinity);
   let crossing = crossingAt(k);
+  const finish = (fate, steps, state, sky = null) => ({
+    fate, steps, position: state.position, direction: sky ?? state.direction, velocity: sky ?? state.direction,
+    skyDirection: sky, diskCrossings, path, orbit: { u, w, phi },
+  });
   for (let step = 1; step <= maxSteps; step++) {
     let dphi = planeStep(u, w, rule);
     const landing = phi + dphi >= crossing;
     if (landing) dphi = crossing - phi;
     const [un, wn] = rk4Step(u, w, dphi);
-    if (un <= 0) {
-      // Out to infinity within this step: find φ∞ where u = 0 and look along ê_r(φ∞).
-      const sky = skyAt(plane, u, w, phi);
-      const last = planeState(plane, u, w, phi);
-      if (record) path.push(addScaled(last.position, sky, 0)); // the last finite point
-      return { fate: 'escaped', steps: step, position: last.position, direction: sky, velocity: sky, skyDirection: sky, diskCrossings, path, orbit: { u, w, phi } };
-    }
+    // Out to infinity within this step: φ∞ where u = 0 gives the sky direction ê_r(φ∞);
+    // the path ends at the last finite point, already recorded.
+    if (un <= 0) return finish('escaped', step, planeState(plane, u, w, phi), skyAt(plane, u, w, phi));
     u = un;
     w = wn;
     phi += dphi;
-    const state = planeState(plane, u, w, phi);
-    if (record) path.push(state.position);
-    if (landing) {
-      const point = [...state.position];
-      point[1] = 0;
-      diskCrossings.push({ point, r: 1 / u, direction: state.direction });
-      k += 1;
-      crossing = crossingAt(k);
+    // The 3-D state costs a sine and a cosine: build it only where something needs it.
+    const done = u > 1 / R_HORIZON;
+    if (record || landing || done) {
+      const state = planeState(plane, u, w, phi);
+      if (record) path.push(state.position);
+      if (landing) {
+        const point = [...state.position];
+        point[1] = 0;
+        diskCrossings.push({ point, r: 1 / u, direction: state.direction });
+        k += 1;
+        crossing = crossingAt(k);
+      }
+      if (done) return finish('horizon', step, state);
     }
-    if (u > 1 / R_HORIZON) return { fate: 'horizon', steps: step, ...state, velocity: state.direction, skyDirection: null, diskCrossings, path, orbit: { u, w, phi } };
   }
-  const state = planeState(plane, u, w, phi);
-  return { fate: 'undecided', steps: maxSteps, ...state, velocity: state.direction, skyDirection: null, diskCrossings, path, orbit: { u, w, phi } };
+  return finish('undecided', maxSteps, planeState(plane, u, w, phi));
 }
+
