@@ -1,18 +1,28 @@
-// Two builds from one config:
-//   vite build             → dist/: the article site (index.html and its assets)
-//   vite build --mode lib  → dist/lib/black-hole.js: the renderer as one
-//                            self-contained ES module (twgl and the shaders inlined)
+// Builds from one config:
+//   vite build                     → dist/: the article site (index.html and its assets)
+//   vite build --mode lib          → dist/lib/black-hole.js: the renderer as one
+//                                    self-contained ES module (twgl and the shaders inlined)
+//   vite build --mode lib-physics  → dist/lib/physics.js: the CPU twin, for Node or a browser
+//   vite build --mode lib-shaders  → dist/lib/shaders.js: the GLSL sources, for porters
+// `npm run build:lib` runs the three library builds; each file stands alone.
 import { defineConfig } from 'vite';
 
+const LIBRARIES = {
+  lib: { entry: 'src/index.js', fileName: 'black-hole.js', empty: true },
+  'lib-physics': { entry: 'src/physics/index.js', fileName: 'physics.js', empty: false },
+  'lib-shaders': { entry: 'src/shaders.js', fileName: 'shaders.js', empty: false },
+};
+
 export default defineConfig(({ mode }) => {
-  if (mode === 'lib') {
+  const library = LIBRARIES[mode];
+  if (library) {
     return {
       publicDir: false,
       build: {
         outDir: 'dist/lib',
-        emptyOutDir: true,
+        emptyOutDir: library.empty,
         minify: false,
-        lib: { entry: 'src/index.js', formats: ['es'], fileName: () => 'black-hole.js' },
+        lib: { entry: library.entry, formats: ['es'], fileName: () => library.fileName },
       },
     };
   }

@@ -1,15 +1,51 @@
-// <black-hole-view> attribute strings → renderer options, with errors that
-// name the attribute and what it accepts.
+// <black-hole-view>'s attributes, declared once: each one's property name,
+// type, default and meaning. The element's properties, its option parsing,
+// custom-elements.json and the README's table are all made from this table.
+// Attribute strings become renderer options with errors that name the
+// attribute and what it accepts.
 
-import { EFFECT_DEFAULTS, EFFECT_NAMES } from './options.js';
+import { DISK_DEFAULTS } from '../physics/constants.js';
+import { CAMERA_DEFAULTS } from '../physics/camera.js';
+import { ORBIT_DEFAULTS } from '../physics/orbit.js';
+import { PRESET_NAMES } from '../physics/presets.js';
+import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS } from './options.js';
+
+/** How the element treats gestures: see README, "Gestures". */
+export const CONTROLS = Object.freeze(['cooperative', 'greedy', 'none']);
+
+const quoted = (names) => names.map((n) => `'${n}'`).join(' | ');
+
+/**
+ * type: how the property reads and writes ('number', 'string', 'boolean'
+ * for presence); orbit: a camera coordinate, whose property follows the
+ * reader's orbit; values: the allowed strings, for the manifest and types.
+ */
+export const ATTRIBUTE_TABLE = Object.freeze([
+  { attribute: 'distance', property: 'distance', type: 'number', default: ORBIT_DEFAULTS.distance, orbit: true, description: 'Camera distance from the hole in rs (= 1). The property follows the reader’s zoom.' },
+  { attribute: 'inclination', property: 'inclination', type: 'number', default: ORBIT_DEFAULTS.inclination, orbit: true, description: 'Camera angle from the disk’s axis in degrees (90 is edge-on). The property follows the reader’s orbit.' },
+  { attribute: 'azimuth', property: 'azimuth', type: 'number', default: ORBIT_DEFAULTS.azimuth, orbit: true, description: 'Camera angle about the axis in degrees. The property follows the reader’s orbit.' },
+  { attribute: 'fov', property: 'fov', type: 'number', default: CAMERA_DEFAULTS.fov, description: 'Vertical field of view in degrees, in (0, 180).' },
+  { attribute: 'quality', property: 'quality', type: 'string', default: DEFAULT_OPTIONS.quality, values: PRESET_NAMES, description: 'Quality preset.' },
+  { attribute: 'camera-model', property: 'cameraModel', type: 'string', default: null, values: ['static', 'coordinate'], description: 'Camera model; unset: the preset’s own (static, except for seed).' },
+  { attribute: 'effects', property: 'effects', type: 'string', default: '', description: `Changes to the default effects: "-doppler -beaming", "none stars"; names: ${EFFECT_NAMES.join(', ')}.` },
+  { attribute: 'exposure', property: 'exposure', type: 'number', default: DEFAULT_OPTIONS.exposure, description: 'Exposure before the tonemap.' },
+  { attribute: 'time', property: 'time', type: 'number', default: null, description: 'Seconds: freezes the disk’s animation at that time; unset: the disk turns (still if the reader prefers reduced motion).' },
+  { attribute: 'disk-outer', property: 'diskOuter', type: 'number', default: DISK_DEFAULTS.outer, description: 'Outer edge of the disk in rs.' },
+  { attribute: 'output', property: 'output', type: 'string', default: DEFAULT_OPTIONS.output, values: OUTPUTS, description: 'What the pixels show: the picture, or each ray’s fate or direction (for tests).' },
+  { attribute: 'pixel-ratio', property: 'pixelRatio', type: 'number', default: null, description: 'Drawing-buffer pixels per CSS pixel; unset: the device’s.' },
+  { attribute: 'controls', property: 'controls', type: 'string', default: 'cooperative', values: CONTROLS, description: 'cooperative: the page keeps plain wheel and vertical swipes; greedy: the view takes every gesture; none: a still picture with no listeners.' },
+  { attribute: 'alt', property: 'alt', type: 'string', default: null, description: 'The view’s accessible name.' },
+  { attribute: 'readout', property: 'readout', type: 'boolean', default: false, description: 'Shows the renderer’s readout (preset, steps per pixel, frame and GPU time).' },
+]);
+
+/** The attributes whose change reconfigures the renderer. */
+export const VIEW_ATTRIBUTES = Object.freeze(
+  ATTRIBUTE_TABLE.filter((a) => !['controls', 'alt', 'readout'].includes(a.attribute)).map((a) => a.attribute),
+);
+export const ORBIT_ATTRIBUTES = Object.freeze(ATTRIBUTE_TABLE.filter((a) => a.orbit).map((a) => a.attribute));
 
 /** The element's orbit defaults: the classic view of createBlackHole(). */
-export const VIEW_DEFAULTS = Object.freeze({ distance: 20, inclination: 85, azimuth: 0 });
-
-export const VIEW_ATTRIBUTES = Object.freeze([
-  'quality', 'output', 'camera-model', 'fov', 'distance', 'inclination', 'azimuth',
-  'exposure', 'time', 'disk-outer', 'effects', 'pixel-ratio',
-]);
+export const VIEW_DEFAULTS = ORBIT_DEFAULTS;
 
 function number(name, text) {
   const value = Number(text);
@@ -17,6 +53,13 @@ function number(name, text) {
     throw new TypeError(`<black-hole-view ${name}="${text}">: expected a number`);
   }
   return value;
+}
+
+/** The `controls` policy, or a RangeError naming the allowed ones. */
+export function parseControls(text) {
+  if (text === null) return 'cooperative';
+  if (!CONTROLS.includes(text)) throw new RangeError(`<black-hole-view controls="${text}">: expected ${quoted(CONTROLS)}`);
+  return text;
 }
 
 /**
@@ -47,19 +90,40 @@ export function parseAttributes(element) {
   const get = (name) => element.getAttribute(name);
   const has = (name) => element.hasAttribute(name);
   const view = {
-    distance: has('distance') ? number('distance', get('distance')) : VIEW_DEFAULTS.distance,
-    inclination: has('inclination') ? number('inclination', get('inclination')) : VIEW_DEFAULTS.inclination,
-    azimuth: has('azimuth') ? number('azimuth', get('azimuth')) : VIEW_DEFAULTS.azimuth,
+    distance: has('distance') ? number('distance', get('distance')) : ORBIT_DEFAULTS.distance,
+    inclination: has('inclination') ? number('inclination', get('inclination')) : ORBIT_DEFAULTS.inclination,
+    azimuth: has('azimuth') ? number('azimuth', get('azimuth')) : ORBIT_DEFAULTS.azimuth,
   };
-  const options = { camera: {} };
-  if (has('fov')) options.camera.fov = number('fov', get('fov'));
-  if (has('camera-model')) options.camera.model = get('camera-model');
-  if (has('quality')) options.quality = get('quality');
-  if (has('output')) options.output = get('output');
-  if (has('exposure')) options.exposure = number('exposure', get('exposure'));
-  if (has('time')) options.time = number('time', get('time'));
-  if (has('disk-outer')) options.disk = { outer: number('disk-outer', get('disk-outer')) };
-  if (has('effects')) options.effects = parseEffects(get('effects'));
-  if (has('pixel-ratio')) options.pixelRatio = number('pixel-ratio', get('pixel-ratio'));
+  // Every option is given, defaults included, so that removing an attribute restores its default.
+  const options = {
+    camera: { fov: has('fov') ? number('fov', get('fov')) : CAMERA_DEFAULTS.fov, model: has('camera-model') ? get('camera-model') : undefined },
+    quality: has('quality') ? get('quality') : DEFAULT_OPTIONS.quality,
+    output: has('output') ? get('output') : DEFAULT_OPTIONS.output,
+    exposure: has('exposure') ? number('exposure', get('exposure')) : DEFAULT_OPTIONS.exposure,
+    time: has('time') ? number('time', get('time')) : null,
+    disk: { outer: has('disk-outer') ? number('disk-outer', get('disk-outer')) : DISK_DEFAULTS.outer },
+    effects: has('effects') ? parseEffects(get('effects')) : { ...EFFECT_DEFAULTS },
+    pixelRatio: has('pixel-ratio') ? number('pixel-ratio', get('pixel-ratio')) : null,
+  };
+  parseControls(get('controls'));
   return { view, options };
 }
+
+/** The element's events (all also documented in the README), with the type of their detail. */
+export const ELEMENT_EVENTS = Object.freeze([
+  { name: 'load', type: 'CustomEvent<{ programKey: string }>', description: 'A program is compiled and the view draws: once per compiled program (a first frame, or new effects or quality).' },
+  { name: 'black-hole-ready', type: 'CustomEvent<{ programKey: string }>', description: 'The same moment as load, under the element’s own name.' },
+  { name: 'error', type: 'ErrorEvent', description: 'Bad attributes, no WebGL2, or a shader that failed; event.error is the Error, event.message its text (also shown in the view).' },
+  { name: 'black-hole-error', type: 'CustomEvent<Error>', description: 'The same moment as error; detail is the Error.' },
+  { name: 'camera-change', type: 'CustomEvent<{ distance: number, inclination: number, azimuth: number, source: \'user-interaction\' | \'none\' }>', description: 'The camera moved: by the reader (source "user-interaction") or by an attribute or property (source "none").' },
+  { name: 'black-hole-camera', type: 'CustomEvent<{ distance: number, inclination: number, azimuth: number }>', description: 'The reader moved the camera (drag, pinch, Ctrl + wheel, keys).' },
+]);
+
+/** The shadow parts a page can style with ::part(). */
+export const ELEMENT_PARTS = Object.freeze([
+  { name: 'view', description: 'The focusable picture (role img), holding the canvas.' },
+  { name: 'canvas', description: 'The WebGL2 canvas.' },
+  { name: 'hint', description: 'The short gesture hint (“Ctrl + scroll to zoom”).' },
+  { name: 'message', description: 'The error message box.' },
+  { name: 'readout', description: 'The renderer readout (with the readout attribute).' },
+]);

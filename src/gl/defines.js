@@ -46,3 +46,7 @@ export function buildDefines({ quality, cameraModel, effects, output }) {
   const key = `${quality.name}/${cameraModel}/${output}/${on.join('+') || 'none'}`;
   return { header, key };
 }
+
+/** The defines of merged options `opts` and their validated scene (validateOptions). */
+export const sceneDefines = (opts, scene) =>
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output });

@@ -1,53 +1,56 @@
-// <black-hole-view>: the renderer as an HTML element. Sized by CSS; orbit by
-// mouse drag or touch, zoom by wheel or pinch, arrow keys and +/− when
-// focused. While the camera moves it renders at half resolution and refines
-// when the motion stops. Off screen it stops rendering.
+// <black-hole-view>: the renderer as an HTML element, a guest in someone
+// else's page. Sized by CSS. Gestures cooperate with the page (README,
+// "Gestures"): a plain wheel and a vertical swipe scroll the page; Ctrl/⌘ +
+// wheel or a pinch zooms; a drag (sideways, on touch) orbits; arrow keys and
+// +/− when focused. Each attribute is also a property, and changing one
+// changes that one thing: the reader's orbit survives. While the camera moves
+// the view renders at half resolution and refines when it stops; off screen
+// it stops rendering.
 
-import { orbitPosition } from '../physics/camera.js';
-import { parseAttributes, VIEW_ATTRIBUTES } from './attributes.js';
+import { ORBIT_LIMITS, clampOrbit, orbitPosition } from '../physics/orbit.js';
+import { ATTRIBUTE_TABLE, ORBIT_ATTRIBUTES, VIEW_ATTRIBUTES, parseAttributes, parseControls } from './attributes.js';
 import { createBlackHole } from './renderer.js';
 import { estimateSteps } from '../physics/estimate.js';
+import { ELEMENT_STYLE } from './elementStyle.js';
 
-const STYLE = `
-:host { display: block; position: relative; aspect-ratio: 16 / 9; background: #000; outline: none; touch-action: none; }
-:host(:focus-visible) { box-shadow: 0 0 0 2px #8ab4ff; }
-canvas { display: block; width: 100%; height: 100%; }
-.message { position: absolute; inset: 0; display: none; align-items: center; justify-content: center; padding: 1em;
-  color: #f3d9c4; font: 14px/1.4 system-ui, sans-serif; text-align: center; white-space: pre-wrap; }
-:host([data-state="error"]) .message { display: flex; }
-.readout { position: absolute; right: 0.5em; bottom: 0.5em; display: none; max-width: 16em; padding: 0.3em 0.6em;
-  background: rgba(10, 10, 14, 0.8); color: #e9e4dc; border-radius: 4px; font: 12px/1.5 ui-monospace, monospace; }
-:host([readout]) .readout { display: block; }
-:host([data-state="compiling"])::after { content: 'compiling…'; position: absolute; left: 0.6em; top: 0.5em;
-  padding: 0.1em 0.5em; border-radius: 3px; background: rgba(10, 10, 14, 0.75); color: #e9e4dc; font: 12px system-ui, sans-serif; }
-.readout summary { cursor: pointer; }
-.readout dl { display: grid; grid-template-columns: auto auto; gap: 0 0.8em; margin: 0.3em 0 0; }
-.readout dd { margin: 0; text-align: right; }
-`;
 const MOTION_SCALE = 0.5;   // resolution while the camera moves
 const REFINE_AFTER_MS = 180;
+const HINT_MS = 1500;
+const WHEEL_ZOOM = 0.002;   // zoom factor per wheel pixel, as exp(WHEEL_ZOOM · deltaY)
+const DRAG_DEGREES = 0.3;   // orbit degrees per pixel dragged
+const LINE_PIXELS = 16;     // a wheel 'line' (deltaMode 1), in pixels
 const clamp = (x, lo, hi) => Math.min(hi, Math.max(lo, x));
+const isMac = () => /Mac|iPhone|iPad/.test(globalThis.navigator?.platform ?? '');
+const propertyOf = Object.fromEntries(ATTRIBUTE_TABLE.map((a) => [a.attribute, a.property]));
 
 export function defineBlackHoleView(name = 'black-hole-view') {
   if (typeof customElements === 'undefined' || customElements.get(name)) return;
 
   class BlackHoleView extends HTMLElement {
     static get observedAttributes() {
-      return [...VIEW_ATTRIBUTES, 'readout'];
+      return ATTRIBUTE_TABLE.map((a) => a.attribute);
     }
 
     constructor() {
       super();
-      const root = this.attachShadow({ mode: 'open' });
-      root.innerHTML = `<style>${STYLE}</style><canvas part="canvas"></canvas><div class="message" role="alert"></div>
+      // delegatesFocus: focusing the element (or clicking it) focuses the view inside.
+      const root = this.attachShadow({ mode: 'open', delegatesFocus: true });
+      root.innerHTML = `<style>${ELEMENT_STYLE}</style>
+        <div class="view" part="view" role="img"><canvas part="canvas"></canvas></div>
+        <div class="hint" part="hint" aria-hidden="true"></div>
+        <div class="message" part="message" role="alert"></div>
         <details class="readout" part="readout"><summary>renderer</summary><dl>
           <dt>preset</dt><dd data-field="quality"></dd><dt>steps per pixel</dt><dd data-field="steps"></dd>
           <dt>frame</dt><dd data-field="frame"></dd><dt>GPU time</dt><dd data-field="gpu"></dd></dl></details>`;
       this.readoutFields = Object.fromEntries([...root.querySelectorAll('[data-field]')].map((el) => [el.dataset.field, el]));
+      this.viewBox = root.querySelector('.view');
       this.canvas = root.querySelector('canvas');
+      this.hintBox = root.querySelector('.hint');
       this.messageBox = root.querySelector('.message');
       this.renderer = null;
-      this.view = null;
+      this.view = null;            // { distance, inclination, azimuth }: the reader's orbit
+      this.pendingOrbit = new Set(); // orbit attributes changed while disconnected
+      this.readyKeys = new Set();  // programs announced by a ready event
       this.pointers = new Map();
       this.moving = false;
       this.visible = true;
@@ -55,66 +58,136 @@ export function defineBlackHoleView(name = 'black-hole-view') {
     }
 
     connectedCallback() {
-      if (!this.hasAttribute('tabindex')) this.tabIndex = 0;
-      this.setAttribute('role', 'img');
-      if (!this.hasAttribute('aria-label')) this.setAttribute('aria-label', 'A black hole rendered live; drag to orbit, scroll to zoom');
-      this.listen();
+      // A property set before the element was defined is an own property that hides the accessor: pass it on.
+      for (const { property } of ATTRIBUTE_TABLE) {
+        if (Object.hasOwn(this, property)) {
+          const value = this[property];
+          delete this[property];
+          this[property] = value;
+        }
+      }
+      this.motionQuery = globalThis.matchMedia?.('(prefers-reduced-motion: reduce)') ?? null;
+      this.onMotionPreference = () => {
+        this.updateAnimated();
+        this.schedule();
+      };
+      this.motionQuery?.addEventListener?.('change', this.onMotionPreference);
+      this.internal = new AbortController();
+      // After a context loss the renderer rebuilds itself on 'webglcontextrestored';
+      // the element then draws again (a task later, once the renderer's own listener has run).
+      this.canvas.addEventListener('webglcontextrestored', () => {
+        setTimeout(() => this.renderer?.ready.then(() => this.schedule(), (error) => this.fail(error)));
+      }, { signal: this.internal.signal });
       this.observer = typeof IntersectionObserver === 'function'
         ? new IntersectionObserver(([entry]) => { this.visible = entry.isIntersecting; this.schedule(); })
         : null;
       this.observer?.observe(this);
       this.resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.schedule()) : null;
       this.resizeObserver?.observe(this);
-      this.configure();
+      this.setControls();
+      this.setLabel();
+      // Reconnected (moved in the page): the reader's orbit stays, except what changed meanwhile.
+      this.configure(this.view ? this.pendingOrbit : null);
+      this.pendingOrbit = new Set();
     }
 
     disconnectedCallback() {
       cancelAnimationFrame(this.frame);
+      this.frame = 0;
+      clearTimeout(this.refine);
+      clearTimeout(this.hintTimer);
+      this.moving = false;
       this.observer?.disconnect();
       this.resizeObserver?.disconnect();
-      this.abort?.abort();
+      this.controlsAbort?.abort();
+      this.internal?.abort();
+      this.motionQuery?.removeEventListener?.('change', this.onMotionPreference);
       this.renderer?.dispose();
       this.renderer = null;
+      this.readyKeys.clear();
     }
 
-    attributeChangedCallback() {
-      if (this.isConnected) this.configure();
+    attributeChangedCallback(name, old, value) {
+      if (old === value) return;
+      if (!this.isConnected) {
+        if (ORBIT_ATTRIBUTES.includes(name)) this.pendingOrbit.add(name);
+        return;
+      }
+      if (name === 'controls') {
+        this.setControls();
+        this.setLabel();
+      } else if (name === 'alt') {
+        this.setLabel();
+      } else if (name === 'readout') {
+        this.updateReadout();
+      } else if (VIEW_ATTRIBUTES.includes(name)) {
+        this.configure(new Set([name]));
+      }
+    }
+
+    /** 'ready' | 'compiling' | 'error' | undefined (not yet connected). */
+    get state() {
+      return this.dataset.state;
     }
 
     fail(error) {
       this.dataset.state = 'error';
       this.messageBox.textContent = error.message;
       this.dispatchEvent(new CustomEvent('black-hole-error', { detail: error }));
+      this.dispatchEvent(new ErrorEvent('error', { error, message: error.message }));
     }
 
-    configure() {
+    /**
+     * Applies the attributes. `changed`: the attributes that changed (only
+     * those orbit coordinates are taken from the attributes; the rest of the
+     * reader's orbit stays), or null to take the whole orbit from them.
+     */
+    configure(changed) {
       try {
         const { view, options } = parseAttributes(this);
-        this.view = view;
-        const all = { ...options, camera: { ...options.camera, ...this.cameraFor(view) } };
-        all.pixelRatio = options.pixelRatio ?? (globalThis.devicePixelRatio || 1);
-        this.basePixelRatio = all.pixelRatio;
+        if (!this.view || changed === null) this.view = view;
+        else for (const name of changed) if (ORBIT_ATTRIBUTES.includes(name)) this.view[propertyOf[name]] = view[propertyOf[name]];
+        this.basePixelRatio = options.pixelRatio ?? (globalThis.devicePixelRatio || 1);
+        const all = {
+          ...options,
+          camera: { ...options.camera, ...this.cameraFor(this.view) },
+          pixelRatio: this.basePixelRatio * (this.moving ? MOTION_SCALE : 1),
+        };
         if (!this.renderer) this.renderer = createBlackHole(this.canvas, all);
         else this.renderer.set(all);
-        // A reader who asks for less motion gets a still disk unless a page sets its own time.
-        const still = globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
-        this.animated = !this.hasAttribute('time') && !still;
+        this.timeFixed = options.time !== null;
+        this.updateAnimated();
+        if (changed && [...changed].some((name) => ORBIT_ATTRIBUTES.includes(name))) this.announceCamera('none');
+        this.messageBox.textContent = '';
         this.dataset.state = 'compiling';
         const renderer = this.renderer;
+        const key = renderer.programKey;
         renderer.ready.then(() => {
-          if (this.renderer !== renderer) return;
+          if (this.renderer !== renderer || renderer.programKey !== key) return;
           this.dataset.state = 'ready';
-          this.dispatchEvent(new CustomEvent('black-hole-ready'));
+          if (!this.readyKeys.has(key)) {
+            this.readyKeys.add(key);
+            const detail = { programKey: key };
+            this.dispatchEvent(new CustomEvent('black-hole-ready', { detail }));
+            this.dispatchEvent(new CustomEvent('load', { detail }));
+          }
           this.schedule();
-        }, (error) => this.fail(error));
+        }, (error) => {
+          if (this.renderer === renderer && renderer.programKey === key) this.fail(error);
+        });
       } catch (error) {
         this.fail(error);
       }
     }
 
+    /** The disk turns unless the page fixed a time or the reader prefers reduced motion (followed live). */
+    updateAnimated() {
+      this.animated = !this.timeFixed && !this.motionQuery?.matches;
+    }
+
     cameraFor(view) {
-      const inclination = clamp(view.inclination, 0.5, 179.5); // on the axis "up" would be parallel to the view
-      return { position: orbitPosition(view.distance, inclination, view.azimuth), target: [0, 0, 0], up: [0, 1, 0] };
+      const { min, max } = ORBIT_LIMITS.inclination; // on the axis "up" would be parallel to the view
+      return { position: orbitPosition(view.distance, clamp(view.inclination, min, max), view.azimuth), target: [0, 0, 0], up: [0, 1, 0] };
     }
 
     /** Coalesce every reason to draw into one animation frame. */
@@ -134,6 +207,17 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       });
     }
 
+    /** The current frame as an image (PNG unless `type` says otherwise), at full resolution. */
+    async toBlob(type = 'image/png', quality) {
+      if (!this.renderer) throw new Error('<black-hole-view>: toBlob() needs the element to be in a document');
+      if (this.moving) {
+        clearTimeout(this.refine);
+        this.moving = false;
+        this.renderer.set({ pixelRatio: this.basePixelRatio });
+      }
+      return this.renderer.toBlob(type, quality);
+    }
+
     /** The readout: preset, steps per pixel (CPU twin, coarse grid, redone when the view settles), frame and GPU time. */
     updateReadout() {
       if (!this.hasAttribute('readout') || !this.renderer) return;
@@ -151,40 +235,89 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       }
     }
 
+    announceCamera(source) {
+      const detail = { ...this.view };
+      if (source === 'user-interaction') this.dispatchEvent(new CustomEvent('black-hole-camera', { detail }));
+      this.dispatchEvent(new CustomEvent('camera-change', { detail: { ...detail, source } }));
+    }
+
+    /** A step of the reader's orbit: { azimuth, inclination } in degrees, zoom as a factor on the distance. */
     moveCamera(change) {
+      if (!this.renderer || !this.view || this.dataset.state === 'error') return;
       const v = this.view;
-      v.azimuth = (v.azimuth + (change.azimuth ?? 0)) % 360;
-      v.inclination = clamp(v.inclination + (change.inclination ?? 0), 0.5, 179.5);
-      v.distance = clamp(v.distance * (change.zoom ?? 1), 1.05, 1e4);
+      this.view = clampOrbit({
+        distance: v.distance * (change.zoom ?? 1),
+        inclination: v.inclination + (change.inclination ?? 0),
+        azimuth: v.azimuth + (change.azimuth ?? 0),
+      });
       if (!this.moving) this.renderer.set({ pixelRatio: this.basePixelRatio * MOTION_SCALE });
       this.moving = true;
       clearTimeout(this.refine);
       this.refine = setTimeout(() => {
         this.moving = false;
         this.renderer?.set({ pixelRatio: this.basePixelRatio });
+        this.updateReadout();
         this.schedule();
       }, REFINE_AFTER_MS);
-      this.renderer.set({ camera: this.cameraFor(v) });
-      this.dispatchEvent(new CustomEvent('black-hole-camera', { detail: { ...v } }));
+      this.renderer.set({ camera: this.cameraFor(this.view) });
+      this.announceCamera('user-interaction');
       this.schedule();
     }
 
-    listen() {
-      this.abort = new AbortController();
-      const opts = { signal: this.abort.signal };
-      this.addEventListener('pointerdown', (e) => {
-        this.setPointerCapture(e.pointerId);
-        this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    setLabel() {
+      const controls = this.controlsPolicy;
+      const how = controls === 'none' ? ''
+        : `; drag${controls === 'cooperative' ? ' sideways' : ''} to orbit, ${controls === 'cooperative' ? `${isMac() ? '⌘' : 'Ctrl'} + scroll` : 'scroll'} or pinch to zoom, arrow keys when focused`;
+      const label = this.getAttribute('alt') ?? this.getAttribute('aria-label') ?? `A black hole rendered live${how}`;
+      this.viewBox.setAttribute('aria-label', label);
+    }
+
+    showHint(text) {
+      this.hintBox.textContent = text;
+      this.hintBox.classList.add('shown');
+      clearTimeout(this.hintTimer);
+      this.hintTimer = setTimeout(() => this.hintBox.classList.remove('shown'), HINT_MS);
+    }
+
+    /** (Re)attaches the gesture listeners the `controls` policy asks for; 'none' attaches none. */
+    setControls() {
+      this.controlsAbort?.abort();
+      this.pointers.clear();
+      let policy;
+      try {
+        policy = parseControls(this.getAttribute('controls'));
+      } catch (error) {
+        this.fail(error);
+        policy = 'none';
+      }
+      this.controlsPolicy = policy;
+      this.viewBox.dataset.controls = policy;
+      if (policy === 'none') {
+        this.viewBox.removeAttribute('tabindex');
+        return;
+      }
+      this.viewBox.tabIndex = 0;
+      this.controlsAbort = new AbortController();
+      const opts = { signal: this.controlsAbort.signal };
+      const view = this.viewBox;
+      view.addEventListener('pointerdown', (e) => {
+        if (e.pointerType === 'mouse' && e.button !== 0) return;
+        view.setPointerCapture(e.pointerId);
+        this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY, moved: false, type: e.pointerType });
       }, opts);
-      const release = (e) => this.pointers.delete(e.pointerId);
-      this.addEventListener('pointerup', release, opts);
-      this.addEventListener('pointercancel', release, opts);
-      this.addEventListener('pointermove', (e) => {
+      view.addEventListener('pointerup', (e) => this.pointers.delete(e.pointerId), opts);
+      // The browser takes a vertical swipe for the page (touch-action: pan-y) and cancels the pointer.
+      view.addEventListener('pointercancel', (e) => {
         const last = this.pointers.get(e.pointerId);
-        if (!last || !this.renderer || !this.view) return;
-        const next = { x: e.clientX, y: e.clientY };
+        this.pointers.delete(e.pointerId);
+        if (policy === 'cooperative' && last?.type === 'touch' && !last.moved) this.showHint('Drag sideways to orbit, pinch to zoom');
+      }, opts);
+      view.addEventListener('pointermove', (e) => {
+        const last = this.pointers.get(e.pointerId);
+        if (!last) return;
+        const next = { ...last, x: e.clientX, y: e.clientY, moved: true };
         if (this.pointers.size === 1) {
-          this.moveCamera({ azimuth: -(next.x - last.x) * 0.3, inclination: -(next.y - last.y) * 0.3 });
+          this.moveCamera({ azimuth: -(next.x - last.x) * DRAG_DEGREES, inclination: -(next.y - last.y) * DRAG_DEGREES });
         } else if (this.pointers.size === 2) {
           const other = [...this.pointers.entries()].find(([id]) => id !== e.pointerId)[1];
           const before = Math.hypot(last.x - other.x, last.y - other.y);
@@ -193,29 +326,57 @@ export function defineBlackHoleView(name = 'black-hole-view') {
         }
         this.pointers.set(e.pointerId, next);
       }, opts);
-      // After a context loss the renderer rebuilds itself on 'webglcontextrestored';
-      // the element then draws again (a task later, once the renderer's own listener has run).
-      this.canvas.addEventListener('webglcontextrestored', () => {
-        setTimeout(() => this.renderer?.ready.then(() => this.schedule(), (error) => this.fail(error)));
-      }, opts);
-      this.addEventListener('wheel', (e) => {
-        if (!this.renderer || !this.view) return;
+      // A trackpad pinch arrives as a wheel event with ctrlKey set.
+      view.addEventListener('wheel', (e) => {
+        if (policy === 'cooperative' && !e.ctrlKey && !e.metaKey) {
+          this.showHint(`${isMac() ? '⌘' : 'Ctrl'} + scroll to zoom`);
+          return; // the page scrolls
+        }
         e.preventDefault();
-        this.moveCamera({ zoom: Math.exp(clamp(e.deltaY, -100, 100) * 0.002) });
+        const pixels = e.deltaY * (e.deltaMode === 1 ? LINE_PIXELS : e.deltaMode === 2 ? view.clientHeight : 1);
+        this.moveCamera({ zoom: Math.exp(clamp(pixels, -100, 100) * WHEEL_ZOOM) });
       }, { ...opts, passive: false });
-      this.addEventListener('keydown', (e) => {
-        if (!this.renderer || !this.view) return;
+      view.addEventListener('keydown', (e) => {
         const step = e.shiftKey ? 1 : 5;
         const change = {
           ArrowLeft: { azimuth: step }, ArrowRight: { azimuth: -step },
           ArrowUp: { inclination: -step }, ArrowDown: { inclination: step },
           '+': { zoom: 1 / 1.1 }, '=': { zoom: 1 / 1.1 }, '-': { zoom: 1.1 },
         }[e.key];
-        if (!change) return;
+        if (!change || !this.renderer) return;
         e.preventDefault();
         this.moveCamera(change);
       }, opts);
     }
+  }
+
+  // Every attribute is a property too: numbers read back as numbers (the
+  // orbit's as the reader leaves them), strings as strings, booleans by presence.
+  for (const a of ATTRIBUTE_TABLE) {
+    Object.defineProperty(BlackHoleView.prototype, a.property, {
+      configurable: true,
+      enumerable: true,
+      get() {
+        if (a.type === 'boolean') return this.hasAttribute(a.attribute);
+        if (a.orbit && this.view) return this.view[a.property];
+        const text = this.getAttribute(a.attribute);
+        if (text === null) return a.default;
+        return a.type === 'number' ? Number(text) : text;
+      },
+      set(value) {
+        if (a.type === 'boolean') {
+          this.toggleAttribute(a.attribute, Boolean(value));
+          return;
+        }
+        if (value === null || value === undefined) this.removeAttribute(a.attribute);
+        else this.setAttribute(a.attribute, String(value));
+        // The attribute may already hold this text while the reader has moved on: go back to it.
+        const wanted = value === null || value === undefined ? a.default : Number(value);
+        if (a.orbit && this.view && this.isConnected && Number.isFinite(wanted) && this.view[a.property] !== wanted) {
+          this.configure(new Set([a.attribute]));
+        }
+      },
+    });
   }
 
   customElements.define(name, BlackHoleView);

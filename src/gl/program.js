@@ -67,8 +67,11 @@ export function startProgram(gl, vertexSource, fragmentSource, parallel) {
   };
 }
 
+/** How many compiled programs a renderer keeps: enough for every switch of one section's controls. */
+export const PROGRAM_CACHE_SIZE = 8;
+
 /** A bounded map of compiled programs; the least recently used is deleted beyond `capacity`. */
-export function createProgramCache(gl, capacity = 8) {
+export function createProgramCache(gl, capacity = PROGRAM_CACHE_SIZE) {
   const entries = new Map();
   return {
     get(key) {

@@ -5,9 +5,9 @@
 
 import { createBufferInfoFromArrays, createProgramInfoFromProgram, setUniforms } from 'twgl.js';
 import { R_HORIZON } from '../physics/constants.js';
-import { buildDefines } from './defines.js';
+import { sceneDefines } from './defines.js';
 import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from './options.js';
-import { createProgramCache, startProgram } from './program.js';
+import { PROGRAM_CACHE_SIZE, createProgramCache, startProgram } from './program.js';
 import { fragmentSource, vertexSource } from './shaderSource.js';
 import { shearClocks } from './shear.js';
 import { createGpuTimer } from './gpuTimer.js';
@@ -20,7 +20,6 @@ export class WebGLUnavailableError extends Error {
   }
 }
 
-const PROGRAM_CACHE_SIZE = 8;
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 const nextFrame = (fn) => (typeof requestAnimationFrame === 'function' ? requestAnimationFrame(fn) : setTimeout(fn, 16));
 
@@ -88,7 +87,7 @@ export function createBlackHole(canvas, options = {}) {
   let loop = null;
   let disposed = false;
 
-  const currentDefines = () => buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output });
+  const currentDefines = () => sceneDefines(opts, scene);
 
   function entryFor() {
     const defines = currentDefines();
@@ -205,6 +204,10 @@ export function createBlackHole(canvas, options = {}) {
       return renderer;
     },
     render,
+    /** The short key of the program the current options ask for ('default/static/color/lensing+disk+…'). */
+    get programKey() {
+      return currentDefines().key;
+    },
     /** The complete sources of the program the current options ask for (define header included). */
     get source() {
       const { header } = currentDefines();
@@ -218,6 +221,20 @@ export function createBlackHole(canvas, options = {}) {
       const flipped = new Uint8Array(data.length); // GL rows run bottom to top
       for (let y = 0; y < height; y++) flipped.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
       return { width, height, data: flipped };
+    },
+    /**
+     * The current options drawn now and encoded by the canvas (PNG unless
+     * `type` names another format the browser supports), at the canvas's
+     * full size. Waits for the program; rejects if it fails or the canvas
+     * cannot encode.
+     */
+    async toBlob(type = 'image/png', quality) {
+      await renderer.ready;
+      if (!render()) throw new Error('createBlackHole: toBlob() could not draw a frame (the WebGL context is lost)');
+      if (typeof canvas.convertToBlob === 'function') return canvas.convertToBlob({ type, quality });
+      return new Promise((resolve, reject) => {
+        canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error(`createBlackHole: the canvas could not encode "${type}"`))), type, quality);
+      });
     },
     start() {
       if (loop || disposed) return renderer;

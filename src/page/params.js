@@ -2,6 +2,7 @@
 // generated from this table, so every view of the page is a link.
 
 import { PRESET_NAMES } from '../physics/presets.js';
+import { ORBIT_DEFAULTS, ORBIT_LIMITS } from '../physics/orbit.js';
 
 export const PARAMETERS = [
   { name: 'quality', label: 'Quality preset', type: 'select', default: 'default', options: PRESET_NAMES, group: 'controls' },
@@ -14,9 +15,9 @@ export const PARAMETERS = [
   { name: 'v', label: 'Source speed v/c', type: 'range', default: 0.5, min: 0, max: 0.95, step: 0.01, fineStep: 0.01, fineWithin: 0, unit: 'c', group: 'doppler-controls' },
   { name: 'inclination', label: 'Camera inclination', type: 'range', default: 70, min: 5, max: 89, step: 1, fineStep: 1, fineWithin: 0, unit: '°', group: 'disk-map-controls' },
   // The main renderer's camera, set by orbiting it (no control of its own): in the URL so a view can be shared.
-  { name: 'distance', label: 'Camera distance', type: 'range', default: 20, min: 1.05, max: 1e4, group: null },
-  { name: 'elevation', label: 'Camera inclination from the axis', type: 'range', default: 85, min: 0.5, max: 179.5, group: null },
-  { name: 'azimuth', label: 'Camera azimuth', type: 'range', default: 0, min: -360, max: 360, group: null },
+  { name: 'distance', label: 'Camera distance', type: 'range', default: ORBIT_DEFAULTS.distance, ...ORBIT_LIMITS.distance, group: null },
+  { name: 'elevation', label: 'Camera inclination from the axis', type: 'range', default: ORBIT_DEFAULTS.inclination, ...ORBIT_LIMITS.inclination, group: null },
+  { name: 'azimuth', label: 'Camera azimuth', type: 'range', default: ORBIT_DEFAULTS.azimuth, min: -360, max: 360, group: null },
 ];
 
 const parse = (p, text) => {

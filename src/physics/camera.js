@@ -9,24 +9,16 @@
 //   directly (the seed's camera; its shadow is too large close in).
 
 import { R_HORIZON } from './constants.js';
+import { ORBIT_DEFAULTS, orbitPosition } from './orbit.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, sub } from './vec3.js';
+
+export { orbitPosition }; // re-exported: older imports of it from here keep working
 
 export const CAMERA_MODELS = Object.freeze(['static', 'coordinate']);
 
-/**
- * Camera position on a sphere around the hole: `distance` from it,
- * `inclination` degrees from the disk's axis (+y; 90° is edge-on) and
- * `azimuth` degrees about that axis, measured from +z towards +x.
- */
-export function orbitPosition(distance, inclination, azimuth = 0) {
-  const i = (inclination * Math.PI) / 180;
-  const a = (azimuth * Math.PI) / 180;
-  return [distance * Math.sin(i) * Math.sin(a), distance * Math.cos(i), distance * Math.sin(i) * Math.cos(a)];
-}
-
-/** The classic view: 20 rs out, 5° above the disk plane. */
+/** The classic view (ORBIT_DEFAULTS): 20 rs out, 5° above the disk plane. */
 export const CAMERA_DEFAULTS = Object.freeze({
-  position: Object.freeze(orbitPosition(20, 85)),
+  position: Object.freeze(orbitPosition(ORBIT_DEFAULTS.distance, ORBIT_DEFAULTS.inclination, ORBIT_DEFAULTS.azimuth)),
   target: Object.freeze([0, 0, 0]),
   up: Object.freeze([0, 1, 0]),
   fov: 45,

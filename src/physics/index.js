@@ -4,7 +4,8 @@
 export * from './constants.js';
 export { QUALITY_PRESETS, PRESET_NAMES, resolveQuality } from './presets.js';
 export { traceRay, accel, stepSize, insideDiskSlab, distanceToSphere, enterSphere, exactFate, impactParameter, crossesDiskAnnulus } from './integrator.js';
-export { cameraRay, cameraBasis, orbitPosition, localToCoordinate, coordinateToLocal, CAMERA_MODELS, CAMERA_DEFAULTS } from './camera.js';
+export { ORBIT_DEFAULTS, ORBIT_LIMITS, clampOrbit, orbitPosition } from './orbit.js';
+export { cameraRay, cameraBasis, localToCoordinate, coordinateToLocal, CAMERA_MODELS, CAMERA_DEFAULTS } from './camera.js';
 export { diskRedshift, orbitalSpeed, observerFactor } from './redshift.js';
 export { shadowAngularRadius } from './shadow.js';
 export { deflectionFromInfinity, deflectionAtEpsilon, closestApproach, turningRoots, sweep, exactRay } from './exact.js';

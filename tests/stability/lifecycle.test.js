@@ -5,6 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { DISK_TIME_SCALE } from '../../src/physics/constants.js';
 import { SHEAR_PERIOD } from '../../src/gl/shear.js';
+import { PROGRAM_CACHE_SIZE } from '../../src/gl/program.js';
 import { usePage } from '../browser/harness.js';
 
 describe('renderer lifecycle under stress', () => {
@@ -21,7 +22,7 @@ describe('renderer lifecycle under stress', () => {
     const result = await context.page.evaluate(() => window.manyChanges());
     expect(result.elapsed).toBeLessThan(200); // no compiles in a burst of set() (measured ≈ 2 ms)
     expect(result.same).toBe(true);
-    expect(result.programsDuring).toBeLessThanOrEqual(8);
+    expect(result.programsDuring).toBeLessThanOrEqual(PROGRAM_CACHE_SIZE);
     expect(result.after).toEqual(result.baseline);
   });
 
@@ -29,7 +30,7 @@ describe('renderer lifecycle under stress', () => {
     const result = await context.page.evaluate(() => window.cacheBehaviour());
     expect(result.toggles).toBe(2); // a hundred toggles between two scenes: two compiles
     expect(result.variants).toBe(11); // nine more variants: one compile each
-    expect(result.livePrograms).toBe(8); // the cache's bound; the rest were deleted
+    expect(result.livePrograms).toBe(PROGRAM_CACHE_SIZE); // the cache's bound; the rest were deleted
     expect(result.after).toEqual(result.baseline);
   });
 

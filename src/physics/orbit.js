@@ -1,0 +1,37 @@
+// The orbit view: a camera on a sphere round the hole, looking at it, given by
+// distance, inclination and azimuth. The element's attributes, its drag and
+// zoom limits, the page's URL state and the renderer's default camera all read
+// these values from here, so each is written once.
+
+/** The classic view: 20 rs out, 5° above the disk plane. */
+export const ORBIT_DEFAULTS = Object.freeze({ distance: 20, inclination: 85, azimuth: 0 });
+
+/**
+ * How far an orbit may go. Inclination stops short of the axis (0° and 180°),
+ * where the camera's "up" (+y) would be parallel to the view; distance stays
+ * outside the horizon (r = 1) by a margin, and short of where float32 loses
+ * the impact parameter (see the README's stability notes).
+ */
+export const ORBIT_LIMITS = Object.freeze({
+  distance: Object.freeze({ min: 1.05, max: 1e4 }),
+  inclination: Object.freeze({ min: 0.5, max: 179.5 }),
+});
+
+const clamp = (x, lo, hi) => Math.min(hi, Math.max(lo, x));
+
+/** An orbit brought inside ORBIT_LIMITS, azimuth wrapped into (−360°, 360°). */
+export function clampOrbit({ distance, inclination, azimuth }) {
+  const { distance: d, inclination: i } = ORBIT_LIMITS;
+  return { distance: clamp(distance, d.min, d.max), inclination: clamp(inclination, i.min, i.max), azimuth: azimuth % 360 };
+}
+
+/**
+ * Camera position on a sphere around the hole: `distance` from it,
+ * `inclination` degrees from the disk's axis (+y; 90° is edge-on) and
+ * `azimuth` degrees about that axis, measured from +z towards +x.
+ */
+export function orbitPosition(distance, inclination, azimuth = 0) {
+  const i = (inclination * Math.PI) / 180;
+  const a = (azimuth * Math.PI) / 180;
+  return [distance * Math.sin(i) * Math.sin(a), distance * Math.cos(i), distance * Math.sin(i) * Math.cos(a)];
+}

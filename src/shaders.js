@@ -1,0 +1,19 @@
+// 'interstellar-black-hole/shaders': the GLSL sources, for people who port the
+// shader to another engine. SHADER_FILES are the small files of shaders/ as
+// they are; shaderSources(options) is the exact program the renderer compiles
+// for those options (the generated define header, then main.frag with its
+// includes). The uniforms it reads are listed in shaders/uniforms.glsl.
+
+import { sceneDefines } from './gl/defines.js';
+import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from './gl/options.js';
+import { SHADER_FILES, fragmentSource, resolveIncludes, vertexSource } from './gl/shaderSource.js';
+
+export { SHADER_FILES, resolveIncludes };
+
+/** { vertex, fragment, defines, key } of the program createBlackHole would compile for `options`. */
+export function shaderSources(options = {}) {
+  const opts = mergeOptions(DEFAULT_OPTIONS, options);
+  const scene = validateOptions(opts);
+  const { header, key } = sceneDefines(opts, scene);
+  return { vertex: vertexSource(), fragment: fragmentSource(header), defines: header, key };
+}

@@ -1,0 +1,80 @@
+// The type test (npm run typecheck): valid uses of the package compile under
+// --strict, and each `@ts-expect-error` line must be an error, or tsc fails.
+
+import {
+  createBlackHole,
+  defineBlackHoleView,
+  EFFECT_NAMES,
+  PRESET_NAMES,
+  ShaderCompileError,
+  WebGLUnavailableError,
+  type BlackHole,
+  type BlackHoleOptions,
+  type BlackHoleViewElement,
+  type EffectName,
+} from 'interstellar-black-hole';
+import { shaderSources, SHADER_FILES } from 'interstellar-black-hole/shaders';
+
+const canvas = document.createElement('canvas');
+const options: BlackHoleOptions = {
+  camera: { position: [0, 2, 20], fov: 40, model: 'static' },
+  quality: 'high',
+  effects: { doppler: false, beaming: false },
+  disk: { outer: 14 },
+  time: null,
+  exposure: 1.2,
+  output: 'color',
+  pixelRatio: 2,
+};
+const hole: BlackHole = createBlackHole(canvas, options);
+hole.set({ quality: { method: 'plane', stepFactor: 0.1 } }).set({ time: 3 });
+void hole.ready.then((h) => h.render());
+const blob: Promise<Blob> = hole.toBlob('image/png');
+const fps: number = 1000 / hole.stats.frameMs;
+const names: readonly EffectName[] = EFFECT_NAMES;
+const presets: readonly string[] = PRESET_NAMES;
+defineBlackHoleView('my-black-hole');
+
+try {
+  createBlackHole(canvas);
+} catch (error) {
+  if (error instanceof WebGLUnavailableError || error instanceof ShaderCompileError) console.log(error.message);
+}
+
+// The element, typed by its tag name.
+const view = document.createElement('black-hole-view');
+const typed: BlackHoleViewElement = view;
+view.distance = 30;
+view.controls = 'greedy';
+view.alt = 'Gargantua';
+const azimuth: number = view.azimuth;
+view.addEventListener('camera-change', (event) => {
+  const { distance, source } = event.detail;
+  console.log(distance.toFixed(1), source === 'user-interaction');
+});
+view.addEventListener('load', (event) => console.log(event.detail.programKey));
+view.addEventListener('error', (event) => console.log(event.error, event.message));
+const picture: Promise<Blob> = view.toBlob();
+const found = document.querySelector('black-hole-view');
+if (found) found.exposure = 2;
+
+const program = shaderSources({ quality: 'draft', effects: { stars: false } });
+const lines: number = program.fragment.split('\n').length + Object.keys(SHADER_FILES).length;
+
+// Wrong uses are errors.
+// @ts-expect-error quality is a preset name or a step rule, not a number
+createBlackHole(canvas, { quality: 42 });
+// @ts-expect-error no effect is called 'doplper'
+createBlackHole(canvas, { effects: { doplper: false } });
+// @ts-expect-error 'sepia' is not an output
+hole.set({ output: 'sepia' });
+// @ts-expect-error the camera's fov is a number of degrees
+createBlackHole(canvas, { camera: { fov: '45' } });
+// @ts-expect-error controls take 'cooperative', 'greedy' or 'none'
+view.controls = 'lazy';
+// @ts-expect-error distance is a number
+view.distance = 'far';
+// @ts-expect-error a plane rule has no minStep
+hole.set({ quality: { method: 'plane', minStep: 0.1 } });
+
+export { blob, fps, names, presets, typed, azimuth, picture, lines };

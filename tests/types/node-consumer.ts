@@ -1,0 +1,16 @@
+// The type test of the physics entry, as Node code would use it.
+
+import { B_CRIT, deflectionFromInfinity, shadowAngularRadius, traceRay, cameraRay, type Trace } from 'interstellar-black-hole/physics';
+
+const { origin, direction } = cameraRay({ position: [0, 0, 20] }, 64, 36, 32, 18);
+const trace: Trace = traceRay(origin, direction, { quality: 'reference', record: true });
+const escaped: boolean = trace.fate === 'escaped';
+const sky = trace.skyDirection?.[0] ?? 0;
+const alpha: number = deflectionFromInfinity(2 * B_CRIT);
+const psi: number = shadowAngularRadius(20, 'static');
+// @ts-expect-error the camera model is 'static' or 'coordinate'
+shadowAngularRadius(20, 'pinhole');
+// @ts-expect-error an origin is three numbers
+traceRay([0, 20], direction);
+
+export { escaped, sky, alpha, psi };

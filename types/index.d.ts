@@ -1,0 +1,165 @@
+// Types of 'interstellar-black-hole': createBlackHole, its options and
+// handle, the errors, the option tables, and <black-hole-view>.
+
+import type { Camera, CameraModel, DiskParameters, PresetName, Quality, ResolvedQuality, ReadonlyVec3 } from './physics.js';
+
+export type { Camera, CameraModel, DiskParameters, PresetName, Quality, ReadonlyVec3 } from './physics.js';
+
+export type EffectName =
+  | 'lensing'
+  | 'disk'
+  | 'diskVolume'
+  | 'diskAnimation'
+  | 'doppler'
+  | 'beaming'
+  | 'gravitationalRedshift'
+  | 'stars'
+  | 'galaxy'
+  | 'tonemap';
+export type Effects = Record<EffectName, boolean>;
+export type Output = 'color' | 'fate' | 'direction';
+
+export interface BlackHoleOptions {
+  /** rs = 1 units, hole at the origin, y up. */
+  camera?: Camera;
+  quality?: Quality;
+  /** Switches to change; the rest keep their defaults (or current values in set()). */
+  effects?: Partial<Effects>;
+  disk?: Partial<DiskParameters>;
+  /** Seconds: a number freezes the disk's animation there, null runs the clock. */
+  time?: number | null;
+  /** Before the ACES tonemap, in (0, 1e6). */
+  exposure?: number;
+  output?: Output;
+  /** null: draw at the canvas's own size; a number: its CSS size × this. */
+  pixelRatio?: number | null;
+}
+
+export interface ResolvedOptions {
+  camera: Camera & { position: ReadonlyVec3; target: ReadonlyVec3; up: ReadonlyVec3; fov: number };
+  quality: Quality;
+  effects: Readonly<Effects>;
+  disk: Readonly<DiskParameters>;
+  time: number | null;
+  exposure: number;
+  output: Output;
+  pixelRatio: number | null;
+}
+
+export interface RendererStats {
+  /** A one-off render() to completion, or the loop's smoothed frame interval, ms. */
+  frameMs: number;
+  /** The GPU's own time for a recent frame where a timer query exists, else null. */
+  gpuMs: number | null;
+  compileMs: number;
+  programKey: string;
+  quality: string;
+  cameraModel: CameraModel | '';
+  width: number;
+  height: number;
+  frames: number;
+  contextLost: boolean;
+}
+
+export interface BlackHole {
+  /** Resolves once the program the current options need is compiled and linked; rejects with a ShaderCompileError. */
+  readonly ready: Promise<BlackHole>;
+  readonly options: Readonly<ResolvedOptions>;
+  readonly stats: Readonly<RendererStats>;
+  readonly gl: WebGL2RenderingContext;
+  /** The short key of the program the current options ask for. */
+  readonly programKey: string;
+  /** The complete sources of that program (define header included). */
+  readonly source: { vertex: string; fragment: string };
+  /** Changes some options; throws (changing nothing) on bad input. */
+  set(partial: BlackHoleOptions): BlackHole;
+  /** Draws one frame now; false while the program compiles or the context is lost. */
+  render(): boolean;
+  /** The drawing buffer, top row first. */
+  readPixels(): { width: number; height: number; data: Uint8Array };
+  /** The current frame encoded by the canvas (PNG by default), at its full size. */
+  toBlob(type?: string, quality?: number): Promise<Blob>;
+  start(): BlackHole;
+  stop(): BlackHole;
+  dispose(): void;
+}
+
+export function createBlackHole(canvas: HTMLCanvasElement | OffscreenCanvas, options?: BlackHoleOptions): BlackHole;
+
+/** Thrown by createBlackHole when the browser offers no WebGL2 context. */
+export class WebGLUnavailableError extends Error {
+  name: 'WebGLUnavailableError';
+}
+/** A shader that failed to compile or link; `message` quotes the numbered source. */
+export class ShaderCompileError extends Error {
+  name: 'ShaderCompileError';
+  stage: string;
+  log: string;
+}
+
+export const DEFAULT_OPTIONS: Readonly<ResolvedOptions>;
+export const EFFECT_NAMES: readonly EffectName[];
+export const EFFECT_DEFAULTS: Readonly<Effects>;
+export const OUTPUTS: readonly Output[];
+export const PRESET_NAMES: readonly PresetName[];
+export const QUALITY_PRESETS: Readonly<Record<PresetName, Readonly<ResolvedQuality>>>;
+
+/** Defines <black-hole-view> (under another tag name if given); importing this module already has. */
+export function defineBlackHoleView(name?: string): void;
+
+export type Controls = 'cooperative' | 'greedy' | 'none';
+export type ViewState = 'compiling' | 'ready' | 'error';
+
+export interface CameraChangeDetail {
+  distance: number;
+  inclination: number;
+  azimuth: number;
+  /** 'user-interaction': the reader moved; 'none': the page changed an attribute or property. */
+  source: 'user-interaction' | 'none';
+}
+export interface ReadyDetail {
+  programKey: string;
+}
+
+export interface BlackHoleViewEventMap extends HTMLElementEventMap {
+  'load': CustomEvent<ReadyDetail>;
+  'black-hole-ready': CustomEvent<ReadyDetail>;
+  'camera-change': CustomEvent<CameraChangeDetail>;
+  'black-hole-camera': CustomEvent<Omit<CameraChangeDetail, 'source'>>;
+  'black-hole-error': CustomEvent<Error>;
+}
+
+/** <black-hole-view>: every attribute is also a property (README, "The element"). */
+export interface BlackHoleViewElement extends HTMLElement {
+  distance: number;
+  inclination: number;
+  azimuth: number;
+  fov: number;
+  quality: PresetName | string;
+  cameraModel: CameraModel | null;
+  /** Changes to the default effects: "-doppler -beaming", "none stars". */
+  effects: string;
+  exposure: number;
+  time: number | null;
+  diskOuter: number;
+  output: Output;
+  pixelRatio: number | null;
+  controls: Controls;
+  alt: string | null;
+  readout: boolean;
+  readonly state: ViewState | undefined;
+  /** The renderer inside, once connected. */
+  readonly renderer: BlackHole | null;
+  /** The current frame as an image (PNG by default), at full resolution. */
+  toBlob(type?: string, quality?: number): Promise<Blob>;
+  addEventListener<K extends keyof BlackHoleViewEventMap>(type: K, listener: (this: BlackHoleViewElement, ev: BlackHoleViewEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;
+  removeEventListener<K extends keyof BlackHoleViewEventMap>(type: K, listener: (this: BlackHoleViewElement, ev: BlackHoleViewEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;
+  removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void;
+}
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'black-hole-view': BlackHoleViewElement;
+  }
+}

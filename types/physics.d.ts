@@ -1,0 +1,177 @@
+// Types of 'interstellar-black-hole/physics': the renderer's CPU twin, pure
+// ES modules with no DOM and no GL (src/physics/). Units: rs = 2M = 1, G = c = 1.
+
+export type Vec3 = [number, number, number];
+export type ReadonlyVec3 = readonly [number, number, number];
+
+// Constants (src/physics/constants.js)
+export const R_HORIZON: number;
+export const MASS: number;
+export const R_PHOTON: number;
+export const B_CRIT: number;
+export const R_ISCO: number;
+export const ESCAPE_RADIUS: number;
+export interface DiskParameters {
+  /** Inner edge, rs (default the ISCO, 3). */
+  inner: number;
+  /** Outer edge, rs. */
+  outer: number;
+  /** Half-thickness of the volumetric slab, rs. */
+  halfThickness: number;
+  /** Temperature at the inner edge, K. */
+  temperature: number;
+}
+export const DISK_DEFAULTS: Readonly<DiskParameters>;
+export const DISK_TIME_SCALE: number;
+export const SHEAR_PERIOD: number;
+export const DISK_AXIS: ReadonlyVec3;
+
+// Quality presets (src/physics/presets.js)
+export type PresetName = 'seed' | 'draft' | 'default' | 'high' | 'reference';
+export type CameraModel = 'static' | 'coordinate';
+export interface VerletRule {
+  method?: 'verlet';
+  stepFactor?: number;
+  minStep?: number;
+  maxStep?: number;
+  diskStep?: number;
+  maxSteps?: number;
+  fateGuard?: boolean;
+  cameraModel?: CameraModel;
+  name?: string;
+}
+export interface PlaneRule {
+  method: 'plane';
+  stepFactor?: number;
+  uFloor?: number;
+  maxSteps?: number;
+  fateGuard?: boolean;
+  cameraModel?: CameraModel;
+  name?: string;
+}
+/** A preset name, or an explicit step rule (missing parameters from the first preset of its method). */
+export type Quality = PresetName | VerletRule | PlaneRule;
+export interface ResolvedQuality {
+  name: string;
+  method: 'verlet' | 'plane';
+  stepFactor: number;
+  maxSteps: number;
+  minStep?: number;
+  maxStep?: number;
+  diskStep?: number;
+  uFloor?: number;
+  cameraModel: CameraModel;
+  fateGuard: boolean;
+}
+export const QUALITY_PRESETS: Readonly<Record<PresetName, Readonly<ResolvedQuality>>>;
+export const PRESET_NAMES: readonly PresetName[];
+export function resolveQuality(quality?: Quality): ResolvedQuality;
+
+// The march (src/physics/integrator.js)
+export type Fate = 'horizon' | 'escaped' | 'undecided';
+export interface DiskCrossing {
+  point: Vec3;
+  r: number;
+  direction: Vec3;
+}
+export interface TraceOptions {
+  quality?: Quality;
+  /** Disk parameters for the Verlet march's refined steps; null: no disk. */
+  disk?: Partial<DiskParameters> | null | false;
+  escapeRadius?: number;
+  maxSteps?: number;
+  /** Keep the path's points. */
+  record?: boolean;
+  /** false: a straight ray (the renderer's lensing switch off). */
+  lensing?: boolean;
+}
+export interface Trace {
+  fate: Fate;
+  steps: number;
+  position: Vec3;
+  direction: Vec3;
+  velocity: Vec3;
+  /** The direction at infinity of an escaped ray; null otherwise. */
+  skyDirection: Vec3 | null;
+  diskCrossings: DiskCrossing[];
+  path?: Vec3[];
+  /** Angular momentum |x × v̂|. */
+  h: number;
+  /** Impact parameter. */
+  b: number;
+}
+export function traceRay(origin: ReadonlyVec3, direction: ReadonlyVec3, options?: TraceOptions): Trace;
+export function accel(p: ReadonlyVec3, h2: number): Vec3;
+export function stepSize(p: ReadonlyVec3, rule: ResolvedQuality, disk: DiskParameters | null): number;
+export function insideDiskSlab(p: ReadonlyVec3, disk: DiskParameters | null): boolean;
+export function distanceToSphere(p: ReadonlyVec3, d: ReadonlyVec3, R: number): number | null;
+export function enterSphere(p: ReadonlyVec3, v: ReadonlyVec3, h2: number, r0: number): Vec3;
+export function exactFate(r0: number, inward: boolean, b: number): 'horizon' | 'escaped';
+export function impactParameter(origin: ReadonlyVec3, direction: ReadonlyVec3): { h2: number; b: number };
+export function crossesDiskAnnulus(trace: Trace, disk?: DiskParameters): boolean;
+
+// The orbit view and the camera (src/physics/orbit.js, camera.js)
+export interface Orbit {
+  /** rs from the hole. */
+  distance: number;
+  /** Degrees from the disk's axis (+y); 90 is edge-on. */
+  inclination: number;
+  /** Degrees about the axis, from +z towards +x. */
+  azimuth: number;
+}
+export const ORBIT_DEFAULTS: Readonly<Orbit>;
+export const ORBIT_LIMITS: Readonly<{ distance: Readonly<{ min: number; max: number }>; inclination: Readonly<{ min: number; max: number }> }>;
+export function clampOrbit(orbit: Orbit): Orbit;
+export function orbitPosition(distance: number, inclination: number, azimuth?: number): Vec3;
+export interface Camera {
+  position?: ReadonlyVec3;
+  target?: ReadonlyVec3;
+  up?: ReadonlyVec3;
+  /** Vertical field of view, degrees in (0, 180). */
+  fov?: number;
+  model?: CameraModel;
+}
+export const CAMERA_MODELS: readonly CameraModel[];
+export const CAMERA_DEFAULTS: Readonly<{ position: ReadonlyVec3; target: ReadonlyVec3; up: ReadonlyVec3; fov: number }>;
+export function cameraBasis(camera: Camera): { forward: Vec3; right: Vec3; up: Vec3 };
+export function cameraRay(camera: Camera, width: number, height: number, px: number, py: number): { origin: Vec3; direction: Vec3 };
+export function localToCoordinate(position: ReadonlyVec3, n: ReadonlyVec3): Vec3;
+export function coordinateToLocal(position: ReadonlyVec3, d: ReadonlyVec3): Vec3;
+
+// Redshift and the shadow (src/physics/redshift.js, shadow.js)
+export function diskRedshift(point: ReadonlyVec3, rayDirection: ReadonlyVec3, observerRadius?: number): number;
+export function orbitalSpeed(r: number): number;
+export function observerFactor(observerRadius: number): number;
+export function shadowAngularRadius(r0: number, model?: CameraModel): number;
+
+// The exact reference (src/physics/exact.js, elliptic.js)
+export function deflectionFromInfinity(b: number): number;
+export function deflectionAtEpsilon(eps: number): number;
+export function closestApproach(eps: number): number;
+export function turningRoots(eps: number): { uA: number; uT: number; uB: number; gapTB: number };
+export function sweep(eps: number, y: number, x: number): number;
+export interface ExactRay {
+  fate: 'escape' | 'capture';
+  turningRadius: number | null;
+  phiTotal: number;
+  legs: { from: number; to: number; phiFrom: number; phiTo: number }[];
+  phiAtRadius(r1: number): number;
+  velocityDirectionAt(r1: number): number;
+  radiusAtPhi(phi: number): number | null;
+}
+export function exactRay(ray: { r0: number; b?: number; eps?: number; sr: 1 | -1 }): ExactRay;
+export function carlsonRF(x: number, y: number, z: number): number;
+export function ellipticKc(oneMinusM: number): number;
+export function ellipticF(zeta: number, m: number): number;
+
+// Colour, packing, estimates, special relativity
+export const PLANCK_T_MIN: number;
+export const PLANCK_T_MAX: number;
+export function planckChromaticity(T: number): Vec3;
+export function acesTonemap(x: number): number;
+export function srgbEncode(x: number): number;
+export function encodeDirection(d: ReadonlyVec3): [number, number, number, number];
+export function decodeDirection(r: number, g: number, b: number, a: number): Vec3;
+export function estimateSteps(camera: Camera, quality: Quality, disk: Partial<DiskParameters> | null, cols?: number, rows?: number): { mean: number; max: number };
+export function wavefronts(v: number, count: number, period?: number): { cx: number; cy: number; r: number; t: number }[];
+export function aberrate(thetaSource: number, beta: number): { theta: number; doppler: number };
