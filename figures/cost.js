@@ -18,6 +18,11 @@ export function mount(element, state) {
     const height = M.top * 2 + Math.max(1, names.length) * ROW;
     svg.setAttribute('viewBox', `0 0 ${W} ${height}`);
     svg.replaceChildren(title);
+    if (next.costError) {
+      title.textContent = `Frame time per preset: not measurable here (${next.costError})`;
+      svgEl('text', { x: 8, y: M.top + 18, class: 'figure-message' }, svg).textContent = `Not measurable here: ${next.costError}`;
+      return;
+    }
     title.textContent = names.length
       ? `Frame time per preset on this device: ${names.map((n) => `${n} ${next.costs[n].ms.toFixed(1)} ms`).join(', ')}`
       : 'Frame time per preset on this device: not measured yet';

@@ -16,6 +16,7 @@ import * as diskMapFigure from '../../figures/diskMap.js';
 import * as flatCurvedFigure from '../../figures/flatCurved.js';
 import * as sphereFigure from '../../figures/sphereGeodesics.js';
 import { measurePresetCosts } from './measureCost.js';
+import { WebGLUnavailableError } from '../gl/renderer.js';
 import { PARAMETERS, control, readState, writeState } from './params.js';
 
 const state = { ...readState(), costs: {} };
@@ -47,11 +48,16 @@ async function measure(button) {
   button.disabled = true;
   button.textContent = 'measuring…';
   state.costs = {};
+  state.costError = null;
   try {
     await measurePresetCosts({ onResult: (quality, cost) => setState({ costs: { ...state.costs, [quality]: cost } }) });
+    button.textContent = 'measure again';
+  } catch (error) {
+    // No WebGL2 (or a failed program): the figure says why instead of the page throwing.
+    setState({ costError: error instanceof WebGLUnavailableError ? 'this browser offers no WebGL2' : error.message });
+    button.textContent = 'try again';
   } finally {
     button.disabled = false;
-    button.textContent = 'measure again';
   }
 }
 

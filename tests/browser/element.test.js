@@ -1,9 +1,17 @@
-// <black-hole-view>: mouse drag orbits, the wheel zooms, arrow keys turn; the
-// camera moves at reduced resolution and refines when it stops; two elements
-// on one page keep their own state.
+// <black-hole-view> as a guest in a page: a drag orbits at half resolution and
+// refines; a plain wheel scrolls the page (with a hint), Ctrl + wheel zooms;
+// controls="greedy" takes every gesture and controls="none" none; every
+// attribute is a property; changing one attribute keeps the reader's orbit;
+// events, the accessible name, reduced motion and toBlob.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { usePage } from './harness.js';
+
+const centre = async (page, id) => page.$eval(`#${id}`, (el) => {
+  const r = el.getBoundingClientRect();
+  return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+});
+const settled = (page, id) => page.waitForFunction((v) => !document.getElementById(v).moving, { timeout: 10000 }, id);
 
 describe('<black-hole-view> interaction', () => {
   const context = usePage('/tests/pages/element.html');
@@ -33,15 +41,37 @@ describe('<black-hole-view> interaction', () => {
     const other = await context.page.evaluate(() => window.state('two'));
     expect(other.azimuth).toBe(0); // the second element did not move
     expect(other.distance).toBe(30);
+    const events = await context.page.evaluate(() => window.cameraEvents.one);
+    expect(events.length).toBeGreaterThan(0);
+    expect(events.at(-1)).toEqual({ distance: after.distance, inclination: after.inclination, azimuth: after.azimuth, source: 'user-interaction' });
   });
 
-  it('zooms with the wheel and turns with the arrow keys when focused', async () => {
+  it('lets a plain wheel scroll the page (and says how to zoom); Ctrl + wheel zooms', async () => {
+    const { page } = context;
+    const before = await page.evaluate(() => window.state('two'));
+    const at = await centre(page, 'two');
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.wheel({ deltaY: 120 });
+    await page.waitForFunction(() => window.scrollY > 0, { timeout: 10000 });
+    const hint = await page.$eval('#two', (el) => ({ shown: el.shadowRoot.querySelector('.hint').classList.contains('shown'), text: el.shadowRoot.querySelector('.hint').textContent }));
+    expect(hint).toEqual({ shown: true, text: 'Ctrl + scroll to zoom' });
+    expect((await page.evaluate(() => window.state('two'))).distance).toBe(before.distance);
+
+    const scrolled = await page.evaluate(() => window.scrollY);
+    const now = await centre(page, 'two');
+    await page.mouse.move(now.x, now.y);
+    await page.keyboard.down('Control');
+    await page.mouse.wheel({ deltaY: -100 });
+    await page.keyboard.up('Control');
+    await page.waitForFunction((d) => window.state('two').distance < d, { timeout: 10000 }, before.distance);
+    expect((await page.evaluate(() => window.state('two'))).distance).toBeCloseTo(before.distance * Math.exp(-0.2), 9);
+    expect(await page.evaluate(() => window.scrollY)).toBe(scrolled); // the zoom did not scroll the page
+    await settled(page, 'two');
+    await page.evaluate(() => window.scrollTo(0, 0));
+  });
+
+  it('turns with the arrow keys when focused', async () => {
     const before = await context.page.evaluate(() => window.state('two'));
-    await context.page.mouse.move(160, 180 + 90);
-    await context.page.mouse.wheel({ deltaY: -100 });
-    await context.page.waitForFunction((d) => window.state('two').distance < d, {}, before.distance);
-    const zoomed = await context.page.evaluate(() => window.state('two'));
-    expect(zoomed.distance).toBeLessThan(before.distance);
     await context.page.focus('#two');
     await context.page.keyboard.press('ArrowLeft');
     await context.page.keyboard.press('ArrowUp');
@@ -49,5 +79,164 @@ describe('<black-hole-view> interaction', () => {
     expect(turned.azimuth).toBeCloseTo(before.azimuth + 5, 9);
     expect(turned.inclination).toBeCloseTo(before.inclination - 5, 9);
     expect(Math.hypot(...turned.position)).toBeCloseTo(turned.distance, 9);
+    await settled(context.page, 'two');
+  });
+
+  it('keeps the reader’s orbit through changes of exposure, quality, effects and size', async () => {
+    const { page } = context;
+    const at = await centre(page, 'one');
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    await page.mouse.move(at.x - 50, at.y + 20, { steps: 3 });
+    await page.mouse.up();
+    await settled(page, 'one');
+    const orbit = await page.evaluate(() => window.state('one'));
+    const loadsBefore = await page.evaluate(() => window.loads.one.length);
+    await page.evaluate(async () => {
+      const view = document.getElementById('one');
+      view.setAttribute('exposure', '1.5');
+      view.quality = 'default';
+      view.setAttribute('effects', '-stars');
+      view.style.width = '300px';
+      await new Promise((resolve) => view.addEventListener('load', resolve, { once: true }));
+    });
+    const after = await page.evaluate(() => window.state('one'));
+    expect(after.options.exposure).toBe(1.5);
+    expect(after.options.quality).toBe('default');
+    expect(after.options.effects.stars).toBe(false);
+    expect({ distance: after.distance, inclination: after.inclination, azimuth: after.azimuth })
+      .toEqual({ distance: orbit.distance, inclination: orbit.inclination, azimuth: orbit.azimuth });
+    expect(after.position).toEqual(orbit.position);
+    // One load per newly compiled program: back to the first effects compiles nothing new, so no event.
+    expect(await page.evaluate(() => window.loads.one.length)).toBe(loadsBefore + 1);
+    await page.evaluate(async () => {
+      const view = document.getElementById('one');
+      view.removeAttribute('effects');
+      view.quality = 'draft';
+      view.style.width = '';
+      await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+    });
+    expect(await page.evaluate(() => window.loads.one.length)).toBe(loadsBefore + 1);
+    // Changing one orbit attribute changes that coordinate alone.
+    await page.evaluate(() => document.getElementById('one').setAttribute('distance', '25'));
+    const moved = await page.evaluate(() => window.state('one'));
+    expect(moved).toMatchObject({ distance: 25, inclination: orbit.inclination, azimuth: orbit.azimuth });
+    expect(await page.evaluate(() => window.cameraEvents.one.at(-1).source)).toBe('none');
+  });
+
+  it('mirrors every attribute as a property that reads back the current value', async () => {
+    const result = await context.page.evaluate(() => {
+      const view = document.getElementById('two');
+      const read = () => ({ distance: view.distance, inclination: view.inclination, azimuth: view.azimuth, fov: view.fov, quality: view.quality, exposure: view.exposure, time: view.time, diskOuter: view.diskOuter, pixelRatio: view.pixelRatio, cameraModel: view.cameraModel, effects: view.effects, output: view.output, controls: view.controls, alt: view.alt, readout: view.readout });
+      const initial = read();
+      view.fov = 50;
+      view.readout = true;
+      view.diskOuter = 10;
+      view.cameraModel = 'coordinate';
+      const written = { ...read(), fovAttribute: view.getAttribute('fov'), readoutAttribute: view.hasAttribute('readout'), diskOuterAttribute: view.getAttribute('disk-outer'), options: view.renderer.options };
+      view.fov = null;
+      view.readout = false;
+      view.diskOuter = null;
+      view.cameraModel = null;
+      // The attribute still says distance 30 while the reader has zoomed: setting the property goes back to it.
+      view.distance = 30;
+      const reset = { ...read(), fovAttribute: view.getAttribute('fov'), options: view.renderer.options };
+      return { initial, written, reset };
+    });
+    expect(result.initial).toMatchObject({ fov: 45, quality: 'draft', exposure: 1, time: 2, diskOuter: 12, pixelRatio: 1, cameraModel: null, effects: '', output: 'color', controls: 'cooperative', alt: null, readout: false });
+    expect(result.initial.distance).toBeLessThan(30); // zoomed by the wheel test: the property is where the reader is
+    expect(result.written).toMatchObject({ fov: 50, fovAttribute: '50', readout: true, readoutAttribute: true, diskOuter: 10, diskOuterAttribute: '10', cameraModel: 'coordinate' });
+    expect(result.written.options.camera.fov).toBe(50);
+    expect(result.written.options.disk.outer).toBe(10);
+    expect(result.reset).toMatchObject({ fov: 45, fovAttribute: null, readout: false, diskOuter: 12, distance: 30 });
+    expect(result.reset.options.camera.fov).toBe(45);
+    expect(Math.hypot(...result.reset.options.camera.position)).toBeCloseTo(30, 9);
+  });
+
+  it('controls="greedy" zooms on a plain wheel and takes touches; controls="none" listens to nothing', async () => {
+    const { page } = context;
+    const styles = await page.evaluate(() => Object.fromEntries(['one', 'greedy', 'still'].map((id) => {
+      const view = document.getElementById(id).shadowRoot.querySelector('.view');
+      return [id, { touchAction: getComputedStyle(view).touchAction, tabIndex: view.getAttribute('tabindex') }];
+    })));
+    expect(styles).toEqual({
+      one: { touchAction: 'pan-y', tabIndex: '0' },
+      greedy: { touchAction: 'none', tabIndex: '0' },
+      still: { touchAction: 'auto', tabIndex: null },
+    });
+    for (const [id, zooms] of [['greedy', true], ['still', false]]) {
+      await page.evaluate((v) => document.getElementById(v).scrollIntoView({ block: 'center' }), id);
+      const before = await page.evaluate((v) => window.state(v).distance, id);
+      const scrollBefore = await page.evaluate(() => window.scrollY);
+      const at = await centre(page, id);
+      await page.mouse.move(at.x, at.y);
+      await page.mouse.wheel({ deltaY: 100 });
+      if (zooms) {
+        await page.waitForFunction((v, d) => window.state(v).distance > d, { timeout: 10000 }, id, before);
+        expect(await page.evaluate(() => window.scrollY)).toBe(scrollBefore); // greedy: the view took the wheel
+        await settled(page, id);
+      } else {
+        await page.waitForFunction((s) => window.scrollY !== s, { timeout: 10000 }, scrollBefore);
+        const now = await centre(page, id);
+        await page.mouse.move(now.x, now.y);
+        await page.mouse.down();
+        await page.mouse.move(now.x + 40, now.y, { steps: 3 });
+        await page.mouse.up();
+        expect(await page.evaluate((v) => window.state(v), id)).toMatchObject({ distance: before, azimuth: 0, moving: false });
+      }
+    }
+    await page.evaluate(() => window.scrollTo(0, 0));
+  });
+
+  it('names the picture by alt, leaves the host’s role to the author, and follows reduced motion live', async () => {
+    const { page } = context;
+    const names = await page.evaluate(() => Object.fromEntries(['one', 'greedy', 'still'].map((id) => {
+      const el = document.getElementById(id);
+      const view = el.shadowRoot.querySelector('.view');
+      return [id, { role: view.getAttribute('role'), label: view.getAttribute('aria-label'), hostRole: el.getAttribute('role') }];
+    })));
+    expect(names.one).toEqual({ role: 'img', label: 'A black hole rendered live; drag sideways to orbit, Ctrl + scroll or pinch to zoom, arrow keys when focused', hostRole: null });
+    expect(names.greedy).toEqual({ role: 'img', label: 'A greedy view', hostRole: 'region' });
+    expect(names.still.label).toBe('A black hole rendered live');
+    await page.evaluate(() => { document.getElementById('one').alt = 'Renamed'; });
+    expect(await page.$eval('#one', (el) => el.shadowRoot.querySelector('.view').getAttribute('aria-label'))).toBe('Renamed');
+
+    // A view with no fixed time animates, until the reader asks for less motion (and again after).
+    const animated = () => page.evaluate(() => document.getElementById('one').animated);
+    await page.evaluate(() => document.getElementById('one').removeAttribute('time'));
+    expect(await animated()).toBe(true);
+    await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
+    await page.waitForFunction(() => document.getElementById('one').animated === false, { timeout: 5000 });
+    await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'no-preference' }]);
+    await page.waitForFunction(() => document.getElementById('one').animated === true, { timeout: 5000 });
+    await page.evaluate(() => document.getElementById('one').setAttribute('time', '2'));
+  });
+
+  it('saves the current frame as a full-resolution PNG, even in the middle of a move', async () => {
+    const { page } = context;
+    const at = await centre(page, 'two');
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    await page.mouse.move(at.x + 30, at.y, { steps: 2 });
+    await page.mouse.up();
+    const result = await page.evaluate(async () => {
+      const view = document.getElementById('two');
+      const movingRatio = view.renderer.options.pixelRatio;
+      const blob = await view.toBlob();
+      const bitmap = await createImageBitmap(blob);
+      const canvas = Object.assign(document.createElement('canvas'), { width: bitmap.width, height: bitmap.height });
+      const context2d = canvas.getContext('2d');
+      context2d.drawImage(bitmap, 0, 0);
+      const data = context2d.getImageData(0, 0, bitmap.width, bitmap.height).data;
+      let lit = 0;
+      for (let i = 0; i < data.length; i += 4) if (data[i] + data[i + 1] + data[i + 2] > 60) lit++;
+      const signature = [...new Uint8Array(await blob.slice(0, 8).arrayBuffer())];
+      return { movingRatio, type: blob.type, width: bitmap.width, height: bitmap.height, lit, signature, shadow: [...context2d.getImageData(160, 80, 1, 1).data] };
+    });
+    expect(result.movingRatio).toBe(0.5);
+    expect(result).toMatchObject({ type: 'image/png', width: 320, height: 180 });
+    expect(result.signature).toEqual([137, 80, 78, 71, 13, 10, 26, 10]);
+    expect(result.lit).toBeGreaterThan(320 * 180 * 0.03); // the disk is in the picture
+    expect(result.shadow[0] + result.shadow[1] + result.shadow[2]).toBeLessThan(30); // and the shadow just above its middle
   });
 });
