@@ -19,6 +19,7 @@ const HINT_MS = 1500;
 const WHEEL_ZOOM = 0.002;   // zoom factor per wheel pixel, as exp(WHEEL_ZOOM · deltaY)
 const DRAG_DEGREES = 0.3;   // orbit degrees per pixel dragged
 const LINE_PIXELS = 16;     // a wheel 'line' (deltaMode 1), in pixels
+const TOUCH_SLOP = 8;       // px a touch must move sideways (more than up or down) before it orbits
 const clamp = (x, lo, hi) => Math.min(hi, Math.max(lo, x));
 const isMac = () => /Mac|iPhone|iPad/.test(globalThis.navigator?.platform ?? '');
 const propertyOf = Object.fromEntries(ATTRIBUTE_TABLE.map((a) => [a.attribute, a.property]));
@@ -303,20 +304,23 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       view.addEventListener('pointerdown', (e) => {
         if (e.pointerType === 'mouse' && e.button !== 0) return;
         view.setPointerCapture(e.pointerId);
-        this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY, moved: false, type: e.pointerType });
+        // A touch in cooperative mode orbits only once it clearly moves sideways: until then the
+        // browser may still take it as a vertical pan of the page (and cancel it).
+        const engaged = e.pointerType !== 'touch' || policy === 'greedy';
+        this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY, x0: e.clientX, y0: e.clientY, engaged });
       }, opts);
       view.addEventListener('pointerup', (e) => this.pointers.delete(e.pointerId), opts);
       // The browser takes a vertical swipe for the page (touch-action: pan-y) and cancels the pointer.
-      view.addEventListener('pointercancel', (e) => {
-        const last = this.pointers.get(e.pointerId);
-        this.pointers.delete(e.pointerId);
-        if (policy === 'cooperative' && last?.type === 'touch' && !last.moved) this.showHint('Drag sideways to orbit, pinch to zoom');
-      }, opts);
+      view.addEventListener('pointercancel', (e) => this.pointers.delete(e.pointerId), opts);
       view.addEventListener('pointermove', (e) => {
         const last = this.pointers.get(e.pointerId);
         if (!last) return;
-        const next = { ...last, x: e.clientX, y: e.clientY, moved: true };
-        if (this.pointers.size === 1) {
+        const next = { ...last, x: e.clientX, y: e.clientY };
+        if (this.pointers.size === 1 && !last.engaged) {
+          const dx = Math.abs(next.x - last.x0);
+          if (!(dx > TOUCH_SLOP && dx > Math.abs(next.y - last.y0))) return;
+          next.engaged = true; // from here on the drag is the view's
+        } else if (this.pointers.size === 1) {
           this.moveCamera({ azimuth: -(next.x - last.x) * DRAG_DEGREES, inclination: -(next.y - last.y) * DRAG_DEGREES });
         } else if (this.pointers.size === 2) {
           const other = [...this.pointers.entries()].find(([id]) => id !== e.pointerId)[1];
