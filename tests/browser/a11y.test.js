@@ -1,0 +1,95 @@
+// The article for every reader: axe-core (WCAG 2.1 A and AA rules) finds no
+// serious or critical violation once every figure has mounted, and in a
+// browser without WebGL the SVG figures still work, each view says why it is
+// empty, and nothing throws.
+
+import { createRequire } from 'node:module';
+import { describe, expect, it } from 'vitest';
+import { inject } from 'vitest';
+import { connect } from './harness.js';
+
+const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
+const WCAG = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
+
+async function openArticle(browser, { webgl }) {
+  const page = await browser.newPage();
+  const problems = [];
+  page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
+  page.on('console', (message) => {
+    if (message.type() === 'error') problems.push(`console: ${message.text()}`);
+  });
+  if (!webgl) {
+    // As a browser with WebGL disabled behaves: no context of either kind.
+    await page.evaluateOnNewDocument(() => {
+      const getContext = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+        return /webgl/i.test(kind) ? null : getContext.call(this, kind, ...rest);
+      };
+    });
+  }
+  await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
+  await page.setViewport({ width: 1000, height: 800 });
+  await page.goto(`${inject('serverUrl')}/dist/index.html?quality=draft`);
+  await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === (window.WebGL2RenderingContext && document.createElement('canvas').getContext('webgl2') ? 'ready' : 'error'), { timeout: 60000 });
+  // Every figure mounts when it scrolls into view (the asides' once opened). With WebGL the cost
+  // figure is left unmounted: it would spend ~15 s measuring every preset on SwiftShader.
+  await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
+  const ids = await page.evaluate(() => [...document.querySelectorAll('figure')].filter((f) => f.querySelector('.figure-body')).map((f) => f.id));
+  for (const id of ids) {
+    if (webgl && id === 'figure-cost') continue;
+    await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
+    await page.waitForSelector(`#${id} .figure-body svg`, { timeout: 20000 });
+  }
+  return { page, problems };
+}
+
+describe('the article’s accessibility', () => {
+  it('has no serious or critical WCAG 2.1 A/AA violation (axe-core)', async () => {
+    const browser = await connect();
+    const { page, problems } = await openArticle(browser, { webgl: true });
+    try {
+      await page.addScriptTag({ path: AXE });
+      const violations = await page.evaluate(async (tags) => {
+        const result = await window.axe.run(document, { runOnly: { type: 'tag', values: tags } });
+        return result.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.map((n) => n.target.join(' ')) }));
+      }, WCAG);
+      expect(violations.filter((v) => v.impact === 'serious' || v.impact === 'critical')).toEqual([]);
+      expect(problems).toEqual([]);
+    } finally {
+      await page.close();
+      await browser.disconnect();
+    }
+  });
+
+  it('without WebGL: the figures work, every view explains itself, nothing throws', async () => {
+    const browser = await connect();
+    const { page, problems } = await openArticle(browser, { webgl: false });
+    try {
+      const views = await page.evaluate(() => [...document.querySelectorAll('black-hole-view')].map((view) => ({
+        state: view.dataset.state,
+        message: view.shadowRoot.querySelector('.message').textContent,
+        visible: getComputedStyle(view.shadowRoot.querySelector('.message')).display !== 'none',
+      })));
+      expect(views).toHaveLength(5);
+      for (const view of views) {
+        expect(view.state).toBe('error');
+        expect(view.visible).toBe(true);
+        expect(view.message).toMatch(/WebGL2 is not available/);
+      }
+      // The SVG figures are drawn from the CPU physics and still follow their controls.
+      const figures = await page.evaluate(() => [...document.querySelectorAll('figure .figure-body svg')].map((svg) => svg.outerHTML));
+      expect(figures.length).toBe(9);
+      for (const svg of figures) expect(svg).not.toMatch(/NaN|Infinity/);
+      const before = await page.$eval('#figure-impact-plot', (el) => el.innerHTML);
+      await page.focus('input[name="b"]');
+      await page.keyboard.press('ArrowRight');
+      expect(await page.$eval('#figure-impact-plot', (el) => el.innerHTML)).not.toBe(before);
+      // The live cost figure says it cannot measure here.
+      await page.waitForFunction(() => /not measurable here/.test(document.getElementById('figure-cost-plot').textContent), { timeout: 10000 });
+      expect(problems).toEqual([]);
+    } finally {
+      await page.close();
+      await browser.disconnect();
+    }
+  });
+});
