@@ -26,8 +26,9 @@ export const QUALITY_PRESETS = freeze({
   // The presets below march in the ray's plane (src/physics/plane.js) with
   // RK4 in φ. Their step factors come from the benchmark (bench/, README):
   // on its three scenes 'draft' takes ~1/5 of the seed's steps and is still
-  // 5–500× more accurate, 'default' is ≥ 80× more accurate on every error
-  // the benchmark measures, 'high' keeps the sky below 1e-6 rad on screen,
+  // 5–500× more accurate, 'default' is ≥ 75× more accurate on every error
+  // the benchmark measures, 'high' keeps the sky below 5e-7 rad on screen
+  // (both asserted in tests/unit/accuracy-targets.test.js),
   // and 'reference' (for the CPU: figures, tests) is good to ~1e-9.
   draft: freeze({ method: 'plane', stepFactor: 0.3, uFloor: 0.05, maxSteps: 200, cameraModel: 'static', fateGuard: true }),
   default: freeze({ method: 'plane', stepFactor: 0.15, uFloor: 0.05, maxSteps: 400, cameraModel: 'static', fateGuard: true }),

@@ -24,11 +24,12 @@ describe('<black-hole-view> interaction', () => {
     await context.page.mouse.move(160, 90);
     await context.page.mouse.down();
     await context.page.mouse.move(200, 70, { steps: 4 });
-    // Right after a move the renderer is set to half resolution (checked before the refine timer can run).
-    const moving = await context.page.evaluate(() => window.state('one'));
     await context.page.mouse.up();
-    expect(moving.moving).toBe(true);
-    expect(moving.pixelRatio).toBe(0.5);
+    // During the move the renderer was at half resolution (recorded by the page at each camera event).
+    const moves = await context.page.evaluate(() => window.cameraEvents.one);
+    expect(moves).toHaveLength(4);
+    for (const move of moves) expect(move.at).toEqual({ moving: true, pixelRatio: 0.5 });
+    const moving = moves.at(-1);
     expect(moving.azimuth).toBeLessThan(before.azimuth); // dragging right turns the camera left round the hole
     expect(moving.inclination).toBeGreaterThan(before.inclination); // dragging up lowers the camera, as orbit controls do
     // Once the motion stops it refines to full resolution by itself.
@@ -43,7 +44,7 @@ describe('<black-hole-view> interaction', () => {
     expect(other.distance).toBe(30);
     const events = await context.page.evaluate(() => window.cameraEvents.one);
     expect(events.length).toBeGreaterThan(0);
-    expect(events.at(-1)).toEqual({ distance: after.distance, inclination: after.inclination, azimuth: after.azimuth, source: 'user-interaction' });
+    expect(events.at(-1)).toMatchObject({ distance: after.distance, inclination: after.inclination, azimuth: after.azimuth, source: 'user-interaction' });
   });
 
   it('lets a plain wheel scroll the page (and says how to zoom); Ctrl + wheel zooms', async () => {
@@ -214,13 +215,9 @@ describe('<black-hole-view> interaction', () => {
 
   it('saves the current frame as a full-resolution PNG, even in the middle of a move', async () => {
     const { page } = context;
-    const at = await centre(page, 'two');
-    await page.mouse.move(at.x, at.y);
-    await page.mouse.down();
-    await page.mouse.move(at.x + 30, at.y, { steps: 2 });
-    await page.mouse.up();
     const result = await page.evaluate(async () => {
       const view = document.getElementById('two');
+      view.moveCamera({ azimuth: 3 }); // a step of an orbit, as a drag makes: half resolution until it settles
       const movingRatio = view.renderer.options.pixelRatio;
       const blob = await view.toBlob();
       const bitmap = await createImageBitmap(blob);

@@ -8,9 +8,10 @@ import { measureAccuracy } from '../../bench/accuracy.js';
 import { BENCH_SCENES } from '../../bench/scenes.js';
 
 const GRID = { width: 40, height: 24 };
-/** The image-space sky error 'high' must stay under: ≈ 0.01 px at 1080p with a 60° view. */
-const HIGH_SKY_LIMIT = 1e-5;
-const DEFAULT_GAIN = 10;
+/** The image-space sky error 'high' must stay under (measured on this grid: 4.2e-7 at worst, near camera). */
+const HIGH_SKY_LIMIT = 5e-7;
+/** How many times more accurate 'default' is than 'seed' (measured on this grid: 80× at worst, the full disk's sky). */
+const DEFAULT_GAIN = 75;
 
 describe.each(Object.keys(BENCH_SCENES))('%s', (scene) => {
   const measured = Object.fromEntries(['seed', 'draft', 'default', 'high'].map((q) => [q, measureAccuracy(BENCH_SCENES[scene], q, GRID)]));
