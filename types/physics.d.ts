@@ -175,3 +175,18 @@ export function decodeDirection(r: number, g: number, b: number, a: number): Vec
 export function estimateSteps(camera: Camera, quality: Quality, disk: Partial<DiskParameters> | null, cols?: number, rows?: number): { mean: number; max: number };
 export function wavefronts(v: number, count: number, period?: number): { cx: number; cy: number; r: number; t: number }[];
 export function aberrate(thetaSource: number, beta: number): { theta: number; doppler: number };
+
+// The disk's shift split into its parts (src/physics/diskShift.js)
+export interface RingShift {
+  phi: number;
+  g: number;
+  gravitational: number;
+  doppler: number;
+}
+export function towardsCamera(inclination: number): Vec3;
+export function ringShift(r: number, inclination: number, phi: number): RingShift;
+export function ringShifts(r: number, inclination: number, samples?: number): RingShift[];
+export function beamingContrast(r: number, inclination: number, power?: number): number;
+export function beamingContrastClosedForm(r: number, inclination: number, power?: number): number;
+export function thinDiskPeakRadius(inner: number): number;
+export function thinDiskTemperature(r: number, inner: number): number;

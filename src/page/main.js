@@ -15,6 +15,11 @@ import * as aberrationFigure from '../../figures/aberration.js';
 import * as diskMapFigure from '../../figures/diskMap.js';
 import * as flatCurvedFigure from '../../figures/flatCurved.js';
 import * as sphereFigure from '../../figures/sphereGeodesics.js';
+import * as shadowSizeFigure from '../../figures/shadowSize.js';
+import * as rayPlaneFigure from '../../figures/rayPlane.js';
+import * as diskShiftsFigure from '../../figures/diskShifts.js';
+import { fillNumbers } from './numbers.js';
+import { keepSvgTextReadable, scaleSvgText } from './svgText.js';
 import { measurePresetCosts } from './measureCost.js';
 import { WebGLUnavailableError } from '../gl/renderer.js';
 import { PARAMETERS, control, readState, writeState } from './params.js';
@@ -30,6 +35,7 @@ function setState(change) {
   const off = ['doppler', 'beaming', 'gravitationalRedshift'].filter((name) => !state[name]);
   document.getElementById('shift-view').setAttribute('effects', off.map((name) => `-${name}`).join(' '));
   for (const figure of mounted) figure.update(state);
+  fillNumbers(state);
 }
 
 /** Mount `module` into `element` the first time it scrolls into view. */
@@ -39,6 +45,7 @@ function mountWhenVisible(element, module, then) {
     observer.disconnect();
     const figure = module.mount(element, state);
     mounted.push(figure);
+    scaleSvgText(element);
     then?.(figure);
   });
   observer.observe(element);
@@ -78,6 +85,7 @@ hero.addEventListener('black-hole-camera', (event) => {
   writeState(state);
 });
 setState({});
+keepSvgTextReadable(document.querySelectorAll('.figure-body'));
 
 mountWhenVisible(document.getElementById('figure-sphere-plot'), sphereFigure);
 mountWhenVisible(document.getElementById('figure-flat-curved-plot'), flatCurvedFigure);
@@ -85,6 +93,9 @@ mountWhenVisible(document.getElementById('figure-impact-plot'), impactFigure);
 mountWhenVisible(document.getElementById('figure-side-plot'), sideViewFigure);
 mountWhenVisible(document.getElementById('figure-wavefronts-plot'), wavefrontsFigure);
 mountWhenVisible(document.getElementById('figure-aberration-plot'), aberrationFigure);
+mountWhenVisible(document.getElementById('figure-shadow-size-plot'), shadowSizeFigure);
+mountWhenVisible(document.getElementById('figure-ray-plane-plot'), rayPlaneFigure);
+mountWhenVisible(document.getElementById('figure-disk-shifts-plot'), diskShiftsFigure);
 mountWhenVisible(document.getElementById('figure-disk-map-plot'), diskMapFigure);
 mountWhenVisible(document.getElementById('figure-accuracy-plot'), accuracyFigure);
 const button = document.getElementById('measure-cost');

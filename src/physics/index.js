@@ -14,3 +14,4 @@ export { planckChromaticity, acesTonemap, srgbEncode, PLANCK_T_MIN, PLANCK_T_MAX
 export { encodeDirection, decodeDirection } from './encode.js';
 export { estimateSteps } from './estimate.js';
 export { wavefronts, aberrate } from './doppler.js';
+export { ringShift, ringShifts, beamingContrast, beamingContrastClosedForm, thinDiskPeakRadius, thinDiskTemperature, towardsCamera } from './diskShift.js';

@@ -1,5 +1,6 @@
 // Golden screenshots of each figure at a fixed size (the live cost figure
-// aside: its numbers are timings). `npm run test:update` rewrites them; a
+// aside: its numbers are timings), and of a few on a phone-sized screen,
+// where the labels keep their size (src/page/svgText.js). `npm run test:update` rewrites them; a
 // failure writes actual, expected and diff PNGs to tests/output/figures/.
 
 import fs from 'node:fs';
@@ -13,17 +14,21 @@ import { ROOT } from './server.js';
 
 const PIXEL_THRESHOLD = 0.1;
 const MAX_MISMATCH_FRACTION = 0.005;
-const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-map'];
+const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map'];
+const SIZES = [
+  { name: 'desktop', viewport: { width: 720, height: 900, deviceScaleFactor: 1 }, ids: FIGURES, suffix: '' },
+  { name: 'phone', viewport: { width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true }, ids: ['figure-impact', 'figure-shadow-size', 'figure-disk-shifts', 'figure-disk-map'], suffix: '-phone' },
+];
 const DIR = path.join(ROOT, 'tests/goldens/figures');
 const OUT = path.join(ROOT, 'tests/output/figures');
 const UPDATE = process.env.UPDATE_GOLDENS === '1';
 
 describe('figure goldens', () => {
-  it.each([FIGURES])('match at 720 px wide', async (...ids) => {
+  it.each(SIZES)('match on a $name screen', async ({ viewport, ids, suffix }) => {
     const browser = await connect();
     const page = await browser.newPage();
     try {
-      await page.setViewport({ width: 720, height: 900, deviceScaleFactor: 1 });
+      await page.setViewport(viewport);
       await page.goto(`${inject('serverUrl')}/dist/index.html`);
       await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
       // Mount every figure first and let the fonts settle, so nothing moves while the shots are taken.
@@ -34,7 +39,7 @@ describe('figure goldens', () => {
       await page.evaluate(() => document.fonts.ready);
       for (const id of ids) {
         const shot = PNG.sync.read(await (await page.$(`#${id} .figure-body`)).screenshot());
-        const file = path.join(DIR, `${id}.png`);
+        const file = path.join(DIR, `${id}${suffix}.png`);
         if (UPDATE) {
           fs.writeFileSync(file, PNG.sync.write(shot));
           continue;
@@ -46,7 +51,7 @@ describe('figure goldens', () => {
         const mismatched = pixelmatch(shot.data, expected.data, diff.data, shot.width, shot.height, { threshold: PIXEL_THRESHOLD });
         if (mismatched / (shot.width * shot.height) > MAX_MISMATCH_FRACTION) {
           fs.mkdirSync(OUT, { recursive: true });
-          for (const [suffix, png] of [['actual', shot], ['expected', expected], ['diff', diff]]) fs.writeFileSync(path.join(OUT, `${id}-${suffix}.png`), PNG.sync.write(png));
+          for (const [kind, png] of [['actual', shot], ['expected', expected], ['diff', diff]]) fs.writeFileSync(path.join(OUT, `${id}${suffix}-${kind}.png`), PNG.sync.write(png));
         }
         expect(mismatched / (shot.width * shot.height), `${id}: see tests/output/figures/`).toBeLessThanOrEqual(MAX_MISMATCH_FRACTION);
       }

@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { connect } from './harness.js';
 
-const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-map'];
+const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map'];
 
 describe('the page’s figures', () => {
   it('all mount, with finite geometry and a text alternative, and follow their controls', async () => {
@@ -26,7 +26,7 @@ describe('the page’s figures', () => {
         expect(svg.title.length, id).toBeGreaterThan(20);
         expect(await page.$eval(`#${id} figcaption`, (el) => el.textContent.trim().length), id).toBeGreaterThan(40);
       }
-      // The speed slider redraws figures 5 and 6; the camera height figure 4; the inclination figure 7.
+      // The speed slider redraws the wavefront and aberration figures; the camera height the side view; the inclination the disk map and the shift parts.
       const title = (id) => page.$eval(`#${id} svg title`, (el) => el.textContent);
       const set = (name, value) => page.evaluate((n, v) => {
         const input = document.querySelector(`input[name="${n}"]`);
@@ -40,6 +40,10 @@ describe('the page’s figures', () => {
       expect(await title('figure-side')).toMatch(/2\.5 above/);
       await set('inclination', 30);
       expect(await title('figure-disk-map')).toMatch(/inclination 30°/);
+      expect(await title('figure-disk-shifts')).toMatch(/inclination 30°/);
+      // The prose's contrast number follows the same slider, computed by the physics core.
+      expect(await page.$eval('[data-number="map-inclination"]', (el) => el.textContent)).toBe('30');
+      expect(await page.$eval('[data-number="contrast-map"]', (el) => el.textContent)).toBe((((1 + 0.5 * Math.sin(Math.PI / 6)) / (1 - 0.5 * Math.sin(Math.PI / 6))) ** 3).toFixed(0));
       expect(await page.evaluate(() => location.search)).toBe('?height=2.5&v=0.8&inclination=30');
       expect(problems).toEqual([]);
     } finally {

@@ -1,4 +1,4 @@
-// Figure 3 as a reader uses it: dragging the slider's handle with real
+// The impact-parameter figure as a reader uses it: dragging the slider's handle with real
 // pointer events through bc flips the highlighted ray's fate exactly where
 // the physics says (b < bc falls in), the arrow keys step finely near bc,
 // and a URL with b restores the same state.

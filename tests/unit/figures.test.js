@@ -5,7 +5,7 @@ import { FAN, PEAK, effectivePotential, photonPath, turningPoint } from '../../f
 import { accuracyCurves } from '../../figures/accuracyData.js';
 import { allFinite } from '../stability/scan.js';
 
-describe('figure 3: impact parameter', () => {
+describe('the impact-parameter figure', () => {
   it('flips the fate exactly at bc', () => {
     for (const eps of [1e-3, 1e-5]) {
       expect(photonPath(B_CRIT * (1 - eps)).fate).toBe('falls in');
@@ -90,7 +90,7 @@ describe('figures 1, 2, 4 and 7', async () => {
   const { exactRay } = await import('../../src/physics/exact.js');
   const { traceRay } = await import('../../src/physics/integrator.js');
 
-  it('figure 1 bends its ray as the exact orbit does', () => {
+  it('the flat-and-curved figure bends its ray as the exact orbit does', () => {
     const { curved } = flatAndCurved();
     expect(allFinite(curved)).toBe(true);
     const r0 = Math.hypot(60, IMPACT);
@@ -102,7 +102,7 @@ describe('figures 1, 2, 4 and 7', async () => {
     expect(Math.abs(Math.atan2(Math.sin(angle - expected), Math.cos(angle - expected)))).toBeLessThan(1e-8);
   });
 
-  it('figure 2’s walkers start apart and meet at the pole', () => {
+  it('the globe figure’s walkers start apart and meet at the pole', () => {
     const a = meridian(-0.22);
     const b = meridian(0.22);
     expect(Math.hypot(a[0][0] - b[0][0], a[0][1] - b[0][1])).toBeGreaterThan(40);
@@ -110,7 +110,7 @@ describe('figures 1, 2, 4 and 7', async () => {
     expect(a.at(-1)[1]).toBeCloseTo(b.at(-1)[1], 9);
   });
 
-  it('figure 4 sorts its rays as traceRay does: far-side rays come over the top or from under', () => {
+  it('the side view sorts its rays as traceRay does: far-side rays come over the top or from under', () => {
     const rays = sideViewRays(1.2);
     const far = rays.filter((r) => r.kind === 'far');
     expect(far.some((r) => r.from === 'above')).toBe(true);
@@ -120,7 +120,7 @@ describe('figures 1, 2, 4 and 7', async () => {
     expect(allFinite(rays.map((r) => r.path))).toBe(true);
   });
 
-  it('figure 7 brightens and blues the approaching side, within the oracle’s bounds at the ISCO', () => {
+  it('the disk map brightens and blues the approaching side, within the oracle’s bounds at the ISCO', () => {
     const patches = diskMap(85);
     const left = patches.filter((p) => p.x < -2.5 && Math.abs(p.z) < 1.5);
     const right = patches.filter((p) => p.x > 2.5 && Math.abs(p.z) < 1.5);

@@ -1,0 +1,30 @@
+// Every number the article's prose quotes, computed by the physics core at
+// load (and again when the parameter it depends on changes), so the text and
+// the code cannot disagree. In index.html: <span data-number="name"></span>.
+
+import { DISK_DEFAULTS } from '../physics/constants.js';
+import { beamingContrast, thinDiskPeakRadius } from '../physics/diskShift.js';
+import { shadowAngularRadius } from '../physics/shadow.js';
+
+const DEG = 180 / Math.PI;
+const HERO_R0 = 20;
+
+/** name → (state) → the text shown. */
+export const NUMBERS = {
+  'seed-shadow-excess': () => (100 * (shadowAngularRadius(HERO_R0, 'coordinate') / shadowAngularRadius(HERO_R0, 'static') - 1)).toFixed(1),
+  'shadow-20-degrees': () => (shadowAngularRadius(HERO_R0) * DEG).toFixed(2),
+  'peak-radius': () => thinDiskPeakRadius(DISK_DEFAULTS.inner).toFixed(1),
+  'contrast-edge-on': () => beamingContrast(DISK_DEFAULTS.inner, 90).toFixed(0),
+  'map-inclination': (state) => String(state.inclination),
+  'contrast-map': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination).toFixed(0),
+  'contrast-map-bolometric': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination, 4).toFixed(0),
+};
+
+/** Fills every [data-number] under `root`; an unknown name is an error, not a blank. */
+export function fillNumbers(state, root = document) {
+  for (const el of root.querySelectorAll('[data-number]')) {
+    const compute = NUMBERS[el.dataset.number];
+    if (!compute) throw new Error(`data-number="${el.dataset.number}": no such number in src/page/numbers.js`);
+    el.textContent = compute(state);
+  }
+}

@@ -1,0 +1,108 @@
+// The disk's shift in parts, the new figures' data, and the numbers the
+// article quotes, each against an independent closed form.
+
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { B_CRIT, DISK_DEFAULTS } from '../../src/physics/constants.js';
+import { beamingContrast, beamingContrastClosedForm, ringShift, thinDiskPeakRadius, thinDiskTemperature } from '../../src/physics/diskShift.js';
+import { diskRedshift } from '../../src/physics/redshift.js';
+import { shadowCurves, coordinateExcess } from '../../figures/shadowSizeData.js';
+import { rayInPlane } from '../../figures/rayPlaneData.js';
+import { shiftCurves } from '../../figures/diskShiftsData.js';
+import { NUMBERS } from '../../src/page/numbers.js';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+
+describe('the disk’s shift in parts', () => {
+  it('splits g into a gravitational factor √(1 − 1/r) and a Doppler factor whose product is diskRedshift', () => {
+    for (const [r, i, phi] of [[3, 70, 0.3], [6, 30, 2], [11, 89, 4.4]]) {
+      const s = ringShift(r, i, phi);
+      expect(s.gravitational).toBeCloseTo(Math.sqrt(1 - 1 / r), 15);
+      expect(s.gravitational * s.doppler).toBeCloseTo(s.g, 15);
+      const c = [0, Math.cos((i * Math.PI) / 180), Math.sin((i * Math.PI) / 180)];
+      expect(s.g).toBe(diskRedshift([r * Math.cos(phi), 0, r * Math.sin(phi)], c.map((x) => -x)));
+    }
+  });
+
+  it('gives the beaming contrast of the closed form ((1 + β sin i)/(1 − β sin i))³: 27 edge-on at the ISCO', () => {
+    expect(beamingContrast(3, 90)).toBeCloseTo(27, 12);
+    for (const i of [10, 45, 70, 84]) {
+      for (const r of [3, 6, 12]) expect(beamingContrast(r, i) / beamingContrastClosedForm(r, i) - 1).toBeLessThan(1e-12);
+    }
+    expect(beamingContrast(3, 70, 4)).toBeCloseTo(((1 + 0.5 * Math.sin((70 * Math.PI) / 180)) / (1 - 0.5 * Math.sin((70 * Math.PI) / 180))) ** 4, 10);
+  });
+
+  it('puts the zero-torque thin disk’s hottest ring at 49/36 of its inner edge (found here by a search)', () => {
+    let lo = 3.0001;
+    let hi = 30;
+    for (let k = 0; k < 200; k++) {
+      const a = lo + (hi - lo) / 3;
+      const b = hi - (hi - lo) / 3;
+      if (thinDiskTemperature(a, 3) < thinDiskTemperature(b, 3)) lo = a;
+      else hi = b;
+    }
+    expect(thinDiskPeakRadius(3)).toBeCloseTo((lo + hi) / 2, 6); // a search on a smooth peak finds it to ~√ε
+    expect(thinDiskPeakRadius(3)).toBeCloseTo(4.0833, 4);
+  });
+
+  it('the shift figure’s curves: a flat gravitational factor, g least at 0° and greatest at 180°', () => {
+    const { points, contrast } = shiftCurves(70);
+    expect(new Set(points.map((p) => p.gravitational)).size).toBe(1);
+    const gs = points.map((p) => p.g);
+    expect(gs.indexOf(Math.min(...gs))).toBe(0);
+    expect(points[gs.indexOf(Math.max(...gs))].degrees).toBeCloseTo(180, 9);
+    expect(contrast).toBeCloseTo(beamingContrastClosedForm(3, 70), 10);
+  });
+});
+
+describe('the new figures’ data', () => {
+  it('shadow size: the static curve is Synge’s formula; the coordinate camera’s shadow is 2.6% wider at r0 = 20', () => {
+    const { static: curve, coordinate } = shadowCurves();
+    for (const p of curve.filter((q) => q.r0 >= 1.5)) {
+      expect(p.degrees).toBeCloseTo((Math.asin((B_CRIT * Math.sqrt(1 - 1 / p.r0)) / p.r0) * 180) / Math.PI, 10);
+    }
+    for (const p of curve.filter((q) => q.r0 < 1.5)) expect(p.degrees).toBeGreaterThan(90);
+    expect(coordinate.every((p) => Number.isFinite(p.degrees))).toBe(true);
+    expect(coordinateExcess(20)).toBeCloseTo(0.0257, 3);
+  });
+
+  it('ray plane: the ray meets the disk plane only at φ0 + kπ, on the line where the planes cut', () => {
+    const data = rayInPlane();
+    expect(data.fate).toBe('escaped');
+    expect(data.crossings.length).toBe(3);
+    for (const c of data.crossings) {
+      const angle = Math.atan2(c.y, c.x) - c.phi;
+      expect(Math.abs(Math.atan2(Math.sin(angle), Math.cos(angle)))).toBeLessThan(1e-9);
+      expect(Math.hypot(c.x, c.y)).toBeCloseTo(c.r, 9);
+    }
+    expect(data.crossings.map((c) => c.k)).toEqual([0, 1, 2]);
+  });
+});
+
+describe('the numbers the article quotes', () => {
+  const html = fs.readFileSync(path.join(ROOT, 'index.html'), 'utf8');
+  const state = { inclination: 70 };
+
+  it('are all computed, and all used', () => {
+    const used = new Set([...html.matchAll(/data-number="([^"]+)"/g)].map((m) => m[1]));
+    expect([...used].sort()).toEqual(Object.keys(NUMBERS).sort());
+  });
+
+  it('agree with closed forms computed here', () => {
+    const deg = Math.PI / 180;
+    const synge = (r0) => Math.asin((B_CRIT * Math.sqrt(1 - 1 / r0)) / r0);
+    const flat = (r0) => Math.asin(1 / (r0 * Math.sqrt(1 / B_CRIT ** 2 + 1 / r0 ** 3)));
+    expect(NUMBERS['seed-shadow-excess'](state)).toBe((100 * (flat(20) / synge(20) - 1)).toFixed(1));
+    expect(NUMBERS['seed-shadow-excess'](state)).toBe('2.6');
+    expect(NUMBERS['shadow-20-degrees'](state)).toBe((synge(20) / deg).toFixed(2));
+    expect(NUMBERS['contrast-edge-on'](state)).toBe('27');
+    const b = 0.5 * Math.sin(70 * deg);
+    expect(NUMBERS['contrast-map'](state)).toBe((((1 + b) / (1 - b)) ** 3).toFixed(0));
+    expect(NUMBERS['contrast-map'](state)).toBe('21');
+    expect(NUMBERS['contrast-map-bolometric'](state)).toBe((((1 + b) / (1 - b)) ** 4).toFixed(0));
+    expect(NUMBERS['peak-radius'](state)).toBe(((49 / 36) * DISK_DEFAULTS.inner).toFixed(1));
+    expect(NUMBERS['map-inclination']({ inclination: 45 })).toBe('45');
+  });
+});
