@@ -2,7 +2,7 @@
 // `lensing` switch offers (twin: shaders/straight.glsl). The horizon is then
 // just a black ball of radius 1 and the disk a flat annulus.
 
-import { R_HORIZON } from './constants.js';
+import { ESCAPE_RADIUS, R_HORIZON } from './constants.js';
 import { addScaled, dot, length, normalize } from './vec3.js';
 
 export function marchStraight(origin, direction, { record } = {}) {
@@ -30,6 +30,6 @@ export function marchStraight(origin, direction, { record } = {}) {
     velocity: d,
     skyDirection: hits ? null : d,
     diskCrossings,
-    path: record ? [[...origin], hits ? end : addScaled(origin, d, 40)] : undefined,
+    path: record ? [[...origin], hits ? end : addScaled(origin, d, ESCAPE_RADIUS)] : undefined, // an escaping path drawn out to the escape radius
   };
 }

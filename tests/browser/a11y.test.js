@@ -6,18 +6,14 @@
 import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
-import { connect } from './harness.js';
+import { connect, trackProblems } from './harness.js';
 
 const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 const WCAG = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
 
 async function openArticle(browser, { webgl }) {
   const page = await browser.newPage();
-  const problems = [];
-  page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
-  page.on('console', (message) => {
-    if (message.type() === 'error') problems.push(`console: ${message.text()}`);
-  });
+  const problems = trackProblems(page);
   if (!webgl) {
     // As a browser with WebGL disabled behaves: no context of either kind.
     await page.evaluateOnNewDocument(() => {
@@ -78,7 +74,8 @@ describe('the article’s accessibility', () => {
       }
       // The SVG figures are drawn from the CPU physics and still follow their controls.
       const figures = await page.evaluate(() => [...document.querySelectorAll('figure .figure-body svg')].map((svg) => svg.outerHTML));
-      expect(figures.length).toBe(9);
+      expect(figures.length).toBe(await page.evaluate(() => document.querySelectorAll('figure .figure-body').length));
+      expect(figures.length).toBeGreaterThanOrEqual(12);
       for (const svg of figures) expect(svg).not.toMatch(/NaN|Infinity/);
       const before = await page.$eval('#figure-impact-plot', (el) => el.innerHTML);
       await page.focus('input[name="b"]');

@@ -12,7 +12,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { build } from 'vite';
 import { B_CRIT } from '../../src/physics/constants.js';
 import { deflectionFromInfinity } from '../../src/physics/exact.js';
-import { connect } from './harness.js';
+import { connect, trackProblems } from './harness.js';
 import { ROOT, startServer } from './server.js';
 
 const pkg = JSON.parse(fs.readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
@@ -100,11 +100,7 @@ describe(`the packed package, installed as ${pkg.name}`, () => {
     const { server, url } = await startServer(path.join(app, 'dist'));
     const browser = await connect();
     const page = await browser.newPage();
-    const problems = [];
-    page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
-    page.on('console', (message) => {
-      if (message.type() === 'error') problems.push(`console: ${message.text()}`);
-    });
+    const problems = trackProblems(page);
     try {
       await page.goto(`${url}/index.html`);
       await page.waitForFunction('window.harnessReady === true');

@@ -4,15 +4,11 @@
 
 import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
-import { connect } from './harness.js';
+import { connect, trackProblems } from './harness.js';
 
 async function open(browser, file) {
   const page = await browser.newPage();
-  const problems = [];
-  page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
-  page.on('console', (message) => {
-    if (['error', 'warn'].includes(message.type())) problems.push(`${message.type()}: ${message.text()}`);
-  });
+  const problems = trackProblems(page, { warnings: true });
   page.on('requestfailed', (request) => problems.push(`request failed: ${request.url()}`));
   page.on('response', (response) => {
     if (response.status() >= 400) problems.push(`${response.status()}: ${response.url()}`);

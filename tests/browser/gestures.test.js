@@ -6,18 +6,14 @@
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
-import { connect } from './harness.js';
+import { connect, trackProblems } from './harness.js';
 
 // The views hold still (time is fixed or the reader prefers reduced motion),
 // so a frame is drawn only when something changes: one SwiftShader frame of a
 // few hundred ms would otherwise hold every scroll behind it.
 async function openArticle(browser, viewport) {
   const page = await browser.newPage();
-  const problems = [];
-  page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
-  page.on('console', (message) => {
-    if (message.type() === 'error') problems.push(`console: ${message.text()}`);
-  });
+  const problems = trackProblems(page);
   await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
   await page.setViewport(viewport);
   await page.goto(`${inject('serverUrl')}/dist/index.html?quality=draft`);

@@ -8,6 +8,20 @@ export async function connect() {
   return puppeteer.connect({ browserWSEndpoint: inject('browserEndpoint') });
 }
 
+/**
+ * Collects what should never happen on `page`: page errors and console errors
+ * (and warnings with `warnings: true`); returns the list, filled as they come.
+ */
+export function trackProblems(page, { warnings = false } = {}) {
+  const problems = [];
+  const kinds = warnings ? ['error', 'warn'] : ['error'];
+  page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
+  page.on('console', (message) => {
+    if (kinds.includes(message.type())) problems.push(`${message.type()}: ${message.text()}`);
+  });
+  return problems;
+}
+
 /** Opens `page` (a path under the repository root); `errors` collects page errors and console errors. */
 export async function openPage(browser, pagePath = '/tests/pages/render.html') {
   const page = await browser.newPage();

@@ -4,17 +4,13 @@
 
 import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
-import { connect } from './harness.js';
+import { connect, trackProblems } from './harness.js';
 
 describe('the article page', () => {
   it('loads, draws both figures from live numbers, and keeps its state in the URL', async () => {
     const browser = await connect();
     const page = await browser.newPage();
-    const problems = [];
-    page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
-    page.on('console', (message) => {
-      if (['error', 'warn'].includes(message.type())) problems.push(`${message.type()}: ${message.text()}`);
-    });
+    const problems = trackProblems(page, { warnings: true });
     const origin = inject('serverUrl');
     page.on('request', (request) => {
       if (!request.url().startsWith(origin) && !request.url().startsWith('data:')) problems.push(`outside request: ${request.url()}`);

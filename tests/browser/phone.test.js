@@ -5,7 +5,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
-import { connect } from './harness.js';
+import { connect, trackProblems } from './harness.js';
 
 const MIN_TARGET = 44; // px, a finger's target (WCAG 2.5.5, Apple's and Google's guidelines)
 const MIN_TEXT = 16;
@@ -15,11 +15,7 @@ describe('the article on a phone', () => {
   it('fits the screen, reads at 16 px and more, and takes a finger', async () => {
     const browser = await connect();
     const page = await browser.newPage();
-    const problems = [];
-    page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
-    page.on('console', (message) => {
-      if (message.type() === 'error') problems.push(`console: ${message.text()}`);
-    });
+    const problems = trackProblems(page);
     try {
       await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
       await page.setViewport({ width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
