@@ -24,7 +24,7 @@ import { impactParameter, traceRay } from '../src/physics/integrator.js';
 import { resolveQuality } from '../src/physics/presets.js';
 import { planeOf } from '../src/physics/plane.js';
 import { addScaled, cross, dot, length, normalize, scale, sub } from '../src/physics/vec3.js';
-import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from '../src/gl/options.js';
+import { resolveScene } from '../src/physics/scene.js';
 
 export const NEAR_CRITICAL = 1e-3;
 const CROSSING_MAX_R = 40;
@@ -99,9 +99,8 @@ const percentile = (values, q) => {
 
 /** Errors and step counts of `quality` on a width×height grid of the scene. */
 export function measureAccuracy(sceneOptions, quality, { width = 48, height = 27 } = {}) {
-  const opts = mergeOptions(DEFAULT_OPTIONS, { ...sceneOptions, quality });
-  const scene = validateOptions(opts);
-  const camera = { ...opts.camera, model: scene.cameraModel };
+  const scene = resolveScene({ ...sceneOptions, quality });
+  const { camera } = scene;
   const pixelAngle = (2 * Math.tan((camera.fov * Math.PI) / 360)) / height;
   const sky = [];
   const crossing = [[], []];

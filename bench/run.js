@@ -12,7 +12,7 @@ import { fileURLToPath } from 'node:url';
 import { launchChrome } from '../tests/browser/chrome.js';
 import { startServer } from '../tests/browser/server.js';
 import { PRESET_NAMES } from '../src/physics/presets.js';
-import { EFFECT_NAMES } from '../src/gl/options.js';
+import { EFFECT_NAMES } from '../src/physics/scene.js';
 import { measureAccuracy } from './accuracy.js';
 import { BENCH_SCENES, BENCH_SIZE } from './scenes.js';
 

@@ -54,9 +54,10 @@ vec3 enterSphere(vec3 p, vec3 v, float h2, float r0) {
 
 #endif
 
-// The exact fate of a ray leaving radius r0 with b² = h²/(1 − h²/r0³) (article §3):
-// below bc nothing turns it round, so it falls in if it starts inward; above bc
-// it turns on its own side of the photon sphere. True for "falls in".
-bool exactFate(float r0, bool inward, float b2) {
-  return b2 < B_CRIT * B_CRIT ? inward : r0 <= R_PHOTON;
+// The exact fate of a ray leaving radius r0 with impact parameter b (article §3;
+// twin: exactFate in src/physics/integrator.js, which names the fate where this
+// answers "falls in"): below bc nothing turns it round, so it falls in if it
+// starts inward; above bc it turns on its own side of the photon sphere.
+bool exactFate(float r0, bool inward, float b) {
+  return b < B_CRIT ? inward : r0 <= R_PHOTON;
 }

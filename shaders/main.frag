@@ -55,7 +55,7 @@ void main() {
   vec3 hv = cross(p, v);
   float h2 = dot(hv, hv);
   float r0 = length(p);
-  bool fallsIn = exactFate(r0, dot(p, v) < 0.0, h2 / (1.0 - h2 / (r0 * r0 * r0)));
+  bool fallsIn = exactFate(r0, dot(p, v) < 0.0, sqrt(h2 / (1.0 - h2 / (r0 * r0 * r0))));
   if (m.fate != FATE_UNDECIDED && (m.fate == FATE_HORIZON) != fallsIn) m.fate = FATE_UNDECIDED;
 #endif
 

@@ -5,7 +5,7 @@ import { defineBlackHoleView } from './gl/element.js';
 
 export { createBlackHole, WebGLUnavailableError } from './gl/renderer.js';
 export { ShaderCompileError } from './gl/program.js';
-export { DEFAULT_OPTIONS, EFFECT_NAMES, EFFECT_DEFAULTS, OUTPUTS } from './gl/options.js';
+export { DEFAULT_OPTIONS, EFFECT_NAMES, EFFECT_DEFAULTS, OUTPUTS } from './physics/scene.js';
 export { PRESET_NAMES, QUALITY_PRESETS } from './physics/presets.js';
 export { defineBlackHoleView };
 

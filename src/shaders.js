@@ -5,15 +5,14 @@
 // includes). The uniforms it reads are listed in shaders/uniforms.glsl.
 
 import { sceneDefines } from './gl/defines.js';
-import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from './gl/options.js';
+import { resolveScene } from './physics/scene.js';
 import { SHADER_FILES, fragmentSource, resolveIncludes, vertexSource } from './gl/shaderSource.js';
 
 export { SHADER_FILES, resolveIncludes };
 
 /** { vertex, fragment, defines, key } of the program createBlackHole would compile for `options`. */
 export function shaderSources(options = {}) {
-  const opts = mergeOptions(DEFAULT_OPTIONS, options);
-  const scene = validateOptions(opts);
-  const { header, key } = sceneDefines(opts, scene);
+  const scene = resolveScene(options);
+  const { header, key } = sceneDefines(scene.options, scene);
   return { vertex: vertexSource(), fragment: fragmentSource(header), defines: header, key };
 }

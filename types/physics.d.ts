@@ -190,3 +190,25 @@ export function beamingContrast(r: number, inclination: number, power?: number):
 export function beamingContrastClosedForm(r: number, inclination: number, power?: number): number;
 export function thinDiskPeakRadius(inner: number): number;
 export function thinDiskTemperature(r: number, inner: number): number;
+
+// The scene: options, defaults, validation, resolution (src/physics/scene.js)
+import type { BlackHoleOptions, EffectName, Effects, Output, ResolvedOptions } from './index.js';
+export const DEFAULT_OPTIONS: Readonly<ResolvedOptions>;
+export const EFFECT_DEFAULTS: Readonly<Effects>;
+export const EFFECT_NAMES: readonly EffectName[];
+export const OUTPUTS: readonly Output[];
+export function mergeOptions(current: ResolvedOptions, partial?: BlackHoleOptions): ResolvedOptions;
+export function validateOptions(options: ResolvedOptions): { quality: ResolvedQuality; cameraModel: CameraModel; basis: { forward: Vec3; right: Vec3; up: Vec3 }; r0: number };
+export interface ResolvedScene {
+  options: ResolvedOptions;
+  quality: ResolvedQuality;
+  cameraModel: CameraModel;
+  camera: ResolvedOptions['camera'] & { model: CameraModel };
+  basis: { forward: Vec3; right: Vec3; up: Vec3 };
+  r0: number;
+  /** null when the disk effect is off. */
+  disk: Readonly<DiskParameters> | null;
+  /** 1/√(1 − 1/r0): the static camera's share of every g. */
+  observerFactorInv: number;
+}
+export function resolveScene(partial?: BlackHoleOptions, base?: ResolvedOptions): ResolvedScene;

@@ -8,7 +8,7 @@ import { DISK_DEFAULTS } from '../physics/constants.js';
 import { CAMERA_DEFAULTS } from '../physics/camera.js';
 import { ORBIT_DEFAULTS } from '../physics/orbit.js';
 import { PRESET_NAMES } from '../physics/presets.js';
-import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS } from './options.js';
+import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS } from '../physics/scene.js';
 
 /** How the element treats gestures: see README, "Gestures". */
 export const CONTROLS = Object.freeze(['cooperative', 'greedy', 'none']);

@@ -6,7 +6,7 @@
 
 import { B_CRIT, ESCAPE_RADIUS, MASS, R_HORIZON, R_ISCO, R_PHOTON, SHEAR_PERIOD } from '../physics/constants.js';
 import { PLANCK_T_MAX, PLANCK_T_MIN } from '../physics/color.js';
-import { EFFECT_NAMES } from './options.js';
+import { EFFECT_NAMES } from '../physics/scene.js';
 
 /** A JS number as a GLSL float literal (always with a decimal point or exponent). */
 export function glslFloat(x) {

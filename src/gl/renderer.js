@@ -4,9 +4,8 @@
 // changes recompile (or hit the cache).
 
 import { createBufferInfoFromArrays, createProgramInfoFromProgram, setUniforms } from 'twgl.js';
-import { R_HORIZON } from '../physics/constants.js';
 import { sceneDefines } from './defines.js';
-import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from './options.js';
+import { resolveScene } from '../physics/scene.js';
 import { PROGRAM_CACHE_SIZE, createProgramCache, startProgram } from './program.js';
 import { fragmentSource, vertexSource } from './shaderSource.js';
 import { shearClocks } from './shear.js';
@@ -27,8 +26,8 @@ export function createBlackHole(canvas, options = {}) {
   if (!canvas || typeof canvas.getContext !== 'function') {
     throw new TypeError('createBlackHole: the first argument must be a <canvas> element');
   }
-  let opts = mergeOptions(DEFAULT_OPTIONS, options);
-  let scene = validateOptions(opts);
+  let scene = resolveScene(options);
+  let opts = scene.options;
   const gl = canvas.getContext('webgl2', {
     // An alpha channel the 'direction' output can use; colour frames write alpha = 1.
     alpha: true,
@@ -149,7 +148,7 @@ export function createBlackHole(canvas, options = {}) {
       uTanHalfFov: tanHalfFov,
       uPixelAngle: (2 * tanHalfFov) / height,
       uExposure: opts.exposure,
-      uObserverFactorInv: 1 / Math.sqrt(1 - R_HORIZON / scene.r0),
+      uObserverFactorInv: scene.observerFactorInv,
       uDiskInner: disk.inner,
       uDiskOuter: disk.outer,
       uDiskHalfThickness: disk.halfThickness,
@@ -196,10 +195,9 @@ export function createBlackHole(canvas, options = {}) {
     stats,
     gl,
     set(partial) {
-      const merged = mergeOptions(opts, partial);
-      const resolved = validateOptions(merged); // throws before anything changes
-      opts = merged;
+      const resolved = resolveScene(partial, opts); // throws before anything changes
       scene = resolved;
+      opts = resolved.options;
       current = null;
       return renderer;
     },

@@ -15,3 +15,4 @@ export { encodeDirection, decodeDirection } from './encode.js';
 export { estimateSteps } from './estimate.js';
 export { wavefronts, aberrate } from './doppler.js';
 export { ringShift, ringShifts, beamingContrast, beamingContrastClosedForm, thinDiskPeakRadius, thinDiskTemperature, towardsCamera } from './diskShift.js';
+export { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS, mergeOptions, validateOptions, resolveScene } from './scene.js';

@@ -157,7 +157,7 @@ export function traceRay(origin, direction, options = {}) {
  * adaptive step, stopping inside the horizon or outward past `escapeRadius`
  * (twin: marchVerlet in verlet.glsl).
  */
-function marchVerlet(origin, direction, h2, rule, disk, { maxSteps, record, escapeRadius }) {
+export function marchVerlet(origin, direction, h2, rule, disk, { maxSteps, record, escapeRadius }) {
   let p = [...origin];
   let v = direction;
   const r0 = length(p);

@@ -5,7 +5,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { DISK_TIME_SCALE, SHEAR_PERIOD } from '../../src/physics/constants.js';
-import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/gl/options.js';
+import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/physics/scene.js';
 import { orbitPosition } from '../../src/physics/camera.js';
 import { renderInPage, usePage } from './harness.js';
 

@@ -3,7 +3,7 @@
 
 import { crossesDiskAnnulus, traceRay } from '../../src/physics/integrator.js';
 import { cameraRay } from '../../src/physics/camera.js';
-import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from '../../src/gl/options.js';
+import { resolveScene } from '../../src/physics/scene.js';
 
 /** Classes of the fate output: R = undecided, G = crossed the disk annulus, B = escaped. */
 export const fateBytes = (trace, disk) => [
@@ -15,15 +15,13 @@ export const fateBytes = (trace, disk) => [
 
 /** Every pixel's CPU trace for a scene, with the disk the scene uses. */
 export function traceScene(options, width, height) {
-  const opts = mergeOptions(DEFAULT_OPTIONS, options);
-  const scene = validateOptions(opts);
-  const camera = { ...opts.camera, model: scene.cameraModel };
-  const disk = opts.effects.disk ? opts.disk : null;
+  const scene = resolveScene(options);
+  const { camera, disk } = scene;
   const traces = [];
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
       const { origin, direction } = cameraRay(camera, width, height, x + 0.5, y + 0.5);
-      traces.push(traceRay(origin, direction, { quality: scene.quality, disk, lensing: opts.effects.lensing }));
+      traces.push(traceRay(origin, direction, { quality: scene.quality, disk, lensing: scene.options.effects.lensing }));
     }
   }
   return { traces, disk };

@@ -5,7 +5,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { buildDefines } from '../../src/gl/defines.js';
-import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/gl/options.js';
+import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/physics/scene.js';
 import { fragmentSource } from '../../src/gl/shaderSource.js';
 import { resolveQuality } from '../../src/physics/presets.js';
 import { preprocess } from './preprocess.js';

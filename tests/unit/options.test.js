@@ -1,7 +1,7 @@
 // Option validation: every bad input gets an error that names the option and
 // what it accepts. (The browser tests check the same through createBlackHole.)
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from '../../src/gl/options.js';
+import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from '../../src/physics/scene.js';
 import { parseAttributes, parseEffects } from '../../src/gl/attributes.js';
 
 const check = (partial) => validateOptions(mergeOptions(DEFAULT_OPTIONS, partial));

@@ -8,7 +8,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { ATTRIBUTE_TABLE, ELEMENT_EVENTS, VIEW_ATTRIBUTES, parseAttributes } from '../../src/gl/attributes.js';
-import { DEFAULT_OPTIONS } from '../../src/gl/options.js';
+import { DEFAULT_OPTIONS } from '../../src/physics/scene.js';
 import { CAMERA_DEFAULTS } from '../../src/physics/camera.js';
 import { ORBIT_DEFAULTS, clampOrbit, orbitPosition } from '../../src/physics/orbit.js';
 import { manifestText } from '../../scripts/manifest.mjs';
@@ -86,5 +86,18 @@ describe('the element’s attribute table', () => {
   it('clamps an orbit to its limits', () => {
     expect(clampOrbit({ distance: 0.5, inclination: -10, azimuth: 725 })).toEqual({ distance: 1.05, inclination: 0.5, azimuth: 5 });
     expect(clampOrbit({ distance: 1e9, inclination: 200, azimuth: -30 })).toEqual({ distance: 1e4, inclination: 179.5, azimuth: -30 });
+  });
+});
+
+describe('the type declarations', () => {
+  // Every name an entry point exports is declared in its .d.ts (and nothing declared is missing from it).
+  const declared = (file) => new Set([...read(file).matchAll(/^export (?:declare )?(?:const|function|class|let) (\w+)/gm)].map((m) => m[1]));
+  it.each([
+    ['src/index.js', 'types/index.d.ts'],
+    ['src/physics/index.js', 'types/physics.d.ts'],
+    ['src/shaders.js', 'types/shaders.d.ts'],
+  ])('%s matches %s', async (entry, types) => {
+    const exported = Object.keys(await import(`../../${entry}`));
+    expect([...declared(types)].sort()).toEqual(exported.sort());
   });
 });

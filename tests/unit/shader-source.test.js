@@ -2,7 +2,7 @@
 // and the twin rule (each GLSL function of the physics has its JS twin).
 import { describe, expect, it } from 'vitest';
 import { buildDefines, effectDefine, glslFloat } from '../../src/gl/defines.js';
-import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/gl/options.js';
+import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/physics/scene.js';
 import { SHADER_FILES, fragmentSource, resolveIncludes } from '../../src/gl/shaderSource.js';
 import { numberedExcerpt, ShaderCompileError } from '../../src/gl/program.js';
 import * as physics from '../../src/physics/index.js';
@@ -72,18 +72,42 @@ describe('define header', () => {
 });
 
 describe('the GLSL twin', () => {
-  // Function for function: each of these exists with the same name in shaders/ and src/physics/.
-  const TWINS = ['accel', 'stepSize', 'insideDiskSlab', 'distanceToSphere', 'enterSphere', 'localToCoordinate', 'coordinateToLocal',
-    'cameraRay', 'diskRedshift', 'orbitalSpeed', 'planckChromaticity', 'acesTonemap', 'srgbEncode', 'encodeDirection'];
-  const glsl = Object.values(SHADER_FILES).join('\n');
-  it.each(TWINS)('%s is defined in both', (name) => {
-    expect(glsl).toMatch(new RegExp(`\\b(float|vec3|vec4|bool)\\s+${name}\\s*\\(`));
-    expect(typeof physics[name]).toBe('function');
+  // File for file and function for function: each GLSL file of the physics, its JS twin module, and
+  // the functions defined under the same name in both.
+  const TWINS = {
+    'integrator.glsl': ['integrator.js', ['accel', 'insideDiskSlab', 'stepSize', 'distanceToSphere', 'enterSphere', 'exactFate']],
+    'verlet.glsl': ['integrator.js', ['marchVerlet']],
+    'plane.glsl': ['plane.js', ['rk4Step', 'planeStep', 'firstCrossing', 'skyAt', 'marchPlane']],
+    'straight.glsl': ['straight.js', ['marchStraight']],
+    'camera.glsl': ['camera.js', ['localToCoordinate', 'coordinateToLocal', 'cameraRay']],
+    'redshift.glsl': ['redshift.js', ['orbitalSpeed', 'diskRedshift']],
+    'color.glsl': ['color.js', ['planckChromaticity', 'acesTonemap', 'srgbEncode']],
+    'encode.glsl': ['encode.js', ['encodeDirection']],
+  };
+  const JS = import.meta.glob('../../src/physics/*.js', { eager: true });
+  const JS_TEXT = import.meta.glob('../../src/physics/*.js', { eager: true, query: '?raw', import: 'default' });
+  const RETURN_TYPES = '(?:float|int|bool|vec2|vec3|vec4|uvec3|ivec3|March|void)';
+  const cases = Object.entries(TWINS).flatMap(([file, [js, names]]) => names.map((name) => [name, file, js]));
+
+  it.each(cases)('%s is defined in %s and exported by src/physics/%s', (name, file, js) => {
+    expect(SHADER_FILES[file]).toMatch(new RegExp(`^${RETURN_TYPES}\\s+${name}\\s*\\(`, 'm'));
+    expect(typeof JS[`../../src/physics/${js}`][name], `${js} exports ${name}`).toBe('function');
   });
 
   it('each twin file points at the other', () => {
-    const pairs = { 'integrator.glsl': 'integrator.js', 'camera.glsl': 'camera.js', 'redshift.glsl': 'redshift.js', 'color.glsl': 'color.js' };
-    for (const [file, twin] of Object.entries(pairs)) expect(SHADER_FILES[file]).toContain(`src/physics/${twin}`);
+    for (const [file, [js]] of Object.entries(TWINS)) {
+      expect(SHADER_FILES[file], file).toContain(`src/physics/${js}`);
+      expect(JS_TEXT[`../../src/physics/${js}`], js).toContain(file);
+    }
+  });
+
+  it('every function of the physics’ GLSL files is a twin, or named here as the shader’s own', () => {
+    // Functions with no CPU twin: the shader's own texture, sky, disk light and shading.
+    const SHADER_ONLY = new Set(['crossesAnnulus']);
+    for (const [file, [, names]] of Object.entries(TWINS)) {
+      const defined = [...SHADER_FILES[file].matchAll(new RegExp(`^${RETURN_TYPES}\\s+(\\w+)\\s*\\(`, 'gm'))].map((m) => m[1]);
+      for (const name of defined) expect(names.includes(name) || SHADER_ONLY.has(name), `${file}: ${name}`).toBe(true);
+    }
   });
 });
 

@@ -1,10 +1,14 @@
-// The renderer's options: defaults, deep merging of partial updates, and
-// validation that names the option and the allowed values when input is bad.
+// A scene: the renderer's options, their defaults, deep merging of partial
+// updates, validation that names the option and the allowed values when input
+// is bad, and the resolved scene the shader and its CPU twin both draw from
+// (step rule, camera model and basis, disk, observer factor). Pure: the
+// renderer, the bench, the tests and the figures resolve a scene the same way.
 
-import { DISK_DEFAULTS, R_HORIZON, ESCAPE_RADIUS } from '../physics/constants.js';
-import { CAMERA_DEFAULTS, CAMERA_MODELS, cameraBasis } from '../physics/camera.js';
-import { resolveQuality } from '../physics/presets.js';
-import { length } from '../physics/vec3.js';
+import { DISK_DEFAULTS, R_HORIZON, ESCAPE_RADIUS } from './constants.js';
+import { CAMERA_DEFAULTS, CAMERA_MODELS, cameraBasis } from './camera.js';
+import { resolveQuality } from './presets.js';
+import { observerFactor } from './redshift.js';
+import { length } from './vec3.js';
 
 /**
  * Effect switches; each one becomes an EFFECT_* define when on, and the code
@@ -109,5 +113,27 @@ export function validateOptions(options) {
   }
   if (options.pixelRatio !== null) checkNumber(options.pixelRatio, 'pixelRatio', { min: 0, max: 16, open: true });
   return { quality, cameraModel: camera.model ?? quality.cameraModel, basis, r0 };
+}
+
+/**
+ * Options (partial, over the defaults) → the scene as both twins draw it:
+ * { options (merged), quality (resolved step rule), cameraModel, camera (with
+ * its model), basis, r0, disk (null when the disk is off), observerFactorInv
+ * (1/√(1 − 1/r0), the static camera's share of every g) }. Throws like
+ * validateOptions.
+ */
+export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
+  const options = mergeOptions(base, partial);
+  const { quality, cameraModel, basis, r0 } = validateOptions(options);
+  return {
+    options,
+    quality,
+    cameraModel,
+    camera: { ...options.camera, model: cameraModel },
+    basis,
+    r0,
+    disk: options.effects.disk ? options.disk : null,
+    observerFactorInv: 1 / observerFactor(r0),
+  };
 }
 
