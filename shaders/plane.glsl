@@ -35,14 +35,13 @@ vec3 skyAt(vec3 e1, vec3 e2, vec2 s, float phi) {
 }
 
 // Where the orbital plane meets y = 0: y(φ) ∝ e₁.y cos φ + e₂.y sin φ vanishes at
-// φ = first + kπ (twin: firstCrossing in src/physics/plane.js, which returns
-// { first, k }). Returns the first such φ after the start, or 1e30 when the
-// orbit lies in the disk plane and never crosses it.
-float firstCrossing(vec3 e1, vec3 e2) {
-  if (length(vec2(e1.y, e2.y)) < 1e-7) return 1e30;
+// φ = first + kπ (twin: firstCrossing in src/physics/plane.js). Returns
+// (first, k), k the index of the first crossing after the start; an orbit in
+// the disk plane never crosses it: first = 1e30, so no step ever lands.
+vec2 firstCrossing(vec3 e1, vec3 e2) {
+  if (length(vec2(e1.y, e2.y)) < 1e-7) return vec2(1e30, 0.0);
   float first = atan(e2.y, e1.y) + 1.5707963267948966;
-  float k = floor((1e-6 - first) / 3.141592653589793) + 1.0;
-  return first + k * 3.141592653589793;
+  return vec2(first, floor((1e-6 - first) / 3.141592653589793) + 1.0);
 }
 
 March marchPlane(vec3 origin, vec3 d) {
@@ -60,7 +59,10 @@ March marchPlane(vec3 origin, vec3 d) {
   vec3 e2 = t / s;
   vec2 state = vec2(1.0 / r0, -(vr / s) / r0);
   float phi = 0.0;
-  float crossing = firstCrossing(e1, e2);
+  vec2 crossings = firstCrossing(e1, e2);
+  float first = crossings.x;
+  float k = crossings.y;
+  float crossing = first + k * 3.141592653589793;
   for (int i = 0; i < MAX_STEPS; i++) {
     float dphi = planeStep(state.x, state.y);
     bool landing = phi + dphi >= crossing;
