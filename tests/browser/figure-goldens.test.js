@@ -38,7 +38,11 @@ describe('figure goldens', () => {
       }
       await page.evaluate(() => document.fonts.ready);
       for (const id of ids) {
-        const shot = PNG.sync.read(await (await page.$(`#${id} .figure-body`)).screenshot());
+        // A clip of whole pixels: the size then depends on the figure alone, not on where a
+        // fractional layout above happens to put its top edge.
+        const body = await page.$(`#${id} .figure-body`);
+        const box = await body.boundingBox();
+        const shot = PNG.sync.read(await body.screenshot({ clip: { x: 0, y: 0, width: Math.round(box.width), height: Math.round(box.height) } }));
         const file = path.join(DIR, `${id}${suffix}.png`);
         if (UPDATE) {
           fs.writeFileSync(file, PNG.sync.write(shot));
