@@ -2,7 +2,7 @@
 // load (and again when the parameter it depends on changes), so the text and
 // the code cannot disagree. In index.html: <span data-number="name"></span>.
 
-import { DISK_DEFAULTS } from '../physics/constants.js';
+import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/constants.js';
 import { beamingContrast, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
 
@@ -11,6 +11,8 @@ const HERO_R0 = 20;
 
 /** name → (state) → the text shown. */
 export const NUMBERS = {
+  'bc-over-horizon': () => (B_CRIT / R_HORIZON).toFixed(1),
+  'escape-radius': () => String(ESCAPE_RADIUS),
   'seed-shadow-excess': () => (100 * (shadowAngularRadius(HERO_R0, 'coordinate') / shadowAngularRadius(HERO_R0, 'static') - 1)).toFixed(1),
   'shadow-20-degrees': () => (shadowAngularRadius(HERO_R0) * DEG).toFixed(2),
   'peak-radius': () => thinDiskPeakRadius(DISK_DEFAULTS.inner).toFixed(1),

@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { B_CRIT, DISK_DEFAULTS } from '../../src/physics/constants.js';
 import { beamingContrast, beamingContrastClosedForm, ringShift, thinDiskPeakRadius, thinDiskTemperature } from '../../src/physics/diskShift.js';
-import { diskRedshift } from '../../src/physics/redshift.js';
+import { diskRedshift, orbitalSpeed } from '../../src/physics/redshift.js';
 import { shadowCurves, coordinateExcess } from '../../figures/shadowSizeData.js';
 import { rayInPlane } from '../../figures/rayPlaneData.js';
 import { shiftCurves } from '../../figures/diskShiftsData.js';
@@ -104,5 +104,17 @@ describe('the numbers the article quotes', () => {
     expect(NUMBERS['contrast-map-bolometric'](state)).toBe((((1 + b) / (1 - b)) ** 4).toFixed(0));
     expect(NUMBERS['peak-radius'](state)).toBe(((49 / 36) * DISK_DEFAULTS.inner).toFixed(1));
     expect(NUMBERS['map-inclination']({ inclination: 45 })).toBe('45');
+    expect(NUMBERS['bc-over-horizon'](state)).toBe(((3 * Math.sqrt(3)) / 2).toFixed(1));
+    expect(NUMBERS['escape-radius'](state)).toBe('40'); // the seed's escape radius, in its own words
+  });
+
+  it('and the formulas’ numbers match the physics core', () => {
+    // b_c ≈ 2.598 r_s, v(ISCO) = c/2 and (1 + β)/(1 − β) = 3 at the ISCO, as typeset in the article.
+    expect(html).toContain(`b_c = \\frac{3\\sqrt3}{2}\\,r_s \\approx ${B_CRIT.toFixed(3)}\\,r_s`);
+    expect(orbitalSpeed(DISK_DEFAULTS.inner)).toBeCloseTo(0.5, 15);
+    expect(html).toContain('v(3\\,r_s) = \\tfrac12\\,c');
+    const beta = orbitalSpeed(DISK_DEFAULTS.inner);
+    expect((1 + beta) / (1 - beta)).toBeCloseTo(3, 14);
+    expect(html).toContain('(1+\\beta)/(1-\\beta) = 3');
   });
 });
