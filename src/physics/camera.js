@@ -11,6 +11,7 @@
 import { R_HORIZON } from './constants.js';
 import { ORBIT_DEFAULTS, orbitPosition } from './orbit.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, sub } from './vec3.js';
+import { aberrateToStatic, checkVelocity, motionVelocity, observerShift } from './motion.js';
 
 export { orbitPosition }; // re-exported: older imports of it from here keep working
 
@@ -64,10 +65,20 @@ export function coordinateToLocal(position, d) {
   return normalize(addScaled(d, rhat, dr * (1 / Math.sqrt(1 - R_HORIZON / r0) - 1)));
 }
 
+/** A camera's velocity β: camera.velocity, else that of camera.motion (src/physics/motion.js), else none. */
+export function cameraVelocity(camera) {
+  const position = camera.position ?? CAMERA_DEFAULTS.position;
+  if (camera.velocity !== undefined && camera.velocity !== null) return checkVelocity(camera.velocity);
+  return camera.motion ? motionVelocity(camera.motion, position) : [0, 0, 0];
+}
+
 /**
  * The ray through pixel (px, py), counted from the top-left corner with pixel
  * centres at +0.5, for a camera with vertical field of view `fov` degrees.
- * Returns { origin, direction } with direction the coordinate direction.
+ * Returns { origin, direction, shift }: direction the coordinate direction;
+ * shift = ν_camera/ν_static for the light this pixel receives (1 unless the
+ * camera moves: then the pixel's direction is in the camera's own frame and
+ * is aberrated into the static observer's before the static model applies).
  */
 export function cameraRay(camera, width, height, px, py) {
   const basis = cameraBasis(camera);
@@ -77,7 +88,14 @@ export function cameraRay(camera, width, height, px, py) {
   const tanHalf = Math.tan((fov * Math.PI) / 360);
   const sx = ((2 * px) / width - 1) * tanHalf * (width / height);
   const sy = (1 - (2 * py) / height) * tanHalf;
-  const local = normalize(addScaled(addScaled(basis.forward, basis.right, sx), basis.up, sy));
+  let local = normalize(addScaled(addScaled(basis.forward, basis.right, sx), basis.up, sy));
+  const velocity = cameraVelocity(camera);
+  let shift = 1;
+  if (dot(velocity, velocity) > 0) {
+    if (model !== 'static') throw new RangeError("camera.velocity: a moving camera needs the 'static' camera model (its velocity is measured by the static observer)");
+    local = aberrateToStatic(local, velocity);
+    shift = observerShift(local, velocity);
+  }
   const direction = model === 'static' && length(origin) > R_HORIZON ? localToCoordinate(origin, local) : local;
-  return { origin, direction };
+  return { origin, direction, shift };
 }

@@ -1,0 +1,84 @@
+// A camera that moves (issue "a camera that moves"): its velocity β measured
+// by the static observer at its position, in the renderer's frame, and what
+// the motion does to the light it receives. The pixels measure directions in
+// the moving camera's own frame; aberrateToStatic carries each one into the
+// static observer's frame (the Lorentz transformation of the photon's
+// direction), where the static camera model takes over, and observerShift is
+// the frequency factor γ(1 + β·n̂) between the static observer and the camera
+// for light arriving from n̂, which multiplies every g.
+
+import { MASS, R_HORIZON, R_PHOTON } from './constants.js';
+import { addScaled, cross, dot, isFiniteVec3, length, normalize, scale } from './vec3.js';
+
+/** Named motions: 'static' (hovering), circular geodesic orbits either way round +y, and radial free fall from rest at infinity. */
+export const CAMERA_MOTIONS = Object.freeze(['static', 'orbit', 'orbit-retrograde', 'fall']);
+
+const AXIS = [0, 1, 0];
+
+/**
+ * β of a named motion at `position`: 'orbit' moves along ŷ × r̂ (as the disk's
+ * gas does) at √(M/(r0 − 2M)), only outside the photon sphere and off the
+ * axis; 'orbit-retrograde' the other way; 'fall' inwards at √(rs/r0).
+ */
+export function motionVelocity(motion, position) {
+  if (!CAMERA_MOTIONS.includes(motion)) {
+    throw new RangeError(`camera.motion: unknown motion "${motion}"; expected one of ${CAMERA_MOTIONS.map((m) => `'${m}'`).join(', ')}`);
+  }
+  const r0 = length(position);
+  if (!(r0 > R_HORIZON)) throw new RangeError(`camera.motion: the camera at r = ${r0} is not outside the horizon`);
+  if (motion === 'static') return [0, 0, 0];
+  const rhat = scale(position, 1 / r0);
+  if (motion === 'fall') return scale(rhat, -Math.sqrt(R_HORIZON / r0));
+  if (!(r0 > R_PHOTON)) {
+    throw new RangeError(`camera.motion: no circular orbit at r = ${r0}; orbits exist only outside the photon sphere, r > ${R_PHOTON}`);
+  }
+  const along = cross(AXIS, rhat);
+  if (length(along) < 1e-9) throw new RangeError("camera.motion: an orbit about the y axis has no direction on the axis itself; move the camera off it");
+  const speed = Math.sqrt(MASS / (r0 - 2 * MASS));
+  return scale(normalize(along), motion === 'orbit' ? speed : -speed);
+}
+
+/** Checks a velocity option: three finite numbers with |β| < 1. */
+export function checkVelocity(velocity) {
+  if (!isFiniteVec3(velocity)) throw new TypeError(`camera.velocity: expected three finite numbers, got ${JSON.stringify(velocity)}`);
+  const beta = length(velocity);
+  if (!(beta < 1)) throw new RangeError(`camera.velocity: |β| must be below 1 (the speed of light), got ${beta}`);
+  return velocity;
+}
+
+/**
+ * A direction n' the moving camera sees light arrive from (its pixel's ray,
+ * unit, in its own frame) → the same photon's arrival direction n in the
+ * static frame. The photon travels along k' = −n'; relativistic velocity
+ * addition gives k = [k'∥ + β + k'⊥/γ] / (1 + β·k'), and n = −k.
+ */
+export function aberrateToStatic(n, velocity) {
+  const beta = length(velocity);
+  if (beta === 0) return [...n];
+  const b = scale(velocity, 1 / beta);
+  const k = scale(n, -1);
+  const kb = dot(k, b);
+  const gamma = 1 / Math.sqrt(1 - beta * beta);
+  const parallel = kb + beta;
+  const perpendicular = addScaled(k, b, -kb);
+  const denominator = 1 + beta * kb;
+  const kStatic = addScaled(scale(perpendicular, 1 / (gamma * denominator)), b, parallel / denominator);
+  return scale(kStatic, -1);
+}
+
+/** ν_camera / ν_static for light arriving from n (unit, static frame): γ(1 + β·n). */
+export function observerShift(n, velocity) {
+  const beta2 = dot(velocity, velocity);
+  if (beta2 === 0) return 1;
+  return (1 + dot(velocity, n)) / Math.sqrt(1 - beta2);
+}
+
+/**
+ * The shadow's angular radius for a camera moving straight towards the hole
+ * at β (β < 0: away from it), from the static one ψ_s by aberration:
+ * cos ψ = (cos ψ_s + β)/(1 + β cos ψ_s).
+ */
+export function movingShadowRadius(psiStatic, beta) {
+  const c = Math.cos(psiStatic);
+  return Math.acos(Math.min(1, Math.max(-1, (c + beta) / (1 + beta * c))));
+}

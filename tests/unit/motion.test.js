@@ -1,0 +1,115 @@
+// A moving camera on the CPU, against independent results: the aberration of
+// every pixel against the Lorentz boost of the photon's 4-momentum (1e-12),
+// the named motions' speeds, the shadow's edge seen falling straight in
+// against the aberration formula, and the disk's g seen from an orbiting
+// camera against the ratio of the two observers' p·u (Minkowski products in
+// each one's local static frame, with the photon's conserved energy).
+
+import { describe, expect, it } from 'vitest';
+import { cameraRay, coordinateToLocal } from '../../src/physics/camera.js';
+import { aberrateToStatic, motionVelocity, movingShadowRadius, observerShift } from '../../src/physics/motion.js';
+import { orbitPosition } from '../../src/physics/orbit.js';
+import { diskRedshift } from '../../src/physics/redshift.js';
+import { shadowAngularRadius } from '../../src/physics/shadow.js';
+import { traceRay } from '../../src/physics/integrator.js';
+import { length, normalize } from '../../src/physics/vec3.js';
+
+/** The photon's 4-momentum (E, p) in the moving frame, boosted by −β back to the static frame: (E, p) there. */
+function boostToStatic(E, p, beta) {
+  const b2 = beta[0] ** 2 + beta[1] ** 2 + beta[2] ** 2;
+  const gamma = 1 / Math.sqrt(1 - b2);
+  const bp = beta[0] * p[0] + beta[1] * p[1] + beta[2] * p[2];
+  const Es = gamma * (E + bp);
+  const ps = p.map((c, i) => c + ((gamma - 1) * bp / b2 + gamma * E) * beta[i]);
+  return { E: Es, p: ps };
+}
+
+describe('a moving camera', () => {
+  const VELOCITIES = [[0.3, 0, 0], [0, -0.6, 0.2], [-0.5, 0.5, 0.5], [0, 0, 0.99]];
+  const DIRECTIONS = [[0, 0, -1], normalize([1, 2, 3]), normalize([-0.3, 0.1, 0.9]), [1, 0, 0]];
+
+  it('aberrates each pixel’s direction as the Lorentz boost of the photon’s 4-momentum does, to 1e-12', () => {
+    for (const beta of VELOCITIES) {
+      for (const n of DIRECTIONS) {
+        // The photon seen arriving from n' travels along k' = −n' with energy 1 in the camera's frame.
+        const { E, p } = boostToStatic(1, n.map((c) => -c), beta);
+        const expected = p.map((c) => -c / E);
+        const actual = aberrateToStatic(n, beta);
+        for (let i = 0; i < 3; i++) expect(Math.abs(actual[i] - expected[i])).toBeLessThan(1e-12);
+        expect(length(actual)).toBeCloseTo(1, 14);
+        // ν_camera/ν_static = 1/E: the observer's shift for light arriving from the static direction.
+        expect(Math.abs(observerShift(actual, beta) - 1 / E)).toBeLessThan(1e-12);
+      }
+    }
+  });
+
+  it('moves as each named motion says: orbit along ŷ × r̂ at √(M/(r0 − 2M)), fall inwards at √(1/r0)', () => {
+    const at = [3, 0, 4]; // r0 = 5 in the disk plane
+    const orbit = motionVelocity('orbit', at);
+    expect(length(orbit)).toBeCloseTo(Math.sqrt(0.5 / 4), 15);
+    expect(orbit[0] * 4 - orbit[2] * 3).toBeGreaterThan(0); // along ŷ × r̂ = (z, 0, −x)/r
+    expect(motionVelocity('orbit-retrograde', at)).toEqual(orbit.map((c) => -c));
+    const fall = motionVelocity('fall', at);
+    fall.forEach((c, i) => expect(c / length(fall)).toBeCloseTo(-at[i] / 5, 15));
+    expect(length(fall)).toBeCloseTo(Math.sqrt(1 / 5), 15);
+    expect(motionVelocity('static', at)).toEqual([0, 0, 0]);
+    expect(() => motionVelocity('orbit', [0, 1.4, 0.2])).toThrow(/photon sphere/);
+    expect(() => motionVelocity('orbit', [0, 10, 0])).toThrow(/axis/);
+    expect(() => motionVelocity('warp', at)).toThrow(/unknown motion "warp"/);
+    expect(() => cameraRay({ position: at, velocity: [0.6, 0.9, 0] }, 4, 4, 2, 2)).toThrow(/below 1/);
+    expect(() => cameraRay({ position: at, motion: 'fall', model: 'coordinate' }, 4, 4, 2, 2)).toThrow(/'static' camera model/);
+  });
+
+  it('sees the shadow shrink by the aberration formula when falling straight in (CPU trace of the edge)', () => {
+    for (const [r0, beta] of [[20, 0.5], [6, -0.3], [3, Math.sqrt(1 / 3)]]) {
+      const camera = { position: [0, 0, r0], velocity: [0, 0, -beta] }; // towards the hole for β > 0
+      // The edge: the pixel angle where the traced fate flips, found by bisection on a 1-pixel-wide view.
+      const fate = (angle) => {
+        const t = Math.tan(angle);
+        const { origin, direction } = cameraRay({ ...camera, fov: 2 * Math.atan(t) * (180 / Math.PI) }, 1, 1, 0.5, 0); // the pixel at the top edge
+        return traceRay(origin, direction, { quality: 'reference', disk: null }).fate;
+      };
+      let lo = 1e-3;
+      let hi = Math.PI / 2 - 1e-3;
+      for (let k = 0; k < 40; k++) {
+        const mid = (lo + hi) / 2;
+        if (fate(mid) === 'horizon') lo = mid;
+        else hi = mid;
+      }
+      const expected = movingShadowRadius(shadowAngularRadius(r0), beta);
+      expect(Math.abs((lo + hi) / 2 - expected), `r0 = ${r0}, β = ${beta}`).toBeLessThan(2e-6);
+    }
+  });
+
+  it('gives the disk’s g seen from an orbiting camera as the ratio of the two observers’ p·u', () => {
+    const r0 = 8;
+    const camera = { position: orbitPosition(r0, 90, 30), fov: 40, motion: 'orbit' };
+    const beta = motionVelocity('orbit', camera.position);
+    let checked = 0;
+    for (let y = 0; y < 9; y++) {
+      for (let x = 0; x < 16; x++) {
+        const { origin, direction, shift } = cameraRay(camera, 16, 9, x + 0.5, y + 0.5);
+        const trace = traceRay(origin, direction, { quality: 'reference', disk: null });
+        const hit = trace.diskCrossings.find((c) => c.r >= 3 && c.r <= 12);
+        if (!hit) continue;
+        const g = diskRedshift(hit.point, hit.direction, r0) * shift;
+        // Independently: p·u in each observer's local static frame, with the photon's Killing energy E = 1,
+        // so its local energy is 1/√(1 − 1/r); u = γ(1, β); the photon moves along −(traced direction).
+        const pu = (r, travelLocal, velocity) => {
+          const gamma = 1 / Math.sqrt(1 - velocity.reduce((s, c) => s + c * c, 0));
+          const e = 1 / Math.sqrt(1 - 1 / r);
+          return gamma * e * (1 - velocity.reduce((s, c, i) => s + c * travelLocal[i], 0));
+        };
+        const kEmit = coordinateToLocal(hit.point, hit.direction).map((c) => -c);
+        const phiHat = normalize([hit.point[2], 0, -hit.point[0]]); // ŷ × r̂: the gas's direction
+        const gasBeta = phiHat.map((c) => c * Math.sqrt(0.5 / (hit.r - 1)));
+        const kCamera = coordinateToLocal(origin, direction).map((c) => -c);
+        const exact = pu(r0, kCamera, beta) / pu(hit.r, kEmit, gasBeta);
+        expect(Math.abs(g / exact - 1)).toBeLessThan(1e-6);
+        checked++;
+      }
+    }
+    expect(checked).toBeGreaterThan(20);
+  });
+});
+
