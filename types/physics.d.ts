@@ -134,7 +134,22 @@ export interface Camera {
 export const CAMERA_MODELS: readonly CameraModel[];
 export const CAMERA_DEFAULTS: Readonly<{ position: ReadonlyVec3; target: ReadonlyVec3; up: ReadonlyVec3; fov: number }>;
 export function cameraBasis(camera: Camera): { forward: Vec3; right: Vec3; up: Vec3 };
-export function cameraRay(camera: Camera, width: number, height: number, px: number, py: number): { origin: Vec3; direction: Vec3 };
+export type CameraMotion = 'static' | 'orbit' | 'orbit-retrograde' | 'fall';
+/** A camera for the CPU twin that may move (the renderer does not take a velocity yet). */
+export interface MovingCamera extends Camera {
+  /** β measured by the static observer at the camera, |β| < 1. */
+  velocity?: ReadonlyVec3 | null;
+  /** A named motion; its velocity comes from motionVelocity. */
+  motion?: CameraMotion;
+}
+export function cameraVelocity(camera: MovingCamera): Vec3;
+export function cameraRay(camera: MovingCamera, width: number, height: number, px: number, py: number): { origin: Vec3; direction: Vec3; shift: number };
+export const CAMERA_MOTIONS: readonly CameraMotion[];
+export function motionVelocity(motion: CameraMotion, position: ReadonlyVec3): Vec3;
+export function checkVelocity(velocity: ReadonlyVec3): ReadonlyVec3;
+export function aberrateToStatic(n: ReadonlyVec3, velocity: ReadonlyVec3): Vec3;
+export function observerShift(n: ReadonlyVec3, velocity: ReadonlyVec3): number;
+export function movingShadowRadius(psiStatic: number, beta: number): number;
 export function localToCoordinate(position: ReadonlyVec3, n: ReadonlyVec3): Vec3;
 export function coordinateToLocal(position: ReadonlyVec3, d: ReadonlyVec3): Vec3;
 
