@@ -2,6 +2,9 @@
 // direction is measured in a static observer's frame and its radial part is
 // shrunk by √(1 − 1/r0) to give the flat-embedding direction
 // (tan θ_local = √(1 − 1/r0) · tan θ_coord); otherwise it is used as is.
+// With CAMERA_MOVING the pixel measures the moving camera's own frame, and is
+// first aberrated into the static one; `shift` is then ν_camera/ν_static for
+// this pixel's light (1 for a camera at rest).
 
 vec3 localToCoordinate(vec3 position, vec3 n) {
   float r0 = length(position);
@@ -18,10 +21,15 @@ vec3 coordinateToLocal(vec3 position, vec3 d) {
 }
 
 // (px, py) counted from the top-left corner, pixel centres at +0.5.
-vec3 cameraRay(vec2 pixel) {
+vec3 cameraRay(vec2 pixel, out float shift) {
   vec2 s = vec2(2.0 * pixel.x / uResolution.x - 1.0, 1.0 - 2.0 * pixel.y / uResolution.y);
   s *= uTanHalfFov * vec2(uResolution.x / uResolution.y, 1.0);
   vec3 local = normalize(uCameraForward + s.x * uCameraRight + s.y * uCameraUp);
+  shift = 1.0;
+#ifdef CAMERA_MOVING
+  local = aberrateToStatic(local, uCameraVelocity);
+  shift = observerShift(local, uCameraVelocity);
+#endif
 #ifdef CAMERA_STATIC
   return localToCoordinate(uCameraPosition, local);
 #else

@@ -22,6 +22,9 @@ struct March {
 
 #include "uniforms.glsl"
 #include "noise.glsl"
+#ifdef CAMERA_MOVING
+#include "motion.glsl"
+#endif
 #include "camera.glsl"
 #include "integrator.glsl"
 #include "color.glsl"
@@ -40,7 +43,7 @@ struct March {
 void main() {
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
   vec3 p = uCameraPosition;
-  vec3 v = cameraRay(pixel);
+  vec3 v = cameraRay(pixel, gObserverShift);
 #if !defined(EFFECT_LENSING)
   March m = marchStraight(p, v);
 #elif defined(METHOD_PLANE)

@@ -3,7 +3,9 @@
 // at β = √(M/(r − 2M)) along φ̂ = ŷ × r̂ (angular momentum along +y) and
 //   g = √(1 − 1/r) / [γ (1 − β·n̂)] / √(1 − 1/r_obs),
 // n̂ the physical photon's direction (the traced ray reversed) in that frame.
-// The switches split g into its gravitational and Doppler parts.
+// The switches split g into its gravitational and Doppler parts; a moving
+// camera's own factor γ(1 + β·n̂) (gObserverShift, from cameraRay) counts as
+// Doppler. The CPU composes the same product: diskRedshift × cameraRay's shift.
 
 #ifdef EFFECT_DISK  // only the disk's light is shifted
 
@@ -19,6 +21,7 @@ float diskRedshift(vec3 point, vec3 rayDirection) {
   g *= sqrt(1.0 - R_HORIZON / length(point)) * uObserverFactorInv;
 #endif
 #ifdef EFFECT_DOPPLER
+  g *= gObserverShift; // the camera's own motion (1 at rest)
   float beta = orbitalSpeed(length(point));
   vec3 n = -coordinateToLocal(point, rayDirection);
   vec3 phiHat = normalize(vec3(point.z, 0.0, -point.x));  // ŷ × point

@@ -15,3 +15,9 @@ uniform float uDiskHalfThickness;
 uniform float uDiskTemperature;  // K at the inner edge
 uniform vec2 uShearTime;         // two shear clocks (rs/c), wrapped on the CPU in double precision
 uniform vec2 uShearWeight;       // their cross-fade weights
+#ifdef CAMERA_MOVING
+uniform vec3 uCameraVelocity;    // β of the camera, measured by the static observer there
+#endif
+// ν_camera/ν_static for this pixel's light, set once per pixel by cameraRay: 1 for a
+// camera at rest; a moving camera's share of every g.
+float gObserverShift = 1.0;

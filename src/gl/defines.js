@@ -21,10 +21,10 @@ export const effectDefine = (name) => `EFFECT_${name.replace(/[A-Z]/g, (c) => `_
 const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEAR_PERIOD, PLANCK_T_MIN, PLANCK_T_MAX };
 
 /**
- * { quality (resolved step rule), cameraModel, effects, output } → { header, key }.
+ * { quality (resolved step rule), cameraModel, effects, output, moving } → { header, key }.
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, effects, output }) {
+export function buildDefines({ quality, cameraModel, effects, output, moving = false }) {
   const lines = ['#version 300 es', 'precision highp float;', 'precision highp int;'];
   for (const [name, value] of Object.entries(PHYSICS)) lines.push(`#define ${name} ${glslFloat(value)}`);
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
@@ -39,14 +39,15 @@ export function buildDefines({ quality, cameraModel, effects, output }) {
   }
   if (quality.fateGuard) lines.push('#define FATE_GUARD');
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
+  if (moving) lines.push('#define CAMERA_MOVING');
   if (output !== 'color') lines.push(`#define OUTPUT_${output.toUpperCase()}`);
   const on = EFFECT_NAMES.filter((name) => effects[name]);
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
   const header = `${lines.join('\n')}\n`;
-  const key = `${quality.name}/${cameraModel}/${output}/${on.join('+') || 'none'}`;
+  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}`;
   return { header, key };
 }
 
 /** The defines of merged options `opts` and their validated scene (validateOptions). */
 export const sceneDefines = (opts, scene) =>
-  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output });
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output, moving: scene.moving });

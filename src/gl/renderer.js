@@ -149,6 +149,7 @@ export function createBlackHole(canvas, options = {}) {
       uPixelAngle: (2 * tanHalfFov) / height,
       uExposure: opts.exposure,
       uObserverFactorInv: scene.observerFactorInv,
+      uCameraVelocity: scene.velocity,
       uDiskInner: disk.inner,
       uDiskOuter: disk.outer,
       uDiskHalfThickness: disk.halfThickness,

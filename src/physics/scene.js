@@ -5,7 +5,7 @@
 // renderer, the bench, the tests and the figures resolve a scene the same way.
 
 import { DISK_DEFAULTS, R_HORIZON, ESCAPE_RADIUS } from './constants.js';
-import { CAMERA_DEFAULTS, CAMERA_MODELS, cameraBasis } from './camera.js';
+import { CAMERA_DEFAULTS, CAMERA_MODELS, cameraBasis, cameraVelocity } from './camera.js';
 import { resolveQuality } from './presets.js';
 import { observerFactor } from './redshift.js';
 import { length } from './vec3.js';
@@ -44,7 +44,7 @@ export const DEFAULT_OPTIONS = Object.freeze({
 });
 
 const TOP_KEYS = Object.keys(DEFAULT_OPTIONS);
-const CAMERA_KEYS = ['position', 'target', 'up', 'fov', 'model'];
+const CAMERA_KEYS = ['position', 'target', 'up', 'fov', 'model', 'velocity', 'motion'];
 const DISK_KEYS = Object.keys(DISK_DEFAULTS);
 const list = (names) => names.map((n) => `'${n}'`).join(', ');
 
@@ -112,24 +112,36 @@ export function validateOptions(options) {
     throw new RangeError(`output: unknown output "${options.output}"; expected one of ${list(OUTPUTS)}`);
   }
   if (options.pixelRatio !== null) checkNumber(options.pixelRatio, 'pixelRatio', { min: 0, max: 16, open: true });
-  return { quality, cameraModel: camera.model ?? quality.cameraModel, basis, r0 };
+  if (camera.velocity !== undefined && camera.velocity !== null && camera.motion !== undefined) {
+    throw new RangeError('camera: give camera.velocity or camera.motion, not both');
+  }
+  const velocity = cameraVelocity(camera); // checks |β| < 1 and where each named motion exists
+  const cameraModel = camera.model ?? quality.cameraModel;
+  const moving = velocity.some((c) => c !== 0);
+  if (moving && cameraModel !== 'static') {
+    throw new RangeError(`camera.velocity: a moving camera needs the 'static' camera model (the ${quality.name} preset implies '${cameraModel}'); set camera.model: 'static'`);
+  }
+  return { quality, cameraModel, basis, r0, velocity, moving };
 }
 
 /**
  * Options (partial, over the defaults) → the scene as both twins draw it:
  * { options (merged), quality (resolved step rule), cameraModel, camera (with
- * its model), basis, r0, disk (null when the disk is off), observerFactorInv
+ * its model and velocity), velocity (β, [0, 0, 0] when static), moving, basis,
+ * r0, disk (null when the disk is off), observerFactorInv
  * (1/√(1 − 1/r0), the static camera's share of every g) }. Throws like
  * validateOptions.
  */
 export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
   const options = mergeOptions(base, partial);
-  const { quality, cameraModel, basis, r0 } = validateOptions(options);
+  const { quality, cameraModel, basis, r0, velocity, moving } = validateOptions(options);
   return {
     options,
     quality,
     cameraModel,
-    camera: { ...options.camera, model: cameraModel },
+    camera: { ...options.camera, model: cameraModel, velocity, motion: undefined },
+    velocity,
+    moving,
     basis,
     r0,
     disk: options.effects.disk ? options.disk : null,

@@ -3,15 +3,17 @@
 // image's middle row holds every angle look ± fov/2 from the hole's direction;
 // the edge is where that row changes class. With look = 0 the camera may sit
 // anywhere at radius r0 (`axis`, a unit vector), looking at the hole.
+// `motion` moves the camera (a named motion); the row's angles are then the
+// moving camera's own.
 
 import { renderInPage } from './harness.js';
 
-export async function measureShadowEdge(page, { r0, look, fov, model, quality = 'high', size = 241, axis = [0, 0, 1], extra = {} }) {
+export async function measureShadowEdge(page, { r0, look, fov, model, quality = 'high', size = 241, axis = [0, 0, 1], motion, extra = {} }) {
   if (look !== 0 && axis[2] !== 1) throw new Error('measureShadowEdge: an axis other than +z needs look = 0');
   const position = axis.map((c) => c * r0);
   const target = look === 0 ? [0, 0, 0] : [Math.sin(look), 0, r0 - Math.cos(look)];
   const image = await renderInPage(page, size, size, {
-    output: 'fate', quality, effects: { disk: false }, camera: { position, target, fov, model }, ...extra,
+    output: 'fate', quality, effects: { disk: false }, camera: { position, target, fov, model, ...(motion ? { motion } : {}) }, ...extra,
   });
   const tanHalf = Math.tan((fov * Math.PI) / 360);
   const y = (size - 1) / 2;

@@ -17,3 +17,12 @@ export const HARD_CAMERAS = {
   'narrow 1° field on the photon ring': { camera: { position: orbitPosition(20, 80), target: [0, 2.62, 0], fov: 1 } },
   'wide 150° field': { camera: { position: orbitPosition(12, 80), fov: 150 } },
 };
+
+/** Falling cameras (radial free fall from rest at infinity), looking at the hole or, deep in, out along the fall. */
+export const MOVING_CAMERAS = {
+  'falling at r0 = 20': { camera: { position: orbitPosition(20, 84), motion: 'fall', fov: 60 } },
+  'falling at r0 = 3': { camera: { position: orbitPosition(3, 84), motion: 'fall', fov: 100 } },
+  'falling at r0 = 1.2': { camera: { position: orbitPosition(1.2, 84), motion: 'fall', fov: 120 } },
+  'falling at r0 = 1.05, looking out': { camera: { position: [0, 0, 1.05], target: [0, 0.5, 5], motion: 'fall', fov: 120 } },
+  'orbiting at r0 = 1.6, just outside the photon sphere': { camera: { position: orbitPosition(1.6, 89), motion: 'orbit', fov: 120 } },
+};

@@ -8,7 +8,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { renderInPage, usePage } from '../browser/harness.js';
-import { HARD_CAMERAS } from './cases.js';
+import { HARD_CAMERAS, MOVING_CAMERAS } from './cases.js';
 import { scanColor, scanFate } from './scan.js';
 
 const WIDTH = 96;
@@ -36,10 +36,14 @@ function inUniformRegions(speckles, fateImage) {
 describe('hard cases render without broken pixels or speckles', () => {
   const context = usePage();
   const qualities = ['seed', 'default'];
-  const cases = Object.keys(HARD_CAMERAS).flatMap((name) => qualities.map((q) => [name, q]));
+  // Moving cameras need the static camera model, which 'seed' does not use.
+  const cases = [
+    ...Object.keys(HARD_CAMERAS).flatMap((name) => qualities.map((q) => [name, q])),
+    ...Object.keys(MOVING_CAMERAS).flatMap((name) => ['default', 'high'].map((q) => [name, q])),
+  ];
 
   it.each(cases)('%s (%s)', async (name, quality) => {
-    const options = { ...HARD_CAMERAS[name], quality };
+    const options = { ...(HARD_CAMERAS[name] ?? MOVING_CAMERAS[name]), quality };
     const fateImage = await renderInPage(context.page, WIDTH, HEIGHT, { ...options, output: 'fate' });
     fateImage.data = Buffer.from(fateImage.data);
     const fate = scanFate(fateImage);

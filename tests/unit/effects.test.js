@@ -53,6 +53,16 @@ describe('switched-off effects are not compiled', () => {
     }
   });
 
+  it('a camera at rest compiles none of the moving camera’s code; a moving one does', () => {
+    const header = (moving) => buildDefines({ quality: resolveQuality('default'), cameraModel: 'static', effects: { ...EFFECT_DEFAULTS }, output: 'color', moving }).header;
+    const rest = preprocess(fragmentSource(header(false))).text.replace(/\/\/.*$/gm, '');
+    const moving = preprocess(fragmentSource(header(true))).text.replace(/\/\/.*$/gm, '');
+    for (const marker of ['aberrateToStatic', 'observerShift', 'uCameraVelocity']) {
+      expect(rest).not.toContain(marker);
+      expect(moving).toContain(marker);
+    }
+  });
+
   it('the preprocessor here follows #if/#elif/#else/#endif', () => {
     const src = '#define A\n#if defined(A) && !defined(B)\nyes\n#elif defined(B)\nno1\n#else\nno2\n#endif\n#ifndef A\nno3\n#endif';
     expect(preprocess(src).text).toBe('#define A\nyes');

@@ -1,7 +1,7 @@
 // Option validation: every bad input gets an error that names the option and
 // what it accepts. (The browser tests check the same through createBlackHole.)
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_OPTIONS, mergeOptions, validateOptions } from '../../src/physics/scene.js';
+import { DEFAULT_OPTIONS, mergeOptions, resolveScene, validateOptions } from '../../src/physics/scene.js';
 import { parseAttributes, parseEffects } from '../../src/gl/attributes.js';
 
 const check = (partial) => validateOptions(mergeOptions(DEFAULT_OPTIONS, partial));
@@ -33,8 +33,28 @@ describe('renderer options', () => {
     [{ disk: { outer: 2 } }, /disk.outer/],
     [{ pixelRatio: 0 }, /pixelRatio/],
     [{ colour: 'red' }, /options: unknown option "colour"/],
+    [{ camera: { velocity: [0.8, 0.8, 0] } }, /camera.velocity: \|β\| must be below 1/],
+    [{ camera: { velocity: [0, NaN, 0] } }, /camera.velocity: expected three finite numbers/],
+    [{ camera: { motion: 'warp' } }, /camera.motion: unknown motion "warp"; expected one of 'static', 'orbit', 'orbit-retrograde', 'fall'/],
+    [{ camera: { motion: 'orbit', position: [0, 0, 1.4] } }, /no circular orbit at r = 1.4/],
+    [{ camera: { motion: 'orbit', position: [0, 20, 0], up: [0, 0, 1] } }, /axis/],
+    [{ camera: { motion: 'fall', velocity: [0, 0, -0.1] } }, /camera.velocity or camera.motion, not both/],
+    [{ quality: 'seed', camera: { motion: 'fall' } }, /a moving camera needs the 'static' camera model \(the seed preset implies 'coordinate'\)/],
   ])('reject %j', (partial, message) => {
     expect(() => check(partial)).toThrow(message);
+  });
+
+  it('resolve a named motion into the velocity the shader gets, and compile it only when the camera moves', () => {
+    const fall = resolveScene({ camera: { position: [0, 0, 4], motion: 'fall' } });
+    expect(fall.moving).toBe(true);
+    expect(fall.velocity[2]).toBeCloseTo(-0.5, 15);
+    expect(resolveScene({ camera: { position: [0, 0, 4], motion: 'static' } }).moving).toBe(false);
+    expect(resolveScene({}).velocity).toEqual([0, 0, 0]);
+    // The orbit's velocity follows the camera as it moves along it.
+    const orbit = resolveScene({ camera: { position: [0, 0, 10], motion: 'orbit' } });
+    const later = resolveScene({ camera: { position: [10, 0, 0] } }, orbit.options);
+    expect(later.velocity[0]).toBeCloseTo(0, 15);
+    expect(later.velocity[2]).toBeCloseTo(-Math.sqrt(0.5 / 9), 15);
   });
 
   it('merge partial updates one level deep', () => {
