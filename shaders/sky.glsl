@@ -2,6 +2,34 @@
 // band, looked up with the ray's direction at infinity, so lensing bends
 // them for free.
 
+#if defined(EFFECT_SKY_SHIFT) && defined(CAMERA_MOVING)
+// The sky's light as a moving camera receives it: blueshifted on the way down
+// from infinity to the static observer (1/√(1 − 1/r0)) and shifted again by
+// the camera's own motion (gObserverShift), each under its switch. A star is a
+// blackbody seen at g·T, brightness ∝ g³ with beaming, as the disk's gas is.
+float skyShift() {
+  float g = 1.0;
+#ifdef EFFECT_GRAVITATIONAL_REDSHIFT
+  g *= uObserverFactorInv;
+#endif
+#ifdef EFFECT_DOPPLER
+  g *= gObserverShift;
+#endif
+  return g;
+}
+float skyBrightness(float g) {
+#ifdef EFFECT_BEAMING
+  return g * g * g;
+#else
+  return 1.0;
+#endif
+}
+#define SKY_G skyShift()
+#else
+#define SKY_G 1.0
+#define skyBrightness(g) 1.0
+#endif
+
 #ifdef EFFECT_STARS
 const int STAR_LAYERS = 2;
 const float STAR_CELLS[2] = float[2](36.0, 80.0);     // cells across one radian
@@ -28,7 +56,8 @@ vec3 starLayer(vec3 d, int layer) {
     float dist = length(d - star) * cells;  // chord ≈ angle, in cells
     if (dist > 3.0 * sigma) continue;
     float flux = STAR_FLUX[layer] * (0.03 + 2.5 * pow(fract(h.y * 31.0), 8.0));
-    vec3 tint = planckChromaticity(mix(2800.0, 12000.0, h.z * h.z));
+    float g = SKY_G;
+    vec3 tint = planckChromaticity(g * mix(2800.0, 12000.0, h.z * h.z)) * skyBrightness(g);
     sum += tint * flux * fluxScale * exp(-0.5 * dist * dist / (sigma * sigma));
   }
   return sum;
@@ -36,12 +65,19 @@ vec3 starLayer(vec3 d, int layer) {
 #endif
 
 #ifdef EFFECT_GALAXY
+const float GALAXY_TEMPERATURE = 6500.0; // K, for the band's shift only
 vec3 galacticBand(vec3 d) {
   vec3 normal = normalize(vec3(0.25, 1.0, 0.4));
   float latitude = dot(d, normal);
   float band = exp(-latitude * latitude / 0.03);
   float dust = 0.6 * valueNoise3(d * 5.0, 3) + 0.4 * valueNoise3(d * 11.0, 5);
-  return vec3(0.55, 0.5, 0.62) * 0.05 * band * dust * dust;
+  vec3 color = vec3(0.55, 0.5, 0.62);
+#if defined(EFFECT_SKY_SHIFT) && defined(CAMERA_MOVING)
+  // The band's light taken as a blackbody at GALAXY_TEMPERATURE, its hue moved as g·T moves it.
+  float g = skyShift();
+  color *= planckChromaticity(g * GALAXY_TEMPERATURE) / planckChromaticity(GALAXY_TEMPERATURE) * skyBrightness(g);
+#endif
+  return color * 0.05 * band * dust * dust;
 }
 #endif
 

@@ -41,7 +41,8 @@ export function buildDefines({ quality, cameraModel, effects, output, moving = f
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
   if (moving) lines.push('#define CAMERA_MOVING');
   if (output !== 'color') lines.push(`#define OUTPUT_${output.toUpperCase()}`);
-  const on = EFFECT_NAMES.filter((name) => effects[name]);
+  // The sky's shift exists only for a moving camera: at rest nothing of it is compiled, and the key says so.
+  const on = EFFECT_NAMES.filter((name) => effects[name] && (name !== 'skyShift' || moving));
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
   const header = `${lines.join('\n')}\n`;
   const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}`;

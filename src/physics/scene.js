@@ -14,7 +14,9 @@ import { length } from './vec3.js';
  * Effect switches; each one becomes an EFFECT_* define when on, and the code
  * of one that is off is not compiled. lensing: off traces straight rays (for
  * comparison); diskVolume: off takes the disk as a thin sheet at each
- * crossing; diskAnimation: off freezes the texture (one noise layer, no clocks).
+ * crossing; diskAnimation: off freezes the texture (one noise layer, no clocks);
+ * skyShift: the stars and the galactic band shifted in colour and brightness
+ * for a moving camera (compiled only when the camera moves).
  */
 export const EFFECT_DEFAULTS = Object.freeze({
   lensing: true,
@@ -26,6 +28,7 @@ export const EFFECT_DEFAULTS = Object.freeze({
   gravitationalRedshift: true,
   stars: true,
   galaxy: true,
+  skyShift: true,
   tonemap: true,
 });
 export const EFFECT_NAMES = Object.freeze(Object.keys(EFFECT_DEFAULTS));

@@ -20,8 +20,10 @@ describe('effect switches, compiled', () => {
 
   it.each(EFFECT_NAMES)('%s off: a smaller program, without its uniforms', async (name) => {
     const quality = ['lensing', 'diskVolume'].includes(name) ? 'seed' : 'default';
-    const full = await compiled({ quality });
-    const off = await compiled({ quality, effects: { [name]: false } });
+    // The sky's shift is compiled only for a moving camera.
+    const camera = name === 'skyShift' ? { position: [0, 2, 20], motion: 'fall' } : undefined;
+    const full = await compiled({ quality, camera });
+    const off = await compiled({ quality, camera, effects: { [name]: false } });
     expect(full.linked && off.linked).toBe(true);
     expect(off.translated.length).toBeLessThan(full.translated.length);
     for (const uniform of OWN_UNIFORMS[name] ?? []) {
@@ -56,6 +58,29 @@ describe('effect switches, drawn', () => {
     let sum = 0;
     for (let i = 0; i < thin.data.length; i++) sum += Math.abs(thin.data[i] - thick.data[i]);
     expect(sum / thin.data.length).toBeLessThan(3); // mean channel difference, 0–255
+    expect(context.errors).toEqual([]);
+  });
+
+  it('the sky’s shift blues what a falling camera sees ahead, and a camera at rest draws the same either way', async () => {
+    const falling = { position: [0, 0.5, 4], target: [0, 0, 0], fov: 120, motion: 'fall' };
+    const sky = { disk: false, galaxy: false, tonemap: false };
+    const blueness = (image) => {
+      let red = 0;
+      let blue = 0;
+      for (let i = 0; i < image.data.length; i += 4) {
+        red += image.data[i];
+        blue += image.data[i + 2];
+      }
+      return blue / red;
+    };
+    const shifted = await renderInPage(context.page, 96, 54, { camera: falling, effects: sky });
+    const unshifted = await renderInPage(context.page, 96, 54, { camera: falling, effects: { ...sky, skyShift: false } });
+    expect(shifted.stats.programKey).toContain('skyShift');
+    expect(blueness(shifted)).toBeGreaterThan(1.15 * blueness(unshifted));
+    const rest = await renderInPage(context.page, 96, 54, { camera, time: 3 });
+    const restOff = await renderInPage(context.page, 96, 54, { camera, time: 3, effects: { skyShift: false } });
+    expect(rest.stats.programKey).toBe(restOff.stats.programKey);
+    expect(maxDiff(rest, restOff)).toBe(0);
     expect(context.errors).toEqual([]);
   });
 

@@ -21,12 +21,13 @@ const MARKERS = {
   gravitationalRedshift: ['* uObserverFactorInv'],
   stars: ['starLayer'],
   galaxy: ['galacticBand', 'valueNoise3'],
+  skyShift: ['skyShift()', 'GALAXY_TEMPERATURE)'],
   tonemap: ['acesTonemap'],
 };
 
 /** The preprocessed fragment source, comments stripped (they may name what they describe). */
-const compiled = (effects, quality = 'default') =>
-  preprocess(fragmentSource(buildDefines({ quality: resolveQuality(quality), cameraModel: 'static', effects, output: 'color' }).header))
+const compiled = (effects, quality = 'default', moving = false) =>
+  preprocess(fragmentSource(buildDefines({ quality: resolveQuality(quality), cameraModel: 'static', effects, output: 'color', moving }).header))
     .text.replace(/\/\/.*$/gm, '');
 
 describe('switched-off effects are not compiled', () => {
@@ -37,8 +38,10 @@ describe('switched-off effects are not compiled', () => {
   it.each(EFFECT_NAMES)('%s', (name) => {
     // Verlet for the markers that live in its march (the accel law, the volumetric step).
     const quality = ['lensing', 'diskVolume'].includes(name) ? 'seed' : 'default';
-    const on = compiled({ ...EFFECT_DEFAULTS }, quality);
-    const off = compiled({ ...EFFECT_DEFAULTS, [name]: false }, quality);
+    // The sky's shift exists only for a moving camera.
+    const moving = name === 'skyShift';
+    const on = compiled({ ...EFFECT_DEFAULTS }, quality, moving);
+    const off = compiled({ ...EFFECT_DEFAULTS, [name]: false }, quality, moving);
     for (const marker of MARKERS[name]) {
       expect(on, `${marker} with ${name} on`).toContain(marker);
       expect(off, `${marker} with ${name} off`).not.toContain(marker);
@@ -51,6 +54,11 @@ describe('switched-off effects are not compiled', () => {
       if (marker === 'planeStep') expect(stars).toContain(marker);
       else expect(stars).not.toContain(marker);
     }
+  });
+
+  it('skyShift on or off, a camera at rest gets the same program', () => {
+    const header = (skyShift) => buildDefines({ quality: resolveQuality('default'), cameraModel: 'static', effects: { ...EFFECT_DEFAULTS, skyShift }, output: 'color' });
+    expect(header(true)).toEqual(header(false));
   });
 
   it('a camera at rest compiles none of the moving camera’s code; a moving one does', () => {
