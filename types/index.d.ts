@@ -1,9 +1,9 @@
 // Types of 'interstellar-black-hole': createBlackHole, its options and
 // handle, the errors, the option tables, and <black-hole-view>.
 
-import type { Camera, CameraModel, DiskParameters, PresetName, Quality, ResolvedQuality, ReadonlyVec3 } from './physics.js';
+import type { CameraMotion, CameraModel, DiskParameters, MovingCamera, PresetName, Quality, ResolvedQuality, ReadonlyVec3 } from './physics.js';
 
-export type { Camera, CameraModel, DiskParameters, PresetName, Quality, ReadonlyVec3 } from './physics.js';
+export type { Camera, CameraModel, CameraMotion, DiskParameters, MovingCamera, PresetName, Quality, ReadonlyVec3 } from './physics.js';
 
 export type EffectName =
   | 'lensing'
@@ -15,13 +15,14 @@ export type EffectName =
   | 'gravitationalRedshift'
   | 'stars'
   | 'galaxy'
+  | 'skyShift'
   | 'tonemap';
 export type Effects = Record<EffectName, boolean>;
 export type Output = 'color' | 'fate' | 'direction';
 
 export interface BlackHoleOptions {
-  /** rs = 1 units, hole at the origin, y up. */
-  camera?: Camera;
+  /** rs = 1 units, hole at the origin, y up; `velocity` (β) or a named `motion` moves it. */
+  camera?: MovingCamera;
   quality?: Quality;
   /** Switches to change; the rest keep their defaults (or current values in set()). */
   effects?: Partial<Effects>;
@@ -36,7 +37,7 @@ export interface BlackHoleOptions {
 }
 
 export interface ResolvedOptions {
-  camera: Camera & { position: ReadonlyVec3; target: ReadonlyVec3; up: ReadonlyVec3; fov: number };
+  camera: MovingCamera & { position: ReadonlyVec3; target: ReadonlyVec3; up: ReadonlyVec3; fov: number };
   quality: Quality;
   effects: Readonly<Effects>;
   disk: Readonly<DiskParameters>;
@@ -114,8 +115,8 @@ export interface CameraChangeDetail {
   distance: number;
   inclination: number;
   azimuth: number;
-  /** 'user-interaction': the reader moved; 'none': the page changed an attribute or property. */
-  source: 'user-interaction' | 'none';
+  /** 'user-interaction': the reader moved; 'none': the page changed an attribute or property; 'motion': play() moved it. */
+  source: 'user-interaction' | 'none' | 'motion';
 }
 export interface ReadyDetail {
   programKey: string;
@@ -127,6 +128,7 @@ export interface BlackHoleViewEventMap extends HTMLElementEventMap {
   'camera-change': CustomEvent<CameraChangeDetail>;
   'black-hole-camera': CustomEvent<Omit<CameraChangeDetail, 'source'>>;
   'black-hole-error': CustomEvent<Error>;
+  'motion-end': CustomEvent<{ distance: number }>;
 }
 
 /** <black-hole-view>: every attribute is also a property (README, "The element"). */
@@ -145,6 +147,10 @@ export interface BlackHoleViewElement extends HTMLElement {
   output: Output;
   pixelRatio: number | null;
   controls: Controls;
+  motion: CameraMotion;
+  timeScale: number;
+  /** Whether play() is running the camera along its path. */
+  readonly playing: boolean;
   alt: string | null;
   readout: boolean;
   readonly state: ViewState | undefined;
@@ -152,6 +158,9 @@ export interface BlackHoleViewElement extends HTMLElement {
   readonly renderer: BlackHole | null;
   /** The current frame as an image (PNG by default), at full resolution. */
   toBlob(type?: string, quality?: number): Promise<Blob>;
+  /** Runs the camera along its motion's path (an orbit, or the fall until r = 1.05); a drag pauses it. */
+  play(): void;
+  pause(): void;
   addEventListener<K extends keyof BlackHoleViewEventMap>(type: K, listener: (this: BlackHoleViewElement, ev: BlackHoleViewEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
   addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;
   removeEventListener<K extends keyof BlackHoleViewEventMap>(type: K, listener: (this: BlackHoleViewElement, ev: BlackHoleViewEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;

@@ -123,6 +123,7 @@ export const ORBIT_DEFAULTS: Readonly<Orbit>;
 export const ORBIT_LIMITS: Readonly<{ distance: Readonly<{ min: number; max: number }>; inclination: Readonly<{ min: number; max: number }> }>;
 export function clampOrbit(orbit: Orbit): Orbit;
 export function orbitPosition(distance: number, inclination: number, azimuth?: number): Vec3;
+export function orbitOf(position: ReadonlyVec3): Orbit;
 export interface Camera {
   position?: ReadonlyVec3;
   target?: ReadonlyVec3;
@@ -135,7 +136,7 @@ export const CAMERA_MODELS: readonly CameraModel[];
 export const CAMERA_DEFAULTS: Readonly<{ position: ReadonlyVec3; target: ReadonlyVec3; up: ReadonlyVec3; fov: number }>;
 export function cameraBasis(camera: Camera): { forward: Vec3; right: Vec3; up: Vec3 };
 export type CameraMotion = 'static' | 'orbit' | 'orbit-retrograde' | 'fall';
-/** A camera for the CPU twin that may move (the renderer does not take a velocity yet). */
+/** A camera that may move (the renderer's and the CPU twin's). */
 export interface MovingCamera extends Camera {
   /** β measured by the static observer at the camera, |β| < 1. */
   velocity?: ReadonlyVec3 | null;
@@ -150,6 +151,7 @@ export function checkVelocity(velocity: ReadonlyVec3): ReadonlyVec3;
 export function aberrateToStatic(n: ReadonlyVec3, velocity: ReadonlyVec3): Vec3;
 export function observerShift(n: ReadonlyVec3, velocity: ReadonlyVec3): number;
 export function movingShadowRadius(psiStatic: number, beta: number): number;
+export function motionPath(motion: CameraMotion, start: ReadonlyVec3, tau: number, floor?: number): { position: Vec3; velocity: Vec3; done: boolean };
 export function localToCoordinate(position: ReadonlyVec3, n: ReadonlyVec3): Vec3;
 export function coordinateToLocal(position: ReadonlyVec3, d: ReadonlyVec3): Vec3;
 

@@ -8,6 +8,7 @@ import { DISK_DEFAULTS } from '../physics/constants.js';
 import { CAMERA_DEFAULTS } from '../physics/camera.js';
 import { ORBIT_DEFAULTS } from '../physics/orbit.js';
 import { PRESET_NAMES } from '../physics/presets.js';
+import { CAMERA_MOTIONS } from '../physics/motion.js';
 import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS } from '../physics/scene.js';
 
 /** How the element treats gestures: see README, "Gestures". */
@@ -26,6 +27,8 @@ export const ATTRIBUTE_TABLE = Object.freeze([
   { attribute: 'azimuth', property: 'azimuth', type: 'number', default: ORBIT_DEFAULTS.azimuth, orbit: true, description: 'Camera angle about the axis in degrees. The property follows the reader’s orbit.' },
   { attribute: 'fov', property: 'fov', type: 'number', default: CAMERA_DEFAULTS.fov, description: 'Vertical field of view in degrees, in (0, 180).' },
   { attribute: 'quality', property: 'quality', type: 'string', default: DEFAULT_OPTIONS.quality, values: PRESET_NAMES, description: 'Quality preset.' },
+  { attribute: 'motion', property: 'motion', type: 'string', default: 'static', values: CAMERA_MOTIONS, description: 'How the camera moves: hovering (static), on a circular orbit either way, or falling in; play() runs it along its path.' },
+  { attribute: 'time-scale', property: 'timeScale', type: 'number', default: 1, description: 'How fast play() runs the camera along its path, relative to the disk’s own clock.' },
   { attribute: 'camera-model', property: 'cameraModel', type: 'string', default: null, values: ['static', 'coordinate'], description: 'Camera model; unset: the preset’s own (static, except for seed).' },
   { attribute: 'effects', property: 'effects', type: 'string', default: '', description: `Changes to the default effects: "-doppler -beaming", "none stars"; names: ${EFFECT_NAMES.join(', ')}.` },
   { attribute: 'exposure', property: 'exposure', type: 'number', default: DEFAULT_OPTIONS.exposure, description: 'Exposure before the tonemap.' },
@@ -40,7 +43,7 @@ export const ATTRIBUTE_TABLE = Object.freeze([
 
 /** The attributes whose change reconfigures the renderer. */
 export const VIEW_ATTRIBUTES = Object.freeze(
-  ATTRIBUTE_TABLE.filter((a) => !['controls', 'alt', 'readout'].includes(a.attribute)).map((a) => a.attribute),
+  ATTRIBUTE_TABLE.filter((a) => !['controls', 'alt', 'readout', 'time-scale'].includes(a.attribute)).map((a) => a.attribute),
 );
 export const ORBIT_ATTRIBUTES = Object.freeze(ATTRIBUTE_TABLE.filter((a) => a.orbit).map((a) => a.attribute));
 
@@ -96,7 +99,12 @@ export function parseAttributes(element) {
   };
   // Every option is given, defaults included, so that removing an attribute restores its default.
   const options = {
-    camera: { fov: has('fov') ? number('fov', get('fov')) : CAMERA_DEFAULTS.fov, model: has('camera-model') ? get('camera-model') : undefined },
+    camera: {
+      fov: has('fov') ? number('fov', get('fov')) : CAMERA_DEFAULTS.fov,
+      model: has('camera-model') ? get('camera-model') : undefined,
+      motion: has('motion') ? get('motion') : undefined,
+      velocity: undefined,
+    },
     quality: has('quality') ? get('quality') : DEFAULT_OPTIONS.quality,
     output: has('output') ? get('output') : DEFAULT_OPTIONS.output,
     exposure: has('exposure') ? number('exposure', get('exposure')) : DEFAULT_OPTIONS.exposure,
@@ -106,7 +114,9 @@ export function parseAttributes(element) {
     pixelRatio: has('pixel-ratio') ? number('pixel-ratio', get('pixel-ratio')) : null,
   };
   parseControls(get('controls'));
-  return { view, options };
+  const timeScale = has('time-scale') ? number('time-scale', get('time-scale')) : 1;
+  if (!(timeScale >= 0)) throw new RangeError(`<black-hole-view time-scale="${get('time-scale')}">: expected a number ≥ 0`);
+  return { view, options, timeScale };
 }
 
 /** The element's events (all also documented in the README), with the type of their detail. */

@@ -7,7 +7,9 @@
 // the view renders at half resolution and refines when it stops; off screen
 // it stops rendering.
 
-import { ORBIT_LIMITS, clampOrbit, orbitPosition } from '../physics/orbit.js';
+import { ORBIT_LIMITS, clampOrbit, orbitOf, orbitPosition } from '../physics/orbit.js';
+import { motionPath } from '../physics/motion.js';
+import { DISK_TIME_SCALE } from '../physics/constants.js';
 import { ATTRIBUTE_TABLE, ORBIT_ATTRIBUTES, VIEW_ATTRIBUTES, parseAttributes, parseControls } from './attributes.js';
 import { createBlackHole } from './renderer.js';
 import { estimateSteps } from '../physics/estimate.js';
@@ -93,6 +95,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
     }
 
     disconnectedCallback() {
+      this.clock = null;
       cancelAnimationFrame(this.frame);
       this.frame = 0;
       clearTimeout(this.refine);
@@ -121,7 +124,10 @@ export function defineBlackHoleView(name = 'black-hole-view') {
         this.setLabel();
       } else if (name === 'readout') {
         this.updateReadout();
+      } else if (name === 'time-scale') {
+        this.configure(new Set()); // checks it; the clock reads it at each frame
       } else if (VIEW_ATTRIBUTES.includes(name)) {
+        if (name === 'motion') this.pause(); // a new path starts from where the camera is
         this.configure(new Set([name]));
       }
     }
@@ -145,13 +151,14 @@ export function defineBlackHoleView(name = 'black-hole-view') {
      */
     configure(changed) {
       try {
-        const { view, options } = parseAttributes(this);
+        const { view, options, timeScale } = parseAttributes(this);
+        this.timeScaleValue = timeScale;
         if (!this.view || changed === null) this.view = view;
         else for (const name of changed) if (ORBIT_ATTRIBUTES.includes(name)) this.view[propertyOf[name]] = view[propertyOf[name]];
         this.basePixelRatio = options.pixelRatio ?? (globalThis.devicePixelRatio || 1);
         const all = {
           ...options,
-          camera: { ...options.camera, ...this.cameraFor(this.view) },
+          camera: { ...options.camera, ...(this.clock?.camera ?? this.cameraFor(this.view)) },
           pixelRatio: this.basePixelRatio * (this.moving ? MOTION_SCALE : 1),
         };
         if (!this.renderer) this.renderer = createBlackHole(this.canvas, all);
@@ -188,7 +195,50 @@ export function defineBlackHoleView(name = 'black-hole-view') {
 
     cameraFor(view) {
       const { min, max } = ORBIT_LIMITS.inclination; // on the axis "up" would be parallel to the view
-      return { position: orbitPosition(view.distance, clamp(view.inclination, min, max), view.azimuth), target: [0, 0, 0], up: [0, 1, 0] };
+      const motion = this.getAttribute('motion') ?? undefined;
+      return { position: orbitPosition(view.distance, clamp(view.inclination, min, max), view.azimuth), target: [0, 0, 0], up: [0, 1, 0], motion, velocity: undefined };
+    }
+
+    /** Runs the camera along its motion's path from where it is now; a drag, a new motion or pause() stops it. */
+    play() {
+      const motion = this.getAttribute('motion') ?? 'static';
+      if (motion === 'static' || !this.renderer || !this.view || this.dataset.state === 'error') return;
+      this.clock = { motion, start: this.cameraFor(this.view).position, tau: 0, last: null, camera: null };
+      this.schedule();
+    }
+
+    pause() {
+      if (!this.clock) return;
+      this.clock = null;
+      if (this.renderer && this.view) {
+        // At rest on the path, the camera moves as its named motion says at that point.
+        try {
+          this.renderer.set({ camera: this.cameraFor(this.view) });
+        } catch (error) {
+          this.fail(error);
+        }
+        this.schedule();
+      }
+    }
+
+    get playing() {
+      return Boolean(this.clock);
+    }
+
+    /** One step of the clock: DISK_TIME_SCALE rs/c per second of wall time, times time-scale. */
+    advanceClock(now) {
+      const c = this.clock;
+      if (c.last !== null) c.tau += ((now - c.last) / 1000) * DISK_TIME_SCALE * (this.timeScaleValue ?? 1);
+      c.last = now;
+      const path = motionPath(c.motion, c.start, c.tau);
+      c.camera = { position: path.position, target: [0, 0, 0], up: [0, 1, 0], motion: undefined, velocity: path.velocity };
+      this.view = orbitOf(path.position);
+      this.renderer.set({ camera: c.camera });
+      this.announceCamera('motion');
+      if (path.done) {
+        this.clock = null; // the fall has reached r = 1.05: stay there, still moving inwards
+        this.dispatchEvent(new CustomEvent('motion-end', { detail: { distance: this.view.distance } }));
+      }
     }
 
     /** Coalesce every reason to draw into one animation frame. */
@@ -196,15 +246,17 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       if (this.frame || !this.renderer) return;
       this.frame = requestAnimationFrame(() => {
         this.frame = 0;
+        if (this.clock && !this.visible) this.clock.last = null; // off screen the path waits, with no jump on return
         if (!this.renderer || !this.visible || this.dataset.state === 'error') return;
         try {
+          if (this.clock) this.advanceClock(performance.now());
           this.renderer.render();
         } catch (error) {
           this.fail(error);
           return;
         }
         this.updateReadout();
-        if (this.animated) this.schedule();
+        if (this.animated || this.clock) this.schedule();
       });
     }
 
@@ -245,6 +297,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
     /** A step of the reader's orbit: { azimuth, inclination } in degrees, zoom as a factor on the distance. */
     moveCamera(change) {
       if (!this.renderer || !this.view || this.dataset.state === 'error') return;
+      if (this.clock) this.pause(); // the reader takes over
       const v = this.view;
       this.view = clampOrbit({
         distance: v.distance * (change.zoom ?? 1),

@@ -4,7 +4,7 @@
 export * from './constants.js';
 export { QUALITY_PRESETS, PRESET_NAMES, resolveQuality } from './presets.js';
 export { traceRay, accel, stepSize, insideDiskSlab, distanceToSphere, enterSphere, exactFate, impactParameter, crossesDiskAnnulus } from './integrator.js';
-export { ORBIT_DEFAULTS, ORBIT_LIMITS, clampOrbit, orbitPosition } from './orbit.js';
+export { ORBIT_DEFAULTS, ORBIT_LIMITS, clampOrbit, orbitOf, orbitPosition } from './orbit.js';
 export { cameraRay, cameraBasis, cameraVelocity, localToCoordinate, coordinateToLocal, CAMERA_MODELS, CAMERA_DEFAULTS } from './camera.js';
 export { diskRedshift, orbitalSpeed, observerFactor } from './redshift.js';
 export { shadowAngularRadius } from './shadow.js';
@@ -16,4 +16,4 @@ export { estimateSteps } from './estimate.js';
 export { wavefronts, aberrate } from './doppler.js';
 export { ringShift, ringShifts, beamingContrast, beamingContrastClosedForm, thinDiskPeakRadius, thinDiskTemperature, towardsCamera } from './diskShift.js';
 export { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS, mergeOptions, validateOptions, resolveScene } from './scene.js';
-export { CAMERA_MOTIONS, motionVelocity, checkVelocity, aberrateToStatic, observerShift, movingShadowRadius } from './motion.js';
+export { CAMERA_MOTIONS, motionPath, motionVelocity, checkVelocity, aberrateToStatic, observerShift, movingShadowRadius } from './motion.js';

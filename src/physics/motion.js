@@ -82,3 +82,31 @@ export function movingShadowRadius(psiStatic, beta) {
   const c = Math.cos(psiStatic);
   return Math.acos(Math.min(1, Math.max(-1, (c + beta) / (1 + beta * c))));
 }
+
+/**
+ * Where a moving camera is after τ (rs/c) on its path from `start`:
+ * 'orbit' (and 'orbit-retrograde') runs round the circular geodesic through
+ * start whose velocity there is motionVelocity's, at the angular speed
+ * Ω = √(M/r³) seen from far away (τ is then the far observer's time);
+ * 'fall' drops radially, r(τ) = (r0^{3/2} − (3/2)√rs τ)^{2/3} in the
+ * camera's own time (dr/dτ = −√(rs/r)), until `floor`. Returns
+ * { position, velocity (β, as motionVelocity would measure it there), done }.
+ */
+export function motionPath(motion, start, tau, floor = 1.05) {
+  const r0 = length(start);
+  if (motion === 'static') return { position: [...start], velocity: [0, 0, 0], done: false };
+  if (motion === 'fall') {
+    const base = r0 ** 1.5 - 1.5 * Math.sqrt(R_HORIZON) * tau;
+    const r = base > 0 ? Math.max(floor, base ** (2 / 3)) : floor;
+    const position = scale(start, r / r0);
+    return { position, velocity: motionVelocity('fall', position), done: r <= floor };
+  }
+  const v0 = motionVelocity(motion, start); // checks the orbit exists here
+  const tangent = normalize(v0);
+  const speed = length(v0);
+  const angle = Math.sqrt(MASS / r0 ** 3) * tau;
+  const rhat = scale(start, 1 / r0);
+  const position = addScaled(scale(rhat, r0 * Math.cos(angle)), tangent, r0 * Math.sin(angle));
+  const along = addScaled(scale(rhat, -Math.sin(angle)), tangent, Math.cos(angle));
+  return { position, velocity: scale(along, speed), done: false };
+}

@@ -35,3 +35,14 @@ export function orbitPosition(distance, inclination, azimuth = 0) {
   const a = (azimuth * Math.PI) / 180;
   return [distance * Math.sin(i) * Math.sin(a), distance * Math.cos(i), distance * Math.sin(i) * Math.cos(a)];
 }
+
+/** The inverse of orbitPosition: a position → { distance, inclination, azimuth } (degrees). */
+export function orbitOf(position) {
+  const [x, y, z] = position;
+  const distance = Math.hypot(x, y, z);
+  return {
+    distance,
+    inclination: (Math.acos(Math.min(1, Math.max(-1, y / distance))) * 180) / Math.PI,
+    azimuth: (Math.atan2(x, z) * 180) / Math.PI,
+  };
+}

@@ -236,4 +236,58 @@ describe('<black-hole-view> interaction', () => {
     expect(result.lit).toBeGreaterThan(320 * 180 * 0.03); // the disk is in the picture
     expect(result.shadow[0] + result.shadow[1] + result.shadow[2]).toBeLessThan(30); // and the shadow just above its middle
   });
+
+  it('plays a motion along its path: an orbit keeps its radius, a fall ends at r = 1.05; a drag or pause() stops it', async () => {
+    const { page } = context;
+    const orbit = await page.evaluate(async () => {
+      const view = document.getElementById('orbiter');
+      view.scrollIntoView({ block: 'center' }); // off screen a view does not draw, and its clock waits
+      const before = { ...view.view };
+      const frames = (n) => new Promise((resolve) => {
+        const step = (k) => (k ? requestAnimationFrame(() => step(k - 1)) : resolve());
+        step(n);
+      });
+      view.play();
+      await frames(8);
+      const playing = view.playing;
+      const camera = view.renderer.options.camera;
+      const radial = camera.position.reduce((sum, c, i) => sum + c * camera.velocity[i], 0);
+      view.pause();
+      const paused = { ...view.view };
+      await frames(4);
+      return { before, playing, moved: { ...view.view }, paused, radial, speed: Math.hypot(...camera.velocity), sources: window.cameraEvents.orbiter.map((e) => e.source), programKey: view.renderer.stats.programKey };
+    });
+    expect(orbit.playing).toBe(true);
+    expect(orbit.paused.distance).toBeCloseTo(10, 9);
+    expect(orbit.paused.azimuth).toBeGreaterThan(orbit.before.azimuth); // along ŷ × r̂
+    expect(orbit.moved).toEqual(orbit.paused); // paused: nothing moves
+    expect(Math.abs(orbit.radial)).toBeLessThan(1e-9); // the velocity is the orbit's tangent
+    expect(orbit.speed).toBeCloseTo(Math.sqrt(0.5 / 9), 9);
+    expect(orbit.sources).toContain('motion');
+    expect(orbit.programKey).toContain('+moving');
+
+    const fall = await page.evaluate(async () => {
+      const view = document.getElementById('faller');
+      view.scrollIntoView({ block: 'center' });
+      const ended = new Promise((resolve) => view.addEventListener('motion-end', (e) => resolve(e.detail), { once: true }));
+      view.play();
+      const detail = await ended;
+      return { detail, playing: view.playing, distance: view.distance, speed: Math.hypot(...view.renderer.options.camera.velocity) };
+    });
+    expect(fall.detail.distance).toBe(1.05);
+    expect(fall.playing).toBe(false);
+    expect(fall.distance).toBe(1.05);
+    expect(fall.speed).toBeCloseTo(Math.sqrt(1 / 1.05), 9);
+
+    // A drag takes over from the clock.
+    await page.evaluate(() => document.getElementById('orbiter').scrollIntoView({ block: 'center' }));
+    await page.evaluate(() => document.getElementById('orbiter').play());
+    const at = await centre(page, 'orbiter');
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    await page.mouse.move(at.x + 20, at.y, { steps: 2 });
+    await page.mouse.up();
+    expect(await page.evaluate(() => document.getElementById('orbiter').playing)).toBe(false);
+    await page.evaluate(() => window.scrollTo(0, 0));
+  });
 });

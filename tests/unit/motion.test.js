@@ -7,7 +7,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { cameraRay, coordinateToLocal } from '../../src/physics/camera.js';
-import { aberrateToStatic, motionVelocity, movingShadowRadius, observerShift } from '../../src/physics/motion.js';
+import { aberrateToStatic, motionPath, motionVelocity, movingShadowRadius, observerShift } from '../../src/physics/motion.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { diskRedshift } from '../../src/physics/redshift.js';
 import { shadowAngularRadius } from '../../src/physics/shadow.js';
@@ -111,5 +111,28 @@ describe('a moving camera', () => {
     }
     expect(checked).toBeGreaterThan(20);
   });
-});
 
+  it('moves along its path: an orbit keeps r0 and comes round after 2π/Ω; a fall obeys dr/dτ = −√(rs/r)', () => {
+    const start = orbitPosition(8, 60, 10); // off the disk plane: the orbit is an inclined great circle
+    const period = (2 * Math.PI) / Math.sqrt(0.5 / 8 ** 3);
+    for (const tau of [0, period / 7, period / 3]) {
+      const { position, velocity } = motionPath('orbit', start, tau);
+      expect(length(position)).toBeCloseTo(8, 12);
+      expect(Math.abs(position.reduce((s, c, i) => s + c * velocity[i], 0))).toBeLessThan(1e-12); // tangential
+      expect(length(velocity)).toBeCloseTo(Math.sqrt(0.5 / 7), 14);
+    }
+    motionPath('orbit', start, period).position.forEach((c, i) => expect(c).toBeCloseTo(start[i], 9));
+    expect(motionPath('orbit', start, 0).velocity).toEqual(motionVelocity('orbit', start));
+    // The fall: a centred difference of r(τ) against −√(1/r), and the floor reached in finite time.
+    const fallStart = [0, 0, 20];
+    for (const tau of [1, 20, 50]) {
+      const h = 1e-4;
+      const r = (t) => length(motionPath('fall', fallStart, t).position);
+      expect((r(tau + h) - r(tau - h)) / (2 * h)).toBeCloseTo(-Math.sqrt(1 / r(tau)), 6);
+      expect(length(motionPath('fall', fallStart, tau).velocity)).toBeCloseTo(Math.sqrt(1 / r(tau)), 12);
+    }
+    const end = motionPath('fall', fallStart, (2 / 3) * 20 ** 1.5);
+    expect(end.done).toBe(true);
+    expect(length(end.position)).toBe(1.05);
+  });
+});
