@@ -14,7 +14,7 @@ import { startServer } from '../tests/browser/server.js';
 import { PRESET_NAMES } from '../src/physics/presets.js';
 import { EFFECT_NAMES } from '../src/physics/scene.js';
 import { measureAccuracy } from './accuracy.js';
-import { BENCH_SCENES, BENCH_SIZE } from './scenes.js';
+import { BENCH_SCENES, BENCH_SIZE, MOVING_VARIANTS } from './scenes.js';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 7);
 const GRID = { width: 64, height: 36 };
@@ -48,11 +48,21 @@ const fullScene = { ...BENCH_SCENES['full disk, r0 = 20'], quality: 'default' };
 const time = (options) => page.evaluate((w, h, o, n) => window.timeScene(w, h, o, n), BENCH_SIZE.width, BENCH_SIZE.height, options, FRAMES);
 const full = await time(fullScene);
 results.effects = { full: { frameMs: full.median, compileMs: full.compileMs } };
-for (const name of EFFECT_NAMES) {
+// skyShift does nothing for a camera at rest (the same program): it is timed with the moving camera below.
+const STATIC_EFFECTS = EFFECT_NAMES.filter((name) => name !== 'skyShift');
+for (const name of STATIC_EFFECTS) {
   const variant = await time({ ...fullScene, effects: { [name]: false } });
   results.effects[name] = { frameMs: variant.median, ratio: variant.median / full.median, compileMs: variant.compileMs };
   process.stderr.write(`  full scene without ${name}: ${variant.median.toFixed(1)} ms\n`);
 }
+// What a moving camera costs: the full scene at 'default', the same camera at rest, orbiting and falling.
+results.moving = {};
+for (const [name, patch] of Object.entries(MOVING_VARIANTS)) {
+  const variant = await time({ ...fullScene, ...patch, camera: { ...fullScene.camera, ...patch.camera } });
+  results.moving[name] = { frameMs: variant.median, compileMs: variant.compileMs };
+  process.stderr.write(`  full scene, camera ${name}: ${variant.median.toFixed(1)} ms\n`);
+}
+for (const m of Object.values(results.moving)) m.ratio = m.frameMs / results.moving['at rest'].frameMs;
 results.seconds = (Date.now() - started) / 1000;
 await browser.close();
 server.close();
@@ -75,10 +85,18 @@ lines.push(
   '',
   '| switched off | ms/frame | × full | compile ms |',
   '| --- | ---: | ---: | ---: |',
-  ...EFFECT_NAMES.map((name) => {
+  ...STATIC_EFFECTS.map((name) => {
     const m = results.effects[name];
     return `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(2)} | ${m.compileMs.toFixed(0)} |`;
   }),
+);
+lines.push(
+  '',
+  "A moving camera on the full scene at 'default' (the aberration of every pixel, the camera's factor in g, the sky's shift):",
+  '',
+  '| camera | ms/frame | × at rest | compile ms |',
+  '| --- | ---: | ---: | ---: |',
+  ...Object.entries(results.moving).map(([name, m]) => `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(2)} | ${m.compileMs.toFixed(0)} |`),
 );
 const table = lines.join('\n');
 console.log(table);

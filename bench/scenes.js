@@ -10,3 +10,15 @@ export const BENCH_SCENES = {
   'near camera, r0 = 6': { time: 4, camera: { position: orbitPosition(6, 80, 25), fov: 80 } },
   'far camera, r0 = 100': { time: 4, camera: { position: orbitPosition(100, 82, -15), fov: 10 } },
 };
+
+/**
+ * The full scene seen by a moving camera: what the motion costs (the
+ * aberration per pixel, the camera's factor in g, the sky's shift), against
+ * the same camera at rest in the same run.
+ */
+export const MOVING_VARIANTS = {
+  'at rest': {},
+  'on the orbit': { camera: { motion: 'orbit' } },
+  'falling': { camera: { motion: 'fall' } },
+  'falling, skyShift off': { camera: { motion: 'fall' }, effects: { skyShift: false } },
+};

@@ -37,6 +37,9 @@ export function buildManifest() {
     ...fields,
     { kind: 'field', name: 'state', readonly: true, type: { text: "'compiling' | 'ready' | 'error' | undefined" }, description: 'Where the view stands; also the data-state attribute.' },
     { kind: 'field', name: 'renderer', readonly: true, type: { text: 'BlackHole | null' }, description: 'The createBlackHole() handle inside, once connected.' },
+    { kind: 'method', name: 'play', return: { type: { text: 'void' } }, description: 'Runs the camera along its motion’s path; a drag or a new motion pauses it.' },
+    { kind: 'method', name: 'pause', return: { type: { text: 'void' } }, description: 'Stops the clock; the camera stays where it is.' },
+    { kind: 'field', name: 'playing', readonly: true, type: { text: 'boolean' }, description: 'Whether play() is running.' },
     {
       kind: 'method',
       name: 'toBlob',

@@ -18,6 +18,7 @@ struct March {
   vec3 radiance;
   float transmittance;
   vec3 direction;
+  float diskShift;  // g at the first crossing of the disk's annulus (the 'shift' output); 0 before any
 };
 
 #include "uniforms.glsl"
@@ -70,6 +71,8 @@ void main() {
     : vec4(m.fate == FATE_UNDECIDED ? 1.0 : 0.0, m.crossedDisk ? 1.0 : 0.0, m.fate == FATE_ESCAPED ? 1.0 : 0.0, 1.0);
 #elif defined(OUTPUT_DIRECTION)
   fragColor = m.fate == FATE_ESCAPED ? encodeDirection(normalize(m.direction)) : vec4(0.0);
+#elif defined(OUTPUT_SHIFT)
+  fragColor = encodeShift(m.diskShift, m.crossedDisk);
 #else
   vec3 radiance = m.radiance;
   if (m.fate == FATE_ESCAPED) radiance += m.transmittance * sky(normalize(m.direction));

@@ -45,7 +45,7 @@ vec2 firstCrossing(vec3 e1, vec3 e2) {
 }
 
 March marchPlane(vec3 origin, vec3 d) {
-  March m = March(FATE_UNDECIDED, false, vec3(0.0), 1.0, d);
+  March m = March(FATE_UNDECIDED, false, vec3(0.0), 1.0, d, 0.0);
   float r0 = length(origin);
   vec3 e1 = origin / r0;
   float vr = dot(d, e1);
@@ -84,7 +84,11 @@ March marchPlane(vec3 origin, vec3 d) {
         m.crossedDisk = true;
 #if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
         vec3 point = vec3(er.x * r, 0.0, er.z * r);
-        diskCrossingLight(point, normalize(-state.y * er + state.x * ephi), m.radiance, m.transmittance);
+        vec3 n = normalize(-state.y * er + state.x * ephi);
+#ifdef OUTPUT_SHIFT
+        if (m.diskShift == 0.0) m.diskShift = diskRedshift(point, n);
+#endif
+        diskCrossingLight(point, n, m.radiance, m.transmittance);
 #endif
       }
 #endif

@@ -3,7 +3,7 @@
 // the disk a flat annulus crossed once.
 
 March marchStraight(vec3 origin, vec3 d) {
-  March m = March(FATE_ESCAPED, false, vec3(0.0), 1.0, d);
+  March m = March(FATE_ESCAPED, false, vec3(0.0), 1.0, d, 0.0);
   float along = -dot(origin, d);
   vec3 closest = origin + d * max(0.0, along);
   bool hits = along > 0.0 && dot(closest, closest) < R_HORIZON * R_HORIZON;
@@ -18,6 +18,9 @@ March marchStraight(vec3 origin, vec3 d) {
     if (s < sHit && r >= uDiskInner && r <= uDiskOuter) {
       m.crossedDisk = true;
 #if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
+#ifdef OUTPUT_SHIFT
+      m.diskShift = diskRedshift(point, d);
+#endif
       diskCrossingLight(point, d, m.radiance, m.transmittance);
 #endif
     }

@@ -11,7 +11,7 @@ bool crossesAnnulus(vec3 p, vec3 pn) {
 }
 
 March marchVerlet(vec3 p, vec3 v) {
-  March m = March(FATE_UNDECIDED, false, vec3(0.0), 1.0, v);
+  March m = March(FATE_UNDECIDED, false, vec3(0.0), 1.0, v, 0.0);
   vec3 hv = cross(p, v);
   float h2 = dot(hv, hv);  // conserved along the ray: computed once
   float r0 = length(p);

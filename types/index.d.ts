@@ -18,7 +18,7 @@ export type EffectName =
   | 'skyShift'
   | 'tonemap';
 export type Effects = Record<EffectName, boolean>;
-export type Output = 'color' | 'fate' | 'direction';
+export type Output = 'color' | 'fate' | 'direction' | 'shift';
 
 export interface BlackHoleOptions {
   /** rs = 1 units, hole at the origin, y up; `velocity` (β) or a named `motion` moves it. */

@@ -125,8 +125,9 @@ export const ELEMENT_EVENTS = Object.freeze([
   { name: 'black-hole-ready', type: 'CustomEvent<{ programKey: string }>', description: 'The same moment as load, under the element’s own name.' },
   { name: 'error', type: 'ErrorEvent', description: 'Bad attributes, no WebGL2, or a shader that failed; event.error is the Error, event.message its text (also shown in the view).' },
   { name: 'black-hole-error', type: 'CustomEvent<Error>', description: 'The same moment as error; detail is the Error.' },
-  { name: 'camera-change', type: 'CustomEvent<{ distance: number, inclination: number, azimuth: number, source: \'user-interaction\' | \'none\' }>', description: 'The camera moved: by the reader (source "user-interaction") or by an attribute or property (source "none").' },
+  { name: 'camera-change', type: 'CustomEvent<{ distance: number, inclination: number, azimuth: number, source: \'user-interaction\' | \'none\' | \'motion\' }>', description: 'The camera moved: by the reader (source "user-interaction"), by an attribute or property (source "none"), or along its path under play() (source "motion").' },
   { name: 'black-hole-camera', type: 'CustomEvent<{ distance: number, inclination: number, azimuth: number }>', description: 'The reader moved the camera (drag, pinch, Ctrl + wheel, keys).' },
+  { name: 'motion-end', type: 'CustomEvent<{ distance: number }>', description: 'A fall run by play() reached r = 1.05 and stopped there.' },
 ]);
 
 /** The shadow parts a page can style with ::part(). */

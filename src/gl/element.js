@@ -14,16 +14,12 @@ import { ATTRIBUTE_TABLE, ORBIT_ATTRIBUTES, VIEW_ATTRIBUTES, parseAttributes, pa
 import { createBlackHole } from './renderer.js';
 import { estimateSteps } from '../physics/estimate.js';
 import { ELEMENT_STYLE } from './elementStyle.js';
+import { isMac, listenForGestures } from './gestures.js';
 
 const MOTION_SCALE = 0.5;   // resolution while the camera moves
 const REFINE_AFTER_MS = 180;
 const HINT_MS = 1500;
-const WHEEL_ZOOM = 0.002;   // zoom factor per wheel pixel, as exp(WHEEL_ZOOM · deltaY)
-const DRAG_DEGREES = 0.3;   // orbit degrees per pixel dragged
-const LINE_PIXELS = 16;     // a wheel 'line' (deltaMode 1), in pixels
-const TOUCH_SLOP = 8;       // px a touch must move sideways (more than up or down) before it orbits
 const clamp = (x, lo, hi) => Math.min(hi, Math.max(lo, x));
-const isMac = () => /Mac|iPhone|iPad/.test(globalThis.navigator?.platform ?? '');
 const propertyOf = Object.fromEntries(ATTRIBUTE_TABLE.map((a) => [a.attribute, a.property]));
 
 export function defineBlackHoleView(name = 'black-hole-view') {
@@ -352,58 +348,11 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       }
       this.viewBox.tabIndex = 0;
       this.controlsAbort = new AbortController();
-      const opts = { signal: this.controlsAbort.signal };
-      const view = this.viewBox;
-      view.addEventListener('pointerdown', (e) => {
-        if (e.pointerType === 'mouse' && e.button !== 0) return;
-        view.setPointerCapture(e.pointerId);
-        // A touch in cooperative mode orbits only once it clearly moves sideways: until then the
-        // browser may still take it as a vertical pan of the page (and cancel it).
-        const engaged = e.pointerType !== 'touch' || policy === 'greedy';
-        this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY, x0: e.clientX, y0: e.clientY, engaged });
-      }, opts);
-      view.addEventListener('pointerup', (e) => this.pointers.delete(e.pointerId), opts);
-      // The browser takes a vertical swipe for the page (touch-action: pan-y) and cancels the pointer.
-      view.addEventListener('pointercancel', (e) => this.pointers.delete(e.pointerId), opts);
-      view.addEventListener('pointermove', (e) => {
-        const last = this.pointers.get(e.pointerId);
-        if (!last) return;
-        const next = { ...last, x: e.clientX, y: e.clientY };
-        if (this.pointers.size === 1 && !last.engaged) {
-          const dx = Math.abs(next.x - last.x0);
-          if (!(dx > TOUCH_SLOP && dx > Math.abs(next.y - last.y0))) return;
-          next.engaged = true; // from here on the drag is the view's
-        } else if (this.pointers.size === 1) {
-          this.moveCamera({ azimuth: -(next.x - last.x) * DRAG_DEGREES, inclination: -(next.y - last.y) * DRAG_DEGREES });
-        } else if (this.pointers.size === 2) {
-          const other = [...this.pointers.entries()].find(([id]) => id !== e.pointerId)[1];
-          const before = Math.hypot(last.x - other.x, last.y - other.y);
-          const after = Math.hypot(next.x - other.x, next.y - other.y);
-          if (before > 0 && after > 0) this.moveCamera({ zoom: before / after });
-        }
-        this.pointers.set(e.pointerId, next);
-      }, opts);
-      // A trackpad pinch arrives as a wheel event with ctrlKey set.
-      view.addEventListener('wheel', (e) => {
-        if (policy === 'cooperative' && !e.ctrlKey && !e.metaKey) {
-          this.showHint(`${isMac() ? '⌘' : 'Ctrl'} + scroll to zoom`);
-          return; // the page scrolls
-        }
-        e.preventDefault();
-        const pixels = e.deltaY * (e.deltaMode === 1 ? LINE_PIXELS : e.deltaMode === 2 ? view.clientHeight : 1);
-        this.moveCamera({ zoom: Math.exp(clamp(pixels, -100, 100) * WHEEL_ZOOM) });
-      }, { ...opts, passive: false });
-      view.addEventListener('keydown', (e) => {
-        const step = e.shiftKey ? 1 : 5;
-        const change = {
-          ArrowLeft: { azimuth: step }, ArrowRight: { azimuth: -step },
-          ArrowUp: { inclination: -step }, ArrowDown: { inclination: step },
-          '+': { zoom: 1 / 1.1 }, '=': { zoom: 1 / 1.1 }, '-': { zoom: 1.1 },
-        }[e.key];
-        if (!change || !this.renderer) return;
-        e.preventDefault();
-        this.moveCamera(change);
-      }, opts);
+      listenForGestures(this.viewBox, policy, this.controlsAbort.signal, {
+        pointers: this.pointers,
+        move: (change) => this.moveCamera(change),
+        hint: (text) => this.showHint(text),
+      });
     }
   }
 

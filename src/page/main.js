@@ -18,6 +18,7 @@ import * as sphereFigure from '../../figures/sphereGeodesics.js';
 import * as shadowSizeFigure from '../../figures/shadowSize.js';
 import * as rayPlaneFigure from '../../figures/rayPlane.js';
 import * as diskShiftsFigure from '../../figures/diskShifts.js';
+import * as shadowMotionFigure from '../../figures/shadowMotion.js';
 import { fillNumbers } from './numbers.js';
 import { keepSvgTextReadable, scaleSvgText } from './svgText.js';
 import { measurePresetCosts } from './measureCost.js';
@@ -97,7 +98,26 @@ mountWhenVisible(document.getElementById('figure-shadow-size-plot'), shadowSizeF
 mountWhenVisible(document.getElementById('figure-ray-plane-plot'), rayPlaneFigure);
 mountWhenVisible(document.getElementById('figure-disk-shifts-plot'), diskShiftsFigure);
 mountWhenVisible(document.getElementById('figure-disk-map-plot'), diskMapFigure);
+mountWhenVisible(document.getElementById('figure-shadow-motion-plot'), shadowMotionFigure);
 mountWhenVisible(document.getElementById('figure-accuracy-plot'), accuracyFigure);
 const button = document.getElementById('measure-cost');
 button.addEventListener('click', () => measure(button));
 mountWhenVisible(document.getElementById('figure-cost-plot'), costFigure, () => measure(button));
+
+// The moving camera's view: each button sets the motion and its start, then plays it.
+const MOTION_STARTS = { fall: { motion: 'fall', distance: 20, inclination: 84 }, orbit: { motion: 'orbit', distance: 3, inclination: 85 } };
+const motionView = document.getElementById('motion-view');
+document.getElementById('motion-controls').addEventListener('click', (event) => {
+  const choice = event.target.closest('button')?.dataset.motion;
+  if (!choice) return;
+  if (choice === 'pause') {
+    motionView.pause();
+    return;
+  }
+  const start = MOTION_STARTS[choice];
+  motionView.setAttribute('motion', start.motion);
+  motionView.distance = start.distance;
+  motionView.inclination = start.inclination;
+  motionView.azimuth = 0;
+  motionView.play();
+});

@@ -5,6 +5,8 @@
 import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/constants.js';
 import { beamingContrast, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
+import { movingShadowRadius } from '../physics/motion.js';
+import { orbitalSpeed } from '../physics/redshift.js';
 
 const DEG = 180 / Math.PI;
 const HERO_R0 = 20;
@@ -18,6 +20,12 @@ export const NUMBERS = {
   'peak-radius': () => thinDiskPeakRadius(DISK_DEFAULTS.inner).toFixed(1),
   'contrast-edge-on': () => beamingContrast(DISK_DEFAULTS.inner, 90).toFixed(0),
   'map-inclination': (state) => String(state.inclination),
+  'orbit-speed-isco': () => orbitalSpeed(DISK_DEFAULTS.inner).toFixed(2),
+  'fall-speed-3': () => Math.sqrt(R_HORIZON / DISK_DEFAULTS.inner).toFixed(2),
+  'fall-shadow-3-rest': () => (shadowAngularRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),
+  'fall-shadow-3': () => (movingShadowRadius(shadowAngularRadius(DISK_DEFAULTS.inner), Math.sqrt(R_HORIZON / DISK_DEFAULTS.inner)) * DEG).toFixed(0),
+  'fall-shadow-12-rest': () => (shadowAngularRadius(1.2) * DEG).toFixed(0),
+  'fall-shadow-12': () => (movingShadowRadius(shadowAngularRadius(1.2), Math.sqrt(R_HORIZON / 1.2)) * DEG).toFixed(0),
   'contrast-map': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination).toFixed(0),
   'contrast-map-bolometric': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination, 4).toFixed(0),
 };

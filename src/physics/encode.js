@@ -2,6 +2,18 @@
 // Octahedral mapping (Meyer et al. 2010) of a unit vector to two 16-bit
 // numbers, stored as RGBA bytes (R·256 + G, B·256 + A).
 
+/** The 'shift' output's range: g from 0 to SHIFT_RANGE in 16 bits (twin: encode.glsl). */
+export const SHIFT_RANGE = 4;
+
+/** g at a ray's first disk crossing → the RGBA bytes the shader writes (B = 255 where it crossed). */
+export function encodeShift(g, crossed) {
+  const q = Math.round(Math.min(1, Math.max(0, g / SHIFT_RANGE)) * 65535);
+  return [q >> 8, q & 255, crossed ? 255 : 0, 255];
+}
+
+/** The 'shift' output's bytes → { g, crossed }. */
+export const decodeShift = (r, g, b) => ({ g: ((r * 256 + g) / 65535) * SHIFT_RANGE, crossed: b === 255 });
+
 /** RGBA bytes → the unit direction they encode. */
 export function decodeDirection(r, g, b, a) {
   const ex = ((r * 256 + g) / 65535) * 2 - 1;

@@ -11,7 +11,7 @@ export { shadowAngularRadius } from './shadow.js';
 export { deflectionFromInfinity, deflectionAtEpsilon, closestApproach, turningRoots, sweep, exactRay } from './exact.js';
 export { carlsonRF, ellipticKc, ellipticF } from './elliptic.js';
 export { planckChromaticity, acesTonemap, srgbEncode, PLANCK_T_MIN, PLANCK_T_MAX } from './color.js';
-export { encodeDirection, decodeDirection } from './encode.js';
+export { encodeDirection, decodeDirection, encodeShift, decodeShift, SHIFT_RANGE } from './encode.js';
 export { estimateSteps } from './estimate.js';
 export { wavefronts, aberrate } from './doppler.js';
 export { ringShift, ringShifts, beamingContrast, beamingContrastClosedForm, thinDiskPeakRadius, thinDiskTemperature, towardsCamera } from './diskShift.js';

@@ -1,4 +1,4 @@
-// A camera that moves (issue "a camera that moves"): its velocity β measured
+// A camera that moves (twin: shaders/motion.glsl): its velocity β measured
 // by the static observer at its position, in the renderer's frame, and what
 // the motion does to the light it receives. The pixels measure directions in
 // the moving camera's own frame; aberrateToStatic carries each one into the

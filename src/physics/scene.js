@@ -32,8 +32,12 @@ export const EFFECT_DEFAULTS = Object.freeze({
   tonemap: true,
 });
 export const EFFECT_NAMES = Object.freeze(Object.keys(EFFECT_DEFAULTS));
-/** 'color' the picture; 'fate' the classes of each ray; 'direction' each escaped ray's direction at infinity (see shaders/encode.glsl). */
-export const OUTPUTS = Object.freeze(['color', 'fate', 'direction']);
+/**
+ * 'color' the picture; 'fate' the classes of each ray; 'direction' each
+ * escaped ray's direction at infinity; 'shift' g at each ray's first disk
+ * crossing, the camera's motion included (see shaders/encode.glsl).
+ */
+export const OUTPUTS = Object.freeze(['color', 'fate', 'direction', 'shift']);
 
 export const DEFAULT_OPTIONS = Object.freeze({
   camera: CAMERA_DEFAULTS,
@@ -117,6 +121,9 @@ export function validateOptions(options) {
   if (options.pixelRatio !== null) checkNumber(options.pixelRatio, 'pixelRatio', { min: 0, max: 16, open: true });
   if (camera.velocity !== undefined && camera.velocity !== null && camera.motion !== undefined) {
     throw new RangeError('camera: give camera.velocity or camera.motion, not both');
+  }
+  if (options.output === 'shift' && quality.method === 'verlet' && options.effects.lensing) {
+    throw new RangeError("output: 'shift' is written by the plane march and straight rays; the Verlet presets ('seed', method 'verlet') do not record it");
   }
   const velocity = cameraVelocity(camera); // checks |β| < 1 and where each named motion exists
   const cameraModel = camera.model ?? quality.cameraModel;

@@ -66,7 +66,7 @@ describe('the article’s accessibility', () => {
         message: view.shadowRoot.querySelector('.message').textContent,
         visible: getComputedStyle(view.shadowRoot.querySelector('.message')).display !== 'none',
       })));
-      expect(views).toHaveLength(5);
+      expect(views).toHaveLength(6);
       for (const view of views) {
         expect(view.state).toBe('error');
         expect(view.visible).toBe(true);

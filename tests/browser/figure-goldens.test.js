@@ -14,7 +14,7 @@ import { ROOT } from './server.js';
 
 const PIXEL_THRESHOLD = 0.1;
 const MAX_MISMATCH_FRACTION = 0.005;
-const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map'];
+const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion'];
 const SIZES = [
   { name: 'desktop', viewport: { width: 720, height: 900, deviceScaleFactor: 1 }, ids: FIGURES, suffix: '' },
   { name: 'phone', viewport: { width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true }, ids: ['figure-impact', 'figure-shadow-size', 'figure-disk-shifts', 'figure-disk-map'], suffix: '-phone' },

@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { connect } from './harness.js';
 
-const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map'];
+const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion'];
 
 describe('the page’s figures', () => {
   it('all mount, with finite geometry and a text alternative, and follow their controls', async () => {
@@ -45,6 +45,14 @@ describe('the page’s figures', () => {
       expect(await page.$eval('[data-number="map-inclination"]', (el) => el.textContent)).toBe('30');
       expect(await page.$eval('[data-number="contrast-map"]', (el) => el.textContent)).toBe((((1 + 0.5 * Math.sin(Math.PI / 6)) / (1 - 0.5 * Math.sin(Math.PI / 6))) ** 3).toFixed(0));
       expect(await page.evaluate(() => location.search)).toBe('?height=2.5&v=0.8&inclination=30');
+      // The moving camera's buttons: a fall from r = 20 plays, and pauses.
+      await page.evaluate(() => document.getElementById('figure-motion-view').scrollIntoView({ block: 'center' }));
+      await page.waitForFunction(() => document.getElementById('motion-view').state === 'ready', { timeout: 60000 });
+      await page.click('#motion-controls [data-motion="fall"]');
+      await page.waitForFunction(() => document.getElementById('motion-view').distance < 19.9, { timeout: 30000 });
+      expect(await page.$eval('#motion-view', (el) => [el.playing, el.getAttribute('motion'), el.renderer.stats.programKey.includes('+moving')])).toEqual([true, 'fall', true]);
+      await page.click('#motion-controls [data-motion="pause"]');
+      expect(await page.$eval('#motion-view', (el) => el.playing)).toBe(false);
       expect(problems).toEqual([]);
     } finally {
       await page.close();

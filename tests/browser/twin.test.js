@@ -6,8 +6,12 @@
 
 import { describe, expect, it } from 'vitest';
 import { orbitPosition } from '../../src/physics/camera.js';
-import { decodeDirection } from '../../src/physics/encode.js';
-import { cross, dot } from '../../src/physics/vec3.js';
+import { decodeDirection, decodeShift } from '../../src/physics/encode.js';
+import { diskRedshift } from '../../src/physics/redshift.js';
+import { cameraRay } from '../../src/physics/camera.js';
+import { resolveScene } from '../../src/physics/scene.js';
+import { traceRay } from '../../src/physics/integrator.js';
+import { cross, dot, length } from '../../src/physics/vec3.js';
 import { compareFates, expectedFateImage } from './fate.js';
 import { usePage, renderInPage } from './harness.js';
 
@@ -69,5 +73,45 @@ describe('GLSL twin of the physics core', () => {
     expect(angles.length).toBeGreaterThan(WIDTH * HEIGHT * 0.2);
     expect(median).toBeLessThan(MAX_MEDIAN_ANGLE);
     expect(p99).toBeLessThan(MAX_P99_ANGLE);
+  });
+});
+
+/** g at the first disk crossing, shader against CPU: 16 bits over [0, 4] cost 3e-5; float32 the rest (measured below 1e-4). */
+const MAX_MEDIAN_SHIFT = 2e-4;
+const MAX_P99_SHIFT = 2e-3;
+const SHIFT_SCENES = {
+  'camera at rest r0 = 20': { camera: { position: orbitPosition(20, 80, 10), fov: 40 } },
+  'falling camera r0 = 8': { camera: { position: orbitPosition(8, 80, 20), motion: 'fall', fov: 70 } },
+  'orbiting camera r0 = 10': { camera: { position: orbitPosition(10, 86), motion: 'orbit', fov: 60 } },
+  'retrograde orbit r0 = 6': { camera: { position: orbitPosition(6, 84, -30), motion: 'orbit-retrograde', fov: 80 } },
+};
+
+describe('GLSL twin of the disk’s g, the camera’s motion included', () => {
+  const context = usePage();
+
+  it.each(Object.keys(SHIFT_SCENES))('%s', async (name) => {
+    const options = { ...SHIFT_SCENES[name], output: 'shift' };
+    const image = await renderInPage(context.page, WIDTH, HEIGHT, options);
+    expect(context.errors).toEqual([]);
+    const scene = resolveScene(options);
+    const r0 = length(scene.camera.position);
+    const differences = [];
+    let crossedBoth = 0;
+    for (let y = 0; y < HEIGHT; y++) {
+      for (let x = 0; x < WIDTH; x++) {
+        const { origin, direction, shift } = cameraRay(scene.camera, WIDTH, HEIGHT, x + 0.5, y + 0.5);
+        const trace = traceRay(origin, direction, { quality: scene.quality, disk: scene.disk });
+        const hit = trace.diskCrossings.find((c) => c.r >= scene.disk.inner && c.r <= scene.disk.outer);
+        const i = (y * WIDTH + x) * 4;
+        const shader = decodeShift(image.data[i], image.data[i + 1], image.data[i + 2]);
+        if (!hit || !shader.crossed) continue;
+        crossedBoth++;
+        differences.push(Math.abs(shader.g - diskRedshift(hit.point, hit.direction, r0) * shift));
+      }
+    }
+    differences.sort((a, b) => a - b);
+    expect(crossedBoth).toBeGreaterThan(WIDTH * HEIGHT * 0.1);
+    expect(differences[Math.floor(differences.length / 2)]).toBeLessThan(MAX_MEDIAN_SHIFT);
+    expect(differences[Math.floor(differences.length * 0.99)]).toBeLessThan(MAX_P99_SHIFT);
   });
 });

@@ -108,6 +108,23 @@ describe('the numbers the article quotes', () => {
     expect(NUMBERS['escape-radius'](state)).toBe('40'); // the seed's escape radius, in its own words
   });
 
+  it('the moving camera’s numbers: the ISCO orbit at c/2, the fall at √(1/3) c there, the shadows by aberration', () => {
+    const deg = 180 / Math.PI;
+    const moving = (r0) => {
+      const psi = Math.asin((B_CRIT * Math.sqrt(1 - 1 / r0)) / r0);
+      const rest = r0 >= 1.5 ? psi : Math.PI - psi;
+      const beta = Math.sqrt(1 / r0);
+      return [rest * deg, Math.acos((Math.cos(rest) + beta) / (1 + beta * Math.cos(rest))) * deg];
+    };
+    expect(NUMBERS['orbit-speed-isco'](state)).toBe('0.50');
+    expect(NUMBERS['fall-speed-3'](state)).toBe(Math.sqrt(1 / 3).toFixed(2));
+    expect(NUMBERS['fall-shadow-3-rest'](state)).toBe(moving(3)[0].toFixed(0));
+    expect(NUMBERS['fall-shadow-3'](state)).toBe(moving(3)[1].toFixed(0));
+    expect(NUMBERS['fall-shadow-12-rest'](state)).toBe(moving(1.2)[0].toFixed(0));
+    expect(NUMBERS['fall-shadow-12'](state)).toBe(moving(1.2)[1].toFixed(0));
+    expect(Number(NUMBERS['fall-shadow-12-rest'](state))).toBeGreaterThan(90); // more than half the sky, as the text says
+  });
+
   it('and the formulas’ numbers match the physics core', () => {
     // b_c ≈ 2.598 r_s, v(ISCO) = c/2 and (1 + β)/(1 − β) = 3 at the ISCO, as typeset in the article.
     expect(html).toContain(`b_c = \\frac{3\\sqrt3}{2}\\,r_s \\approx ${B_CRIT.toFixed(3)}\\,r_s`);

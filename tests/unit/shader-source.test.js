@@ -50,8 +50,9 @@ describe('define header', () => {
   });
 
   it.each(EFFECT_NAMES)('switching %s changes the header and the program key', (name) => {
-    const on = buildDefines(scene());
-    const off = buildDefines(scene({ effects: { ...EFFECT_DEFAULTS, [name]: false } }));
+    const moving = name === 'skyShift'; // the sky's shift exists only for a moving camera
+    const on = buildDefines(scene({ moving }));
+    const off = buildDefines(scene({ moving, effects: { ...EFFECT_DEFAULTS, [name]: false } }));
     expect(on.header).toContain(`#define ${effectDefine(name)}\n`);
     expect(off.header).not.toContain(`#define ${effectDefine(name)}\n`);
     expect(off.key).not.toBe(on.key);
@@ -73,7 +74,7 @@ describe('define header', () => {
 
 describe('the GLSL twin', () => {
   // File for file and function for function: each GLSL file of the physics, its JS twin module, and
-  // the functions defined under the same name in both.
+  // the functions defined under the same name in both (9 pairs).
   const TWINS = {
     'integrator.glsl': ['integrator.js', ['accel', 'insideDiskSlab', 'stepSize', 'distanceToSphere', 'enterSphere', 'exactFate']],
     'verlet.glsl': ['integrator.js', ['marchVerlet']],
@@ -82,7 +83,8 @@ describe('the GLSL twin', () => {
     'camera.glsl': ['camera.js', ['localToCoordinate', 'coordinateToLocal', 'cameraRay']],
     'redshift.glsl': ['redshift.js', ['orbitalSpeed', 'diskRedshift']],
     'color.glsl': ['color.js', ['planckChromaticity', 'acesTonemap', 'srgbEncode']],
-    'encode.glsl': ['encode.js', ['encodeDirection']],
+    'encode.glsl': ['encode.js', ['encodeShift', 'encodeDirection']],
+    'motion.glsl': ['motion.js', ['aberrateToStatic', 'observerShift']],
   };
   const JS = import.meta.glob('../../src/physics/*.js', { eager: true });
   const JS_TEXT = import.meta.glob('../../src/physics/*.js', { eager: true, query: '?raw', import: 'default' });

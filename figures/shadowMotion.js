@@ -1,0 +1,47 @@
+// Figure: the shadow a moving camera sees (article §7). Its angular radius
+// against the camera's speed straight towards the hole (negative: away), for
+// cameras at three radii; the dot on each curve is the speed of a fall from
+// rest at infinity, the ring the camera hovering there. Data:
+// figures/shadowMotionData.js.
+
+import { shadowMotionCurves } from './shadowMotionData.js';
+import { pathData, svgEl } from './svg.js';
+
+const W = 560;
+const H = 320;
+const M = { left: 56, right: 16, top: 16, bottom: 44 };
+const COLORS = { 1.2: '#ff8a5c', 3: '#ffd27a', 20: '#7cc7ff' };
+
+export function mount(element) {
+  const data = shadowMotionCurves();
+  const svg = svgEl('svg', { viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-labelledby': 'shadow-motion-title', class: 'figure-svg shadow-motion' });
+  svgEl('title', { id: 'shadow-motion-title' }, svg).textContent =
+    `Shadow radius against speed towards the hole: ${Object.entries(data).map(([r0, d]) => `from r0 = ${r0}, ${d.rest.toFixed(1)}° hovering and ${d.fall.degrees.toFixed(1)}° falling at ${d.fall.beta.toFixed(2)} c`).join('; ')}`;
+  const x = (beta) => M.left + ((beta + 1) / 2) * (W - M.left - M.right);
+  const y = (deg) => H - M.bottom - (deg / 180) * (H - M.top - M.bottom);
+  const axes = svgEl('g', { class: 'axes' }, svg);
+  for (const d of [0, 45, 90, 135, 180]) {
+    svgEl('line', { x1: M.left, x2: W - M.right, y1: y(d), y2: y(d), class: 'grid' }, axes);
+    svgEl('text', { x: M.left - 8, y: y(d) + 4, 'text-anchor': 'end' }, axes).textContent = `${d}°`;
+  }
+  for (const b of [-1, -0.5, 0, 0.5, 1]) {
+    svgEl('line', { x1: x(b), x2: x(b), y1: M.top, y2: H - M.bottom, class: 'grid' }, axes);
+    svgEl('text', { x: x(b), y: H - M.bottom + 16, 'text-anchor': 'middle' }, axes).textContent = b.toFixed(1);
+  }
+  svgEl('text', { x: (M.left + W - M.right) / 2, y: H - 8, 'text-anchor': 'middle' }, axes).textContent = 'speed towards the hole, β (away < 0 < towards)';
+  const legend = svgEl('text', { x: W - M.right - 8, y: M.top + 4, 'text-anchor': 'end', class: 'curve-label' }, svg);
+  for (const [r0, d] of Object.entries(data)) {
+    svgEl('path', { d: pathData(d.curve.map((p) => [x(p.beta), y(p.degrees)])), class: 'curve', stroke: COLORS[r0], 'data-r0': r0 }, svg);
+    svgEl('circle', { cx: x(0), cy: y(d.rest), r: 5, class: 'rest', stroke: COLORS[r0] }, svg);
+    svgEl('circle', { cx: x(d.fall.beta), cy: y(d.fall.degrees), r: 4.5, fill: COLORS[r0] }, svg);
+    svgEl('tspan', { x: W - M.right - 8, dy: '1.3em', fill: COLORS[r0] }, legend).textContent = `r₀ = ${r0}`;
+  }
+  element.replaceChildren(svg);
+  return {
+    update() {}, // fixed: the physics alone
+    destroy() {
+      svg.remove();
+    },
+    data,
+  };
+}

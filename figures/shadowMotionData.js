@@ -1,0 +1,24 @@
+// The numbers behind the moving-shadow figure (article §7): the shadow's
+// angular radius for a camera moving straight towards the hole (β > 0) or
+// away (β < 0) at several radii, from the static shadow through the
+// aberration formula (src/physics/motion.js), and where radial free fall
+// from rest at infinity puts each radius (β = √(rs/r0)).
+
+import { movingShadowRadius } from '../src/physics/motion.js';
+import { shadowAngularRadius } from '../src/physics/shadow.js';
+
+export const MOTION_RADII = Object.freeze([1.2, 3, 20]);
+const DEG = 180 / Math.PI;
+
+/** { r0: { curve: [{ beta, degrees }], fall: { beta, degrees }, rest: degrees } } */
+export function shadowMotionCurves(count = 121) {
+  return Object.fromEntries(MOTION_RADII.map((r0) => {
+    const psi = shadowAngularRadius(r0);
+    const curve = Array.from({ length: count }, (_, k) => {
+      const beta = -0.95 + (1.9 * k) / (count - 1);
+      return { beta, degrees: movingShadowRadius(psi, beta) * DEG };
+    });
+    const beta = Math.sqrt(1 / r0);
+    return [r0, { curve, fall: { beta, degrees: movingShadowRadius(psi, beta) * DEG }, rest: psi * DEG }];
+  }));
+}
