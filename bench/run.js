@@ -56,11 +56,22 @@ for (const name of STATIC_EFFECTS) {
   process.stderr.write(`  full scene without ${name}: ${variant.median.toFixed(1)} ms\n`);
 }
 // What a moving camera costs: the full scene at 'default', the same camera at rest, orbiting and falling.
+// Round-robin, one frame of each variant per round, so that the machine's noise hits them alike.
 results.moving = {};
-for (const [name, patch] of Object.entries(MOVING_VARIANTS)) {
-  const variant = await time({ ...fullScene, ...patch, camera: { ...fullScene.camera, ...patch.camera } });
-  results.moving[name] = { frameMs: variant.median, compileMs: variant.compileMs };
-  process.stderr.write(`  full scene, camera ${name}: ${variant.median.toFixed(1)} ms\n`);
+const movingTimes = Object.fromEntries(Object.keys(MOVING_VARIANTS).map((name) => [name, []]));
+const variantOptions = (patch) => ({ ...fullScene, ...patch, camera: { ...fullScene.camera, ...patch.camera } });
+for (let round = 0; round < 2 * FRAMES + 1; round++) {
+  for (const [name, patch] of Object.entries(MOVING_VARIANTS)) {
+    const one = await page.evaluate((w, h, o) => window.timeScene(w, h, o, 1), BENCH_SIZE.width, BENCH_SIZE.height, variantOptions(patch));
+    movingTimes[name].push(one.median);
+    if (round === 0) results.moving[name] = { compileMs: one.compileMs };
+  }
+}
+for (const [name, times] of Object.entries(movingTimes)) {
+  const sorted = [...times].sort((a, b) => a - b);
+  results.moving[name].frameMs = sorted[Math.floor(sorted.length / 2)];
+  results.moving[name].frameTimes = times;
+  process.stderr.write(`  full scene, camera ${name}: ${results.moving[name].frameMs.toFixed(1)} ms\n`);
 }
 for (const m of Object.values(results.moving)) m.ratio = m.frameMs / results.moving['at rest'].frameMs;
 results.seconds = (Date.now() - started) / 1000;
@@ -92,7 +103,7 @@ lines.push(
 );
 lines.push(
   '',
-  "A moving camera on the full scene at 'default' (the aberration of every pixel, the camera's factor in g, the sky's shift):",
+  `A moving camera on the full scene at 'default' (the aberration of every pixel, the camera's factor in g, the sky's shift; one frame of each in turn, median of ${2 * FRAMES + 1}):`,
   '',
   '| camera | ms/frame | × at rest | compile ms |',
   '| --- | ---: | ---: | ---: |',
