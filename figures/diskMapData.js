@@ -7,13 +7,13 @@
 import { DISK_DEFAULTS } from '../src/physics/constants.js';
 import { acesTonemap, planckChromaticity, srgbEncode } from '../src/physics/color.js';
 import { diskRedshift } from '../src/physics/redshift.js';
+import { towardsCamera } from '../src/physics/diskShift.js';
 
 const OBSERVER = 1e4;
 
 /** Patches of the annulus: [{ x, z, r, g, rgb: [0–255 ×3] }] for inclination i. */
 export function diskMap(inclination, rings = 14, sectors = 48, exposure = 0.9) {
-  const i = (inclination * Math.PI) / 180;
-  const toCamera = [0, Math.cos(i), Math.sin(i)]; // unit vector from the disk towards the camera
+  const toCamera = towardsCamera(inclination);
   const { inner, outer, temperature } = DISK_DEFAULTS;
   const patches = [];
   for (let k = 0; k < rings; k++) {

@@ -4,7 +4,7 @@
 // aberration formula (src/physics/motion.js), and where radial free fall
 // from rest at infinity puts each radius (β = √(rs/r0)).
 
-import { movingShadowRadius } from '../src/physics/motion.js';
+import { fallSpeed, movingShadowRadius } from '../src/physics/motion.js';
 import { shadowAngularRadius } from '../src/physics/shadow.js';
 
 export const MOTION_RADII = Object.freeze([1.2, 3, 20]);
@@ -18,7 +18,7 @@ export function shadowMotionCurves(count = 121) {
       const beta = -0.95 + (1.9 * k) / (count - 1);
       return { beta, degrees: movingShadowRadius(psi, beta) * DEG };
     });
-    const beta = Math.sqrt(1 / r0);
+    const beta = fallSpeed(r0);
     return [r0, { curve, fall: { beta, degrees: movingShadowRadius(psi, beta) * DEG }, rest: psi * DEG }];
   }));
 }

@@ -13,6 +13,6 @@ export { SHADER_FILES, resolveIncludes };
 /** { vertex, fragment, defines, key } of the program createBlackHole would compile for `options`. */
 export function shaderSources(options = {}) {
   const scene = resolveScene(options);
-  const { header, key } = sceneDefines(scene.options, scene);
+  const { header, key } = sceneDefines(scene);
   return { vertex: vertexSource(), fragment: fragmentSource(header), defines: header, key };
 }

@@ -147,6 +147,7 @@ export function cameraVelocity(camera: MovingCamera): Vec3;
 export function cameraRay(camera: MovingCamera, width: number, height: number, px: number, py: number): { origin: Vec3; direction: Vec3; shift: number };
 export const CAMERA_MOTIONS: readonly CameraMotion[];
 export function motionVelocity(motion: CameraMotion, position: ReadonlyVec3): Vec3;
+export function fallSpeed(r: number): number;
 export function checkVelocity(velocity: ReadonlyVec3): ReadonlyVec3;
 export function aberrateToStatic(n: ReadonlyVec3, velocity: ReadonlyVec3): Vec3;
 export function observerShift(n: ReadonlyVec3, velocity: ReadonlyVec3): number;

@@ -47,9 +47,6 @@ export const VIEW_ATTRIBUTES = Object.freeze(
 );
 export const ORBIT_ATTRIBUTES = Object.freeze(ATTRIBUTE_TABLE.filter((a) => a.orbit).map((a) => a.attribute));
 
-/** The element's orbit defaults: the classic view of createBlackHole(). */
-export const VIEW_DEFAULTS = ORBIT_DEFAULTS;
-
 function number(name, text) {
   const value = Number(text);
   if (text === null || text.trim() === '' || !Number.isFinite(value)) {

@@ -49,6 +49,6 @@ export function buildDefines({ quality, cameraModel, effects, output, moving = f
   return { header, key };
 }
 
-/** The defines of merged options `opts` and their validated scene (validateOptions). */
-export const sceneDefines = (opts, scene) =>
-  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: opts.effects, output: opts.output, moving: scene.moving });
+/** The defines of a resolved scene (resolveScene in src/physics/scene.js). */
+export const sceneDefines = (scene) =>
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: scene.options.effects, output: scene.options.output, moving: scene.moving });

@@ -86,7 +86,7 @@ export function createBlackHole(canvas, options = {}) {
   let loop = null;
   let disposed = false;
 
-  const currentDefines = () => sceneDefines(opts, scene);
+  const currentDefines = () => sceneDefines(scene);
 
   function entryFor() {
     const defines = currentDefines();

@@ -5,27 +5,30 @@
 import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/constants.js';
 import { beamingContrast, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
-import { movingShadowRadius } from '../physics/motion.js';
+import { fallSpeed, movingShadowRadius } from '../physics/motion.js';
+import { coordinateExcess } from '../../figures/shadowSizeData.js';
 import { orbitalSpeed } from '../physics/redshift.js';
 
 const DEG = 180 / Math.PI;
 const HERO_R0 = 20;
+/** The shadow's radius seen falling past r0 from rest at infinity. */
+const fallingShadow = (r0) => movingShadowRadius(shadowAngularRadius(r0), fallSpeed(r0));
 
 /** name → (state) → the text shown. */
 export const NUMBERS = {
   'bc-over-horizon': () => (B_CRIT / R_HORIZON).toFixed(1),
   'escape-radius': () => String(ESCAPE_RADIUS),
-  'seed-shadow-excess': () => (100 * (shadowAngularRadius(HERO_R0, 'coordinate') / shadowAngularRadius(HERO_R0, 'static') - 1)).toFixed(1),
+  'seed-shadow-excess': () => (100 * coordinateExcess(HERO_R0)).toFixed(1),
   'shadow-20-degrees': () => (shadowAngularRadius(HERO_R0) * DEG).toFixed(2),
   'peak-radius': () => thinDiskPeakRadius(DISK_DEFAULTS.inner).toFixed(1),
   'contrast-edge-on': () => beamingContrast(DISK_DEFAULTS.inner, 90).toFixed(0),
   'map-inclination': (state) => String(state.inclination),
   'orbit-speed-isco': () => orbitalSpeed(DISK_DEFAULTS.inner).toFixed(2),
-  'fall-speed-3': () => Math.sqrt(R_HORIZON / DISK_DEFAULTS.inner).toFixed(2),
+  'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),
   'fall-shadow-3-rest': () => (shadowAngularRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),
-  'fall-shadow-3': () => (movingShadowRadius(shadowAngularRadius(DISK_DEFAULTS.inner), Math.sqrt(R_HORIZON / DISK_DEFAULTS.inner)) * DEG).toFixed(0),
+  'fall-shadow-3': () => (fallingShadow(DISK_DEFAULTS.inner) * DEG).toFixed(0),
   'fall-shadow-12-rest': () => (shadowAngularRadius(1.2) * DEG).toFixed(0),
-  'fall-shadow-12': () => (movingShadowRadius(shadowAngularRadius(1.2), Math.sqrt(R_HORIZON / 1.2)) * DEG).toFixed(0),
+  'fall-shadow-12': () => (fallingShadow(1.2) * DEG).toFixed(0),
   'contrast-map': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination).toFixed(0),
   'contrast-map-bolometric': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination, 4).toFixed(0),
 };

@@ -16,4 +16,4 @@ export { estimateSteps } from './estimate.js';
 export { wavefronts, aberrate } from './doppler.js';
 export { ringShift, ringShifts, beamingContrast, beamingContrastClosedForm, thinDiskPeakRadius, thinDiskTemperature, towardsCamera } from './diskShift.js';
 export { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS, mergeOptions, validateOptions, resolveScene } from './scene.js';
-export { CAMERA_MOTIONS, motionPath, motionVelocity, checkVelocity, aberrateToStatic, observerShift, movingShadowRadius } from './motion.js';
+export { CAMERA_MOTIONS, fallSpeed, motionPath, motionVelocity, checkVelocity, aberrateToStatic, observerShift, movingShadowRadius } from './motion.js';

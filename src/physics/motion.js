@@ -8,12 +8,16 @@
 // for light arriving from n̂, which multiplies every g.
 
 import { MASS, R_HORIZON, R_PHOTON } from './constants.js';
+import { orbitalSpeed } from './orbit.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, scale } from './vec3.js';
 
 /** Named motions: 'static' (hovering), circular geodesic orbits either way round +y, and radial free fall from rest at infinity. */
 export const CAMERA_MOTIONS = Object.freeze(['static', 'orbit', 'orbit-retrograde', 'fall']);
 
 const AXIS = [0, 1, 0];
+
+/** Speed at radius r of a fall from rest at infinity, as the static observer there measures it: √(rs/r). */
+export const fallSpeed = (r) => Math.sqrt(R_HORIZON / r);
 
 /**
  * β of a named motion at `position`: 'orbit' moves along ŷ × r̂ (as the disk's
@@ -28,13 +32,13 @@ export function motionVelocity(motion, position) {
   if (!(r0 > R_HORIZON)) throw new RangeError(`camera.motion: the camera at r = ${r0} is not outside the horizon`);
   if (motion === 'static') return [0, 0, 0];
   const rhat = scale(position, 1 / r0);
-  if (motion === 'fall') return scale(rhat, -Math.sqrt(R_HORIZON / r0));
+  if (motion === 'fall') return scale(rhat, -fallSpeed(r0));
   if (!(r0 > R_PHOTON)) {
     throw new RangeError(`camera.motion: no circular orbit at r = ${r0}; orbits exist only outside the photon sphere, r > ${R_PHOTON}`);
   }
   const along = cross(AXIS, rhat);
   if (length(along) < 1e-9) throw new RangeError("camera.motion: an orbit about the y axis has no direction on the axis itself; move the camera off it");
-  const speed = Math.sqrt(MASS / (r0 - 2 * MASS));
+  const speed = orbitalSpeed(r0); // a circular geodesic: the disk's gas moves at the same speed
   return scale(normalize(along), motion === 'orbit' ? speed : -speed);
 }
 

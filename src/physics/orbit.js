@@ -1,7 +1,10 @@
 // The orbit view: a camera on a sphere round the hole, looking at it, given by
 // distance, inclination and azimuth. The element's attributes, its drag and
 // zoom limits, the page's URL state and the renderer's default camera all read
-// these values from here, so each is written once.
+// these values from here, so each is written once; and the speed of a circular
+// orbit, shared by the disk's gas and an orbiting camera.
+
+import { MASS } from './constants.js';
 
 /** The classic view: 20 rs out, 5° above the disk plane. */
 export const ORBIT_DEFAULTS = Object.freeze({ distance: 20, inclination: 85, azimuth: 0 });
@@ -18,6 +21,9 @@ export const ORBIT_LIMITS = Object.freeze({
 });
 
 const clamp = (x, lo, hi) => Math.min(hi, Math.max(lo, x));
+
+/** Speed of a circular orbit (the disk's gas, an orbiting camera) measured by a static observer at radius r: √(M/(r − 2M)). */
+export const orbitalSpeed = (r) => Math.sqrt(MASS / (r - 2 * MASS));
 
 /** An orbit brought inside ORBIT_LIMITS, azimuth wrapped into (−360°, 360°). */
 export function clampOrbit({ distance, inclination, azimuth }) {

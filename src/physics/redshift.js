@@ -8,12 +8,12 @@
 // frame: the traced ray's direction reversed and converted from coordinates.
 // The last factor moves the observer from infinity to a static camera at r_obs.
 
-import { DISK_AXIS, MASS, R_HORIZON } from './constants.js';
+import { DISK_AXIS, R_HORIZON } from './constants.js';
 import { coordinateToLocal } from './camera.js';
+import { orbitalSpeed } from './orbit.js';
 import { cross, dot, length, normalize, scale } from './vec3.js';
 
-/** Orbital speed of the disk gas measured by a static observer at radius r. */
-export const orbitalSpeed = (r) => Math.sqrt(MASS / (r - 2 * MASS));
+export { orbitalSpeed }; // defined with the other circular-orbit facts in orbit.js
 
 /** Gravitational factor of a static observer at r_obs (1 at infinity). */
 export const observerFactor = (observerRadius) =>
