@@ -1,13 +1,11 @@
 // The accretion disk (article §5): a slab of gas in the plane y = 0 between
 // uDiskInner (the ISCO) and uDiskOuter, on circular orbits with angular
 // momentum along +y. Temperature follows T ∝ r^(−3/4); the texture is fractal
-// noise sheared by the differential rotation Ω = √(M/r³).
+// noise (diskNoise.glsl) sheared by the differential rotation Ω = √(M/r³).
 
 #ifdef EFFECT_DISK  // none of this is compiled without a disk
 
 const float DISK_TWO_PI = 6.283185307179586;
-const float DISK_STREAK_CELLS = 24.0;  // noise cells around the orbit: long streaks along φ
-const float DISK_RING_CELLS = 10.0;    // noise cells per unit of ln r: narrower across than along
 const float DISK_EMISSIVITY = 10.0;
 const float DISK_OPACITY = 2.5;
 
@@ -15,9 +13,7 @@ const float DISK_OPACITY = 2.5;
 // orbited in `shearTime`: inner gas runs ahead, so blobs wind into spirals.
 float shearedStreaks(float rho, float phi, float shearTime, int seed) {
   float omega = sqrt(MASS / (rho * rho * rho));
-  float phase = (phi - omega * shearTime) / DISK_TWO_PI;
-  vec2 x = vec2(phase * DISK_STREAK_CELLS, log(rho) * DISK_RING_CELLS);
-  return periodicFbm(x, DISK_STREAK_CELLS, seed);
+  return diskNoise((phi - omega * shearTime) / DISK_TWO_PI, log(rho), seed);
 }
 
 // Surface density of the gas at p's radius and azimuth (the vertical profile

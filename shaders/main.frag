@@ -1,9 +1,13 @@
 // The black hole, one ray per pixel (article §4–7).
 // The generated define header (src/gl/defines.js) precedes this file: the
 // constants of src/physics/constants.js, the quality preset's method and step
-// rule, the camera model, the output and one EFFECT_* define per switched-on effect.
-
-out vec4 fragColor;
+// rule, the camera model, the output, one EFFECT_* define per switched-on
+// effect, and which pass this program is:
+//   (none)        the single pass: march and shade;
+//   PASS_GEOMETRY march only, into the geometry targets (gbuffer.glsl);
+//   PASS_SHADE    colour from those targets;
+//   PASS_RAYS     the pixels that need rays of their own (rays.vert): extra
+//                 rays at edges (ANTIALIAS), rays the targets could not hold.
 
 const int FATE_UNDECIDED = 0;
 const int FATE_HORIZON = 1;
@@ -23,6 +27,7 @@ struct March {
 
 #include "uniforms.glsl"
 #include "noise.glsl"
+#include "diskNoise.glsl"
 #ifdef CAMERA_MOVING
 #include "motion.glsl"
 #endif
@@ -33,6 +38,7 @@ struct March {
 #include "disk.glsl"
 #include "sky.glsl"
 #include "encode.glsl"
+#include "gbuffer.glsl"
 #if !defined(EFFECT_LENSING)
 #include "straight.glsl"
 #elif defined(METHOD_PLANE)
@@ -40,32 +46,75 @@ struct March {
 #else
 #include "verlet.glsl"
 #endif
+#include "trace.glsl"
+#include "compose.glsl"
+#include "shade.glsl"
+
+#if defined(PASS_GEOMETRY)
+layout(location = 0) out vec4 geometry0;
+layout(location = 1) out vec4 geometry1;
+layout(location = 2) out vec4 geometry2;
+layout(location = 3) out vec4 geometry3;
 
 void main() {
+  March m = tracePixel(vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y));
+  int fate = brokenMarch(m) ? FATE_BROKEN : m.fate;
+  // The sky behind the ray is a function of its direction alone: looked up once here, not every frame.
+  vec3 skyLight = m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? sky(normalize(m.direction)) : vec3(0.0);
+  geometry0 = vec4(skyLight, float(fate + 4 * min(gCrossings, GBUFFER_CROSSINGS + 1)));
+  geometry1 = gCrossings > 0 ? gCrossing[0] : vec4(0.0);
+  geometry2 = gCrossings > 1 ? gCrossing[1] : vec4(0.0);
+  geometry3 = gCrossings > 2 ? gCrossing[2] : vec4(0.0);
+}
+
+#elif defined(PASS_SHADE)
+out vec4 fragColor;
+
+void main() {
+  fragColor = displayColor(shadeCentre(ivec2(gl_FragCoord.xy), vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y)));
+}
+
+#elif defined(PASS_RAYS)
+// The pixels rays.vert keeps: a ray the targets could not hold, marched here
+// whole; with ANTIALIAS every kept pixel (an edge) is ANTIALIAS_GRID² rays on
+// a regular sub-pixel grid, shaded and averaged in linear light.
+out vec4 fragColor;
+
+vec3 centreColor(ivec2 texel, vec2 pixel) {
+  if (geometryCode(texel) / 4 <= GBUFFER_CROSSINGS) return shadeCentre(texel, pixel);
+  March m = tracePixel(pixel);
+  return linearColor(m, brokenMarch(m));
+}
+
+void main() {
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  if (!needsRays(texel)) discard;  // another pixel of the block
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
-  vec3 p = uCameraPosition;
-  vec3 v = cameraRay(pixel, gObserverShift);
-#if !defined(EFFECT_LENSING)
-  March m = marchStraight(p, v);
-#elif defined(METHOD_PLANE)
-  March m = marchPlane(p, v);
+  vec3 color = centreColor(texel, pixel);
+#ifdef ANTIALIAS
+  vec3 sum = vec3(0.0);
+  for (int j = 0; j < ANTIALIAS_GRID; j++) {
+    for (int i = 0; i < ANTIALIAS_GRID; i++) {
+      vec2 offset = (vec2(i, j) + 0.5) / float(ANTIALIAS_GRID) - 0.5;
+      if (offset == vec2(0.0)) {
+        sum += color;  // the centre ray (an odd grid has one) is shaded already
+        continue;
+      }
+      March m = tracePixel(pixel + offset);
+      sum += linearColor(m, brokenMarch(m));
+    }
+  }
+  color = sum / float(ANTIALIAS_GRID * ANTIALIAS_GRID);
+#endif
+  fragColor = displayColor(color);
+}
+
 #else
-  March m = marchVerlet(p, v);
-#endif
+out vec4 fragColor;
 
-#if defined(FATE_GUARD) && defined(EFFECT_LENSING)
-  // Near bc the march's own error decides the outcome: a fate that contradicts
-  // the exact capture criterion is reported as undecided, not drawn wrong.
-  vec3 hv = cross(p, v);
-  float h2 = dot(hv, hv);
-  float r0 = length(p);
-  bool fallsIn = exactFate(r0, dot(p, v) < 0.0, sqrt(h2 / (1.0 - h2 / (r0 * r0 * r0))));
-  if (m.fate != FATE_UNDECIDED && (m.fate == FATE_HORIZON) != fallsIn) m.fate = FATE_UNDECIDED;
-#endif
-
-  // A ray whose state went NaN or infinite is a bug, never a silent colour:
-  // the fate view marks it white (an impossible class) and the colour view magenta.
-  bool broken = any(isnan(m.direction)) || any(isinf(m.direction));
+void main() {
+  March m = tracePixel(vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y));
+  bool broken = brokenMarch(m);
 #if defined(OUTPUT_FATE)
   fragColor = broken ? vec4(1.0)
     : vec4(m.fate == FATE_UNDECIDED ? 1.0 : 0.0, m.crossedDisk ? 1.0 : 0.0, m.fate == FATE_ESCAPED ? 1.0 : 0.0, 1.0);
@@ -74,13 +123,7 @@ void main() {
 #elif defined(OUTPUT_SHIFT)
   fragColor = encodeShift(m.diskShift, m.crossedDisk);
 #else
-  vec3 radiance = m.radiance;
-  if (m.fate == FATE_ESCAPED) radiance += m.transmittance * sky(normalize(m.direction));
-  vec3 color = radiance * uExposure;
-#ifdef EFFECT_TONEMAP
-  color = acesTonemap(color);
-#endif
-  broken = broken || any(isnan(color)) || any(isinf(color));
-  fragColor = broken ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(srgbEncode(clamp(color, 0.0, 1.0)), 1.0);
+  fragColor = displayColor(linearColor(m, broken));
 #endif
 }
+#endif

@@ -38,13 +38,13 @@ float periodicNoise(vec2 x, float period, int seed) {
 float periodicFbm(vec2 x, float period, int seed) {
   float sum = 0.0;
   float amplitude = 0.5;
-  for (int octave = 0; octave < 5; octave++) {
+  for (int octave = 0; octave < DISK_NOISE_OCTAVES; octave++) {
     sum += amplitude * periodicNoise(x, period, seed + octave);
     x *= 2.0;
     period *= 2.0;
     amplitude *= 0.5;
   }
-  return sum / 0.96875;  // Σ 0.5^k for k = 1..5: normalised to [0, 1]
+  return sum / (1.0 - exp2(-float(DISK_NOISE_OCTAVES)));  // Σ 0.5^k for k = 1..octaves: normalised to [0, 1]
 }
 #endif
 

@@ -85,10 +85,15 @@ March marchPlane(vec3 origin, vec3 d) {
 #if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
         vec3 point = vec3(er.x * r, 0.0, er.z * r);
         vec3 n = normalize(-state.y * er + state.x * ephi);
+#if defined(PASS_GEOMETRY)
+        recordCrossing(point, n);  // its light is the shading pass's (gbuffer.glsl)
+        if (crossingsFull()) break;
+#else
 #ifdef OUTPUT_SHIFT
         if (m.diskShift == 0.0) m.diskShift = diskRedshift(point, n);
 #endif
         diskCrossingLight(point, n, m.radiance, m.transmittance);
+#endif
 #endif
       }
 #endif
@@ -99,8 +104,8 @@ March marchPlane(vec3 origin, vec3 d) {
       m.fate = FATE_HORIZON;
       return m;
     }
-#if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
-    if (m.transmittance < 0.002) break;  // opaque gas hides the rest of the ray
+#if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION) && !defined(PASS_GEOMETRY)
+    if (m.transmittance < OPAQUE_TRANSMITTANCE) break;  // opaque gas hides the rest of the ray
 #endif
   }
   return m;

@@ -67,7 +67,7 @@ March marchVerlet(vec3 p, vec3 v) {
       return m;
     }
 #if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
-    if (m.transmittance < 0.002) break;  // opaque gas hides the rest of the ray
+    if (m.transmittance < OPAQUE_TRANSMITTANCE) break;  // opaque gas hides the rest of the ray
 #endif
   }
   return m;

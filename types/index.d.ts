@@ -34,7 +34,17 @@ export interface BlackHoleOptions {
   output?: Output;
   /** null: draw at the canvas's own size; a number: its CSS size × this. */
   pixelRatio?: number | null;
+  /** The disk's noise baked into a texture once per disk (default) or hashed per lookup. */
+  diskTexture?: DiskTexture;
+  /** 'auto': geometry and shading passes where the scene and browser allow; 'single': one pass. */
+  passes?: Passes;
+  /** Extra rays at edges (the shadow's rim, the disk's edges, the ring's images); needs the split passes. */
+  antialias?: boolean;
+  /** ms: advance() and start() cut a frame into slices of about this much GPU work; null: whole frames. */
+  frameBudget?: number | null;
 }
+export type DiskTexture = 'baked' | 'procedural';
+export type Passes = 'auto' | 'single';
 
 export interface ResolvedOptions {
   camera: MovingCamera & { position: ReadonlyVec3; target: ReadonlyVec3; up: ReadonlyVec3; fov: number };
@@ -45,6 +55,10 @@ export interface ResolvedOptions {
   exposure: number;
   output: Output;
   pixelRatio: number | null;
+  diskTexture: DiskTexture;
+  passes: Passes;
+  antialias: boolean;
+  frameBudget: number | null;
 }
 
 export interface RendererStats {
@@ -60,6 +74,23 @@ export interface RendererStats {
   height: number;
   frames: number;
   contextLost: boolean;
+  /** 'split': a geometry pass (run when the geometry changes) and shading passes; 'single': one pass. */
+  path: 'split' | 'single' | '';
+  /** Why the frame is drawn in one pass (the preset, the output, the browser), or null. */
+  pathReason: string | null;
+  /** Geometry passes and shading passes completed so far. */
+  geometryPasses: number;
+  shadingPasses: number;
+  /** Submissions that made the last frame shown (1 unless it was sliced to fit the frame budget). */
+  slices: number;
+  /** Whether the last frame had antialiased edges. */
+  antialias: boolean;
+}
+
+export interface Pixels {
+  width: number;
+  height: number;
+  data: Uint8Array;
 }
 
 export interface BlackHole {
@@ -76,10 +107,17 @@ export interface BlackHole {
   set(partial: BlackHoleOptions): BlackHole;
   /** Draws one frame now; false while the program compiles or the context is lost. */
   render(): boolean;
-  /** The drawing buffer, top row first. */
-  readPixels(): { width: number; height: number; data: Uint8Array };
-  /** The current frame encoded by the canvas (PNG by default), at its full size. */
-  toBlob(type?: string, quality?: number): Promise<Blob>;
+  /**
+   * At most about `budgetMs` (default: the frameBudget option) of GPU work towards the next frame,
+   * shown when complete; without a budget the same as render().
+   */
+  advance(budgetMs?: number | null): { presented: boolean; pending: boolean };
+  /** The drawing buffer, top row first; with { antialias: true } a promise of the refined frame drawn now. */
+  readPixels(): Pixels;
+  readPixels(request: { antialias: true }): Promise<Pixels>;
+  readPixels(request?: { antialias?: boolean }): Pixels | Promise<Pixels>;
+  /** The current frame encoded by the canvas (PNG by default), at its full size; { antialias: true } refines its edges. */
+  toBlob(type?: string, quality?: number, request?: { antialias?: boolean }): Promise<Blob>;
   start(): BlackHole;
   stop(): BlackHole;
   dispose(): void;

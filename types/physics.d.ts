@@ -24,6 +24,10 @@ export interface DiskParameters {
 export const DISK_DEFAULTS: Readonly<DiskParameters>;
 export const DISK_TIME_SCALE: number;
 export const SHEAR_PERIOD: number;
+/** The disk noise's cells around the orbit, per unit of ln r, and its octaves. */
+export const DISK_STREAK_CELLS: number;
+export const DISK_RING_CELLS: number;
+export const DISK_NOISE_OCTAVES: number;
 export const DISK_AXIS: ReadonlyVec3;
 
 // Quality presets (src/physics/presets.js)

@@ -4,7 +4,7 @@
 // switched-on effect. Code for a switched-off effect is removed by the
 // preprocessor, not skipped at run time. The header is also the program's cache key.
 
-import { B_CRIT, ESCAPE_RADIUS, MASS, R_HORIZON, R_ISCO, R_PHOTON, SHEAR_PERIOD } from '../physics/constants.js';
+import { B_CRIT, DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS, ESCAPE_RADIUS, MASS, R_HORIZON, R_ISCO, R_PHOTON, SHEAR_PERIOD } from '../physics/constants.js';
 import { PLANCK_T_MAX, PLANCK_T_MIN } from '../physics/color.js';
 import { EFFECT_NAMES } from '../physics/scene.js';
 
@@ -18,15 +18,24 @@ export function glslFloat(x) {
 /** effects.gravitationalRedshift → EFFECT_GRAVITATIONAL_REDSHIFT */
 export const effectDefine = (name) => `EFFECT_${name.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase()}`;
 
-const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEAR_PERIOD, PLANCK_T_MIN, PLANCK_T_MAX };
+const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEAR_PERIOD, PLANCK_T_MIN, PLANCK_T_MAX, DISK_STREAK_CELLS, DISK_RING_CELLS };
 
 /**
  * { quality (resolved step rule), cameraModel, effects, output, moving } → { header, key }.
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, effects, output, moving = false }) {
-  const lines = ['#version 300 es', 'precision highp float;', 'precision highp int;'];
-  for (const [name, value] of Object.entries(PHYSICS)) lines.push(`#define ${name} ${glslFloat(value)}`);
+/** The #define lines of the constants of src/physics/ that GLSL reads (every program's, the bake's too). */
+export function constantDefines() {
+  const lines = Object.entries(PHYSICS).map(([name, value]) => `#define ${name} ${glslFloat(value)}`);
+  lines.push(`#define DISK_NOISE_OCTAVES ${DISK_NOISE_OCTAVES}`);
+  return `${lines.join('\n')}\n`;
+}
+
+/** Rays per edge pixel of the antialiased shading pass: ANTIALIAS_GRID² on a regular grid. */
+export const ANTIALIAS_GRID = 3;
+
+export function buildDefines({ quality, cameraModel, effects, output, moving = false, diskTexture = 'baked', pass = 'single', antialias = false, raysBlock = 4 }) {
+  const lines = ['#version 300 es', 'precision highp float;', 'precision highp int;', constantDefines().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
     lines.push('#define METHOD_PLANE', `#define U_FLOOR ${glslFloat(quality.uFloor)}`);
@@ -44,11 +53,16 @@ export function buildDefines({ quality, cameraModel, effects, output, moving = f
   // The sky's shift exists only for a moving camera: at rest nothing of it is compiled, and the key says so.
   const on = EFFECT_NAMES.filter((name) => effects[name] && (name !== 'skyShift' || moving));
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
+  if (effects.disk && diskTexture === 'baked') lines.push('#define DISK_TEXTURE_BAKED');
+  if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
+  if (pass === 'shade') lines.push('#define PASS_SHADE');
+  if (pass === 'rays') lines.push('#define PASS_RAYS', `#define RAYS_BLOCK ${raysBlock}`);
+  if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_GRID ${ANTIALIAS_GRID}`);
   const header = `${lines.join('\n')}\n`;
-  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}`;
+  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${effects.disk && diskTexture !== 'baked' && pass !== 'geometry' ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}`;
   return { header, key };
 }
 
 /** The defines of a resolved scene (resolveScene in src/physics/scene.js). */
 export const sceneDefines = (scene) =>
-  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: scene.options.effects, output: scene.options.output, moving: scene.moving });
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, diskTexture: scene.options.diskTexture });

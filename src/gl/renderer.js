@@ -1,15 +1,21 @@
-// createBlackHole(canvas, options): the embeddable renderer. One full-screen
-// pass of shaders/main.frag, specialised by a define header per scene, with
+// createBlackHole(canvas, options): the embeddable renderer. Full-screen
+// passes of shaders/main.frag, specialised by a define header per scene, with
 // compiled programs cached by that header. Uniform changes redraw; define
-// changes recompile (or hit the cache).
+// changes recompile (or hit the cache). Where it can (src/gl/split.js) a frame
+// is a geometry pass into float targets, redone only when the geometry
+// changes, and a shading pass; with a frame budget (advance(), the element)
+// the work is cut into slices that each fit it (src/gl/slices.js).
 
 import { createBufferInfoFromArrays, createProgramInfoFromProgram, setUniforms } from 'twgl.js';
 import { sceneDefines } from './defines.js';
 import { resolveScene } from '../physics/scene.js';
 import { PROGRAM_CACHE_SIZE, createProgramCache, startProgram } from './program.js';
-import { fragmentSource, vertexSource } from './shaderSource.js';
+import { fragmentSource, raysVertexSource, vertexSource } from './shaderSource.js';
 import { shearClocks } from './shear.js';
 import { createGpuTimer } from './gpuTimer.js';
+import { createDiskTexture } from './diskTexture.js';
+import { createGeometryTargets, singlePassReason, splitCapabilities, splitDefines } from './split.js';
+import { createSliceScheduler } from './slices.js';
 
 /** Thrown when the browser offers no WebGL2 context. */
 export class WebGLUnavailableError extends Error {
@@ -45,7 +51,20 @@ export function createBlackHole(canvas, options = {}) {
   let cache;
   let bufferInfo;
   let vertexArray;
+  let pointsArray; // no attributes: the rays pass's points come from gl_VertexID
   let timer;
+  let diskNoise;
+  let capabilities;
+  let geometryTargets;
+  let frameTarget; // { framebuffer, texture, width, height }: where a sliced frame is drawn before it is shown
+  let slices;
+  let geometryKey = null; // what the geometry targets hold now
+  let pending = null; // a sliced frame under way
+  const drawTriangle = () => {
+    gl.bindVertexArray(vertexArray);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindVertexArray(null);
+  };
   function createResources() {
     timer = createGpuTimer(gl);
     parallel = gl.getExtension('KHR_parallel_shader_compile');
@@ -57,6 +76,14 @@ export function createBlackHole(canvas, options = {}) {
     gl.enableVertexAttribArray(0);
     gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
     gl.bindVertexArray(null);
+    pointsArray = gl.createVertexArray();
+    diskNoise = createDiskTexture(gl, drawTriangle);
+    capabilities = splitCapabilities(gl);
+    geometryTargets = createGeometryTargets(gl);
+    frameTarget = null;
+    slices = createSliceScheduler(gl);
+    geometryKey = null;
+    pending = null;
   }
   createResources();
 
@@ -77,24 +104,47 @@ export function createBlackHole(canvas, options = {}) {
   const clockStart = now();
   const syncPixel = new Uint8Array(4);
   // frameMs: a one-off render() to completion, or the loop's smoothed frame interval;
-  // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null.
-  const stats = { frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false };
-  // The cache entry the options ask for, looked up (and compiled) only when a
-  // frame or `ready` needs it: a burst of set() calls costs no compiles.
+  // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null;
+  // path: 'split' (geometry + shading passes) or 'single', pathReason why single;
+  // geometryPasses / shadingPasses: passes run so far; slices: submissions of the last frame shown.
+  const stats = {
+    frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false,
+    path: '', pathReason: null, geometryPasses: 0, shadingPasses: 0, slices: 0, antialias: false,
+  };
+  // The programs the options ask for, looked up (and compiled) only when a
+  // frame or `ready` needs them: a burst of set() calls costs no compiles.
   let current = null;
-  const program = () => (current ??= entryFor());
+  const program = () => (current ??= planFor());
   let loop = null;
   let disposed = false;
 
   const currentDefines = () => sceneDefines(scene);
 
-  function entryFor() {
-    const defines = currentDefines();
+  /** The passes of a frame of the current scene: { path, reason, entries, geometry?, shade?, single?, ready }. */
+  function planFor() {
+    const reason = singlePassReason(scene, capabilities);
+    let plan;
+    if (reason === null) {
+      const defines = splitDefines(scene, capabilities.raysBlock);
+      const geometry = entryFor(defines.geometry);
+      const shade = entryFor(defines.shade);
+      const rays = entryFor(defines.rays, raysVertexSource(defines.rays.header));
+      plan = { path: 'split', reason, geometry, shade, rays, entries: [geometry, shade, rays] };
+    } else {
+      const single = entryFor(currentDefines());
+      plan = { path: 'single', reason, single, entries: [single] };
+    }
+    plan.ready = Promise.all(plan.entries.map((entry) => entry.ready)).then(() => renderer);
+    plan.ready.catch(() => {});
+    return plan;
+  }
+
+  function entryFor(defines, vertex = vertexSource()) {
     const cached = cache.get(defines.header);
     if (cached) return cached;
     const started = now();
     const entry = { key: defines.key, header: defines.header, program: null, programInfo: null, error: null };
-    const handle = startProgram(gl, vertexSource(), fragmentSource(defines.header), parallel);
+    const handle = startProgram(gl, vertex, fragmentSource(defines.header), parallel);
     const settle = () => {
       try {
         entry.program = handle.finish();
@@ -159,30 +209,204 @@ export function createBlackHole(canvas, options = {}) {
     };
   }
 
+  /** The compiled plan, or false while compiling; throws a program's error. */
+  function readyPlan() {
+    const plan = program();
+    if (!plan.entries.every((entry) => entry.poll())) return false; // still compiling: the previous frame stays on screen
+    for (const entry of plan.entries) if (entry.error) throw entry.error;
+    return plan;
+  }
+
+  /** Everything a frame's passes read, fixed when the frame starts: { plan, uniforms, geometry (its key, or null if the targets hold it), width, height }. */
+  function prepareFrame(plan) {
+    resize();
+    const { width, height } = canvas;
+    const frameUniforms = uniforms(width, height);
+    const shading = plan.shade ?? plan.single;
+    if (shading.header.includes('#define DISK_TEXTURE_BAKED')) {
+      const baked = diskNoise.update(opts.disk);
+      frameUniforms.uDiskNoise = baked.texture;
+      frameUniforms.uDiskNoiseRange = baked.range;
+    }
+    let geometry = null;
+    if (plan.path === 'split') {
+      if (geometryTargets.ensure(width, height)) geometryKey = null;
+      const { camera, disk } = opts;
+      const key = JSON.stringify([plan.geometry.header, width, height, camera.position, scene.basis, camera.fov, scene.velocity, disk.inner, disk.outer]);
+      if (key !== geometryKey) geometry = key;
+      Object.assign(frameUniforms, geometryTargets.uniforms);
+    }
+    return { plan, uniforms: frameUniforms, geometry, width, height };
+  }
+
+  /** The frame's passes in order: [kind, entry] ('geometry', 'shade', 'rays'; or 'single'). */
+  function framePasses(frame) {
+    const { plan } = frame;
+    if (plan.path === 'single') return [['single', plan.single]];
+    const shading = [['shade', plan.shade], ['rays', plan.rays]];
+    return frame.geometry ? [['geometry', plan.geometry], ...shading] : shading;
+  }
+
+  /** Draws rows [y0, y1) (counted from the bottom) of one pass; the picture goes to `target` (null: the canvas). */
+  function drawPass(frame, kind, entry, y0, y1, target) {
+    const { width, height } = frame;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, kind === 'geometry' ? geometryTargets.framebuffer : target);
+    gl.viewport(0, 0, width, height);
+    const whole = y0 === 0 && y1 === height;
+    if (!whole) {
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(0, y0, width, y1 - y0);
+    }
+    gl.useProgram(entry.program);
+    setUniforms(entry.programInfo, frame.uniforms);
+    if (kind === 'rays') {
+      // One point per block of these rows; rays.vert keeps those that need rays.
+      const block = capabilities.raysBlock;
+      const across = Math.ceil(width / block);
+      const first = Math.floor(y0 / block);
+      gl.bindVertexArray(pointsArray);
+      gl.drawArrays(gl.POINTS, first * across, (Math.ceil(y1 / block) - first) * across);
+      gl.bindVertexArray(null);
+    } else {
+      drawTriangle();
+    }
+    if (!whole) gl.disable(gl.SCISSOR_TEST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    if (kind === 'geometry' && y1 === height) {
+      geometryKey = frame.geometry;
+      stats.geometryPasses += 1;
+    }
+    if ((kind === 'shade' || kind === 'single') && y1 === height) stats.shadingPasses += 1;
+  }
+
+  function finishStats(frame, slicesShown) {
+    const { plan, width, height } = frame;
+    const key = plan.path === 'split' ? plan.rays.key : plan.single.key;
+    Object.assign(stats, {
+      programKey: currentDefines().key, compileMs: plan.entries.reduce((sum, entry) => sum + (entry.compileMs ?? 0), 0), width, height,
+      frames: stats.frames + 1, gpuMs: timer.lastMs, quality: scene.quality.name, cameraModel: scene.cameraModel,
+      path: plan.path, pathReason: plan.reason, slices: slicesShown, antialias: key.endsWith('+aa'),
+    });
+  }
+
+  /** A whole frame now, straight to the canvas. */
   function render() {
     if (disposed) throw new Error('createBlackHole: render() after dispose()');
     if (gl.isContextLost()) return false;
     const started = now();
-    const entry = program();
-    if (!entry.poll()) return false; // still compiling: the previous frame stays on screen
-    if (entry.error) throw entry.error;
-    resize();
-    const { width, height } = canvas;
-    gl.viewport(0, 0, width, height);
-    gl.useProgram(entry.program);
-    setUniforms(entry.programInfo, uniforms(width, height));
-    gl.bindVertexArray(vertexArray);
+    const plan = readyPlan();
+    if (!plan) return false;
+    abandonPending();
+    const frame = prepareFrame(plan);
     timer.poll();
     const query = timer.begin();
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    for (const [kind, entry] of framePasses(frame)) drawPass(frame, kind, entry, 0, frame.height, null);
     timer.end(query);
-    gl.bindVertexArray(null);
     // A one-off frame is timed to completion: reading one pixel waits for the
     // GPU (gl.finish() need not). The loop times frame intervals instead.
     if (!loop) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
-    Object.assign(stats, { programKey: entry.key, compileMs: entry.compileMs, width, height, frames: stats.frames + 1, gpuMs: timer.lastMs, quality: scene.quality.name, cameraModel: scene.cameraModel });
+    finishStats(frame, 1);
     if (!loop) stats.frameMs = now() - started;
     return true;
+  }
+
+  /** A sliced frame stopped half-way leaves the geometry targets half-written. */
+  function abandonPending() {
+    if (pending?.wroteGeometry) geometryKey = null;
+    pending = null;
+  }
+
+  function ensureFrameTarget(width, height) {
+    if (frameTarget && frameTarget.width === width && frameTarget.height === height) return frameTarget;
+    if (frameTarget) {
+      gl.deleteFramebuffer(frameTarget.framebuffer);
+      gl.deleteTexture(frameTarget.texture);
+    }
+    const texture = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, width, height);
+    const framebuffer = gl.createFramebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    frameTarget = { framebuffer, texture, width, height };
+    return frameTarget;
+  }
+
+  /**
+   * At most `budgetMs` (the frameBudget option unless given) of GPU work
+   * towards the next frame. A frame whose learnt cost fits is drawn whole;
+   * one that does not is drawn in bands of rows into an offscreen target,
+   * one band per call, and shown (copied to the canvas) when its last band is
+   * done. Returns { presented, pending }: whether a new frame is on the
+   * canvas now, and whether a frame is still under way.
+   */
+  function advance(budgetMs = opts.frameBudget) {
+    if (disposed) throw new Error('createBlackHole: advance() after dispose()');
+    if (budgetMs === null || budgetMs === undefined) return { presented: render(), pending: false };
+    if (gl.isContextLost()) return { presented: false, pending: false };
+    if (slices.busy()) return { presented: false, pending: true };
+    if (pending && (pending.width !== canvas.width || pending.height !== canvas.height || pending.frame.plan !== current
+      || !pending.frame.plan.entries.every((entry) => gl.isProgram(entry.program)))) abandonPending();
+    if (!pending) {
+      const plan = readyPlan();
+      if (!plan) return { presented: false, pending: true };
+      const frame = prepareFrame(plan);
+      const passes = framePasses(frame);
+      const pixels = frame.width * frame.height;
+      const costs = passes.map(([kind]) => slices.cost(kind, pixels));
+      if (costs.every((c) => c !== undefined) && costs.reduce((a, b) => a + b, 0) <= budgetMs) {
+        for (const [kind, entry] of passes) drawPass(frame, kind, entry, 0, frame.height, null);
+        slices.submitted(passes.map(([kind]) => [kind, pixels]));
+        finishStats(frame, 1);
+        return { presented: true, pending: false };
+      }
+      pending = { frame, passes, index: 0, y: 0, lastRows: 0, count: 0, width: frame.width, height: frame.height, wroteGeometry: false };
+    }
+    const p = pending;
+    const [kind, entry] = p.passes[p.index];
+    const { width, height } = p.frame;
+    const rows = slices.rows(kind, width, budgetMs, height - p.y, p.lastRows);
+    const target = ensureFrameTarget(width, height).framebuffer;
+    drawPass(p.frame, kind, entry, p.y, p.y + rows, target);
+    if (kind === 'geometry') p.wroteGeometry = true;
+    slices.submitted([[kind, rows * width]]);
+    p.count += 1;
+    p.y += rows;
+    p.lastRows = rows;
+    if (p.y < height) return { presented: false, pending: true };
+    p.index += 1;
+    p.y = 0;
+    p.lastRows = 0;
+    if (p.index < p.passes.length) return { presented: false, pending: true };
+    // The last band is in: show the frame.
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, frameTarget.framebuffer);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    pending = null;
+    finishStats(p.frame, p.count);
+    return { presented: true, pending: false };
+  }
+
+  function encode(type, quality) {
+    if (typeof canvas.convertToBlob === 'function') return canvas.convertToBlob({ type, quality });
+    return new Promise((resolve, reject) => {
+      canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error(`createBlackHole: the canvas could not encode "${type}"`))), type, quality);
+    });
+  }
+
+  /** Draws the current options with antialiasing, hands the canvas to `read`, and puts the options back. */
+  async function refined(read) {
+    const before = opts.antialias;
+    renderer.set({ antialias: true });
+    try {
+      await renderer.ready;
+      if (!render()) throw new Error('createBlackHole: could not draw the refined frame (the WebGL context is lost)');
+      return await read();
+    } finally {
+      renderer.set({ antialias: before });
+    }
   }
 
   const renderer = {
@@ -203,6 +427,7 @@ export function createBlackHole(canvas, options = {}) {
       return renderer;
     },
     render,
+    advance,
     /** The short key of the program the current options ask for ('default/static/color/lensing+disk+…'). */
     get programKey() {
       return currentDefines().key;
@@ -212,7 +437,13 @@ export function createBlackHole(canvas, options = {}) {
       const { header } = currentDefines();
       return { vertex: vertexSource(), fragment: fragmentSource(header) };
     },
-    readPixels() {
+    /**
+     * The canvas's pixels, top row first. With { antialias: true }: a
+     * promise of the refined frame (extra rays at edges, see the antialias
+     * option) drawn now for the current options, which stay as they were.
+     */
+    readPixels(request) {
+      if (request?.antialias) return refined(() => renderer.readPixels());
       const { width, height } = canvas;
       const data = new Uint8Array(width * height * 4);
       gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
@@ -224,23 +455,22 @@ export function createBlackHole(canvas, options = {}) {
     /**
      * The current options drawn now and encoded by the canvas (PNG unless
      * `type` names another format the browser supports), at the canvas's
-     * full size. Waits for the program; rejects if it fails or the canvas
+     * full size; { antialias: true } as the third argument asks for the
+     * refined frame. Waits for the program; rejects if it fails or the canvas
      * cannot encode.
      */
-    async toBlob(type = 'image/png', quality) {
+    async toBlob(type = 'image/png', quality, request) {
+      if (request?.antialias) return refined(() => encode(type, quality));
       await renderer.ready;
       if (!render()) throw new Error('createBlackHole: toBlob() could not draw a frame (the WebGL context is lost)');
-      if (typeof canvas.convertToBlob === 'function') return canvas.convertToBlob({ type, quality });
-      return new Promise((resolve, reject) => {
-        canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error(`createBlackHole: the canvas could not encode "${type}"`))), type, quality);
-      });
+      return encode(type, quality);
     },
     start() {
       if (loop || disposed) return renderer;
       let last = now();
       const tick = () => {
         if (!loop) return;
-        render();
+        advance();
         const t = now();
         stats.frameMs = stats.frameMs ? 0.9 * stats.frameMs + 0.1 * (t - last) : t - last;
         last = t;
@@ -262,8 +492,17 @@ export function createBlackHole(canvas, options = {}) {
       canvas.removeEventListener('webglcontextrestored', onRestored);
       cache.clear();
       timer.dispose();
+      diskNoise.dispose();
+      geometryTargets.dispose();
+      slices.dispose();
+      if (frameTarget) {
+        gl.deleteFramebuffer(frameTarget.framebuffer);
+        gl.deleteTexture(frameTarget.texture);
+        frameTarget = null;
+      }
       gl.deleteBuffer(bufferInfo.attribs.position.buffer);
       gl.deleteVertexArray(vertexArray);
+      gl.deleteVertexArray(pointsArray);
       current = null;
     },
   };

@@ -29,3 +29,6 @@ export function fragmentSource(header, sources = SHADER_FILES) {
 }
 
 export const vertexSource = (sources = SHADER_FILES) => sources['fullscreen.vert'];
+
+/** The rays pass's vertex source (rays.vert): the same define header, then the file with its includes. */
+export const raysVertexSource = (header, sources = SHADER_FILES) => header + resolveIncludes('rays.vert', sources);

@@ -40,3 +40,12 @@ export const SHEAR_PERIOD = 240;
 
 /** Unit vector of the disk gas's angular momentum (and of "up"): +y. */
 export const DISK_AXIS = Object.freeze([0, 1, 0]);
+
+/**
+ * The disk's noise (shaders/diskNoise.glsl): cells around the orbit (long
+ * streaks along φ), cells per unit of ln r (narrower across), octaves (each
+ * halves the cell). The baked texture's size follows from them (src/gl/diskTexture.js).
+ */
+export const DISK_STREAK_CELLS = 24;
+export const DISK_RING_CELLS = 10;
+export const DISK_NOISE_OCTAVES = 5;

@@ -38,6 +38,19 @@ export const EFFECT_NAMES = Object.freeze(Object.keys(EFFECT_DEFAULTS));
  * crossing, the camera's motion included (see shaders/encode.glsl).
  */
 export const OUTPUTS = Object.freeze(['color', 'fate', 'direction', 'shift']);
+/**
+ * The disk's noise: 'baked' into a texture once per disk and fetched (the
+ * default), or 'procedural', hashed per lookup (kept for comparison).
+ */
+export const DISK_TEXTURES = Object.freeze(['baked', 'procedural']);
+/**
+ * 'auto': a geometry pass that marches every ray into float render targets and
+ * a shading pass that colours them, so that a frame where only the time or a
+ * shading option changed re-shades without re-marching (where the browser can
+ * render to float targets, and for every preset but the Verlet ones); 'single':
+ * one pass that marches and shades.
+ */
+export const PASSES = Object.freeze(['auto', 'single']);
 
 export const DEFAULT_OPTIONS = Object.freeze({
   camera: CAMERA_DEFAULTS,
@@ -48,6 +61,10 @@ export const DEFAULT_OPTIONS = Object.freeze({
   exposure: 1,
   output: 'color',
   pixelRatio: null,
+  diskTexture: 'baked',
+  passes: 'auto',
+  antialias: false,
+  frameBudget: null,
 });
 
 const TOP_KEYS = Object.keys(DEFAULT_OPTIONS);
@@ -118,6 +135,14 @@ export function validateOptions(options) {
   if (!OUTPUTS.includes(options.output)) {
     throw new RangeError(`output: unknown output "${options.output}"; expected one of ${list(OUTPUTS)}`);
   }
+  if (!DISK_TEXTURES.includes(options.diskTexture)) {
+    throw new RangeError(`diskTexture: unknown texture "${options.diskTexture}"; expected one of ${list(DISK_TEXTURES)}`);
+  }
+  if (!PASSES.includes(options.passes)) {
+    throw new RangeError(`passes: unknown value "${options.passes}"; expected one of ${list(PASSES)}`);
+  }
+  if (typeof options.antialias !== 'boolean') throw new TypeError(`antialias: expected true or false, got ${String(options.antialias)}`);
+  if (options.frameBudget !== null) checkNumber(options.frameBudget, 'frameBudget', { min: 0, max: 10000, open: true });
   if (options.pixelRatio !== null) checkNumber(options.pixelRatio, 'pixelRatio', { min: 0, max: 16, open: true });
   if (camera.velocity !== undefined && camera.velocity !== null && camera.motion !== undefined) {
     throw new RangeError('camera: give camera.velocity or camera.motion, not both');

@@ -1,0 +1,24 @@
+// Bakes the disk's noise (diskNoise.glsl) into its texture: one texel per
+// fragment, at the texel's centre, both layers packed 16-bit into RGBA8. The
+// define header is the scene's; DISK_TEXTURE_BAKED is removed so that the
+// procedural noise is what is evaluated.
+#undef DISK_TEXTURE_BAKED
+
+out vec4 fragColor;
+
+#include "noise.glsl"
+#include "diskNoise.glsl"
+
+uniform vec2 uBakeSize;       // texels across (phase) and up (ln r)
+uniform vec2 uDiskNoiseBake;  // (ln r at the bottom edge, span in ln r)
+
+vec2 pack16(float v) {
+  float q = floor(clamp(v, 0.0, 1.0) * 65535.0 + 0.5);
+  return vec2(floor(q / 256.0), mod(q, 256.0)) / 255.0;
+}
+
+void main() {
+  vec2 t = gl_FragCoord.xy / uBakeSize;  // texel centres: (i + 0.5) / size
+  float lnRho = uDiskNoiseBake.x + t.y * uDiskNoiseBake.y;
+  fragColor = vec4(pack16(diskNoiseProcedural(t.x, lnRho, 11)), pack16(diskNoiseProcedural(t.x, lnRho, 23)));
+}

@@ -1,0 +1,34 @@
+// The disk's texture: fractal value noise in (orbital phase, ln r), one layer
+// per seed. It is a pure function of those two coordinates, so instead of
+// hashing 4 lattice corners × 5 octaves per lookup the renderer bakes it once
+// per disk into a periodic texture (bake.frag, when the disk's radii change)
+// and the shader fetches it (DISK_TEXTURE_BAKED); the procedural path stays
+// for comparison (option diskTexture: 'procedural').
+
+#ifdef EFFECT_DISK  // none of this is compiled without a disk
+
+// DISK_STREAK_CELLS, DISK_RING_CELLS and DISK_NOISE_OCTAVES come from src/physics/constants.js.
+
+// The noise itself: phase in turns (period 1), lnRho = ln r.
+float diskNoiseProcedural(float phase, float lnRho, int seed) {
+  vec2 x = vec2(phase * DISK_STREAK_CELLS, lnRho * DISK_RING_CELLS);
+  return periodicFbm(x, DISK_STREAK_CELLS, seed);
+}
+
+#ifdef DISK_TEXTURE_BAKED
+// Both layers, 16 bits each (R·256 + G for seed 11, B·256 + A for seed 23):
+// an RGBA8 target is renderable and filterable everywhere, and the decoding
+// is linear, so bilinear filtering of the bytes filters the value.
+uniform sampler2D uDiskNoise;
+uniform vec2 uDiskNoiseRange;  // (ln r at the texture's bottom edge, 1 / its span in ln r)
+
+float diskNoise(float phase, float lnRho, int seed) {
+  vec4 t = texture(uDiskNoise, vec2(fract(phase), (lnRho - uDiskNoiseRange.x) * uDiskNoiseRange.y));
+  vec2 bytes = seed == 11 ? t.rg : t.ba;
+  return dot(bytes, vec2(65280.0, 255.0) / 65535.0);
+}
+#else
+#define diskNoise diskNoiseProcedural
+#endif
+
+#endif  // EFFECT_DISK

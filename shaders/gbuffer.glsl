@@ -1,0 +1,70 @@
+// The split frame's geometry targets (src/gl/split.js): what the shading pass
+// needs of each pixel's ray, written by the geometry pass into four RGBA32F
+// render targets:
+//   0: the sky's light behind an escaped ray (rgb: a function of its direction
+//      at infinity alone, so looked up here once) and a code, fate + 4 × crossings
+//      (crossings counted up to GBUFFER_CROSSINGS + 1, which means "more");
+//      fate 3 marks a ray whose state went NaN or infinite;
+//   1…GBUFFER_CROSSINGS: each crossing of the disk's annulus, in order, as
+//      (point.x, point.z, the unit direction octahedrally encoded).
+// A ray that crosses more often than the targets hold is re-marched by the
+// shading pass if the stored crossings leave it transparent (the photon
+// ring's third and later images: a thin ring of pixels).
+
+const int GBUFFER_CROSSINGS = 3;
+const int FATE_BROKEN = 3;
+// The single pass stops a ray behind gas this opaque; the shading pass stops adding crossings there too.
+const float OPAQUE_TRANSMITTANCE = 0.002;
+
+vec2 octEncode(vec3 n) {
+  n /= abs(n.x) + abs(n.y) + abs(n.z);
+  return n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+}
+
+vec3 octDecode(vec2 e) {
+  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  return normalize(n);
+}
+
+#ifdef PASS_GEOMETRY
+vec4 gCrossing[GBUFFER_CROSSINGS];
+int gCrossings = 0;
+
+// Called by the marches at each crossing of the annulus in place of its light.
+void recordCrossing(vec3 point, vec3 n) {
+  if (gCrossings < GBUFFER_CROSSINGS) gCrossing[gCrossings] = vec4(point.x, point.z, octEncode(n));
+  gCrossings += 1;
+}
+
+// The march may stop once the targets are full and one more crossing says "more".
+bool crossingsFull() {
+  return gCrossings > GBUFFER_CROSSINGS;
+}
+#endif
+
+#if defined(PASS_SHADE) || defined(PASS_RAYS)
+uniform highp sampler2D uGeometry0;
+uniform highp sampler2D uGeometry1;
+uniform highp sampler2D uGeometry2;
+uniform highp sampler2D uGeometry3;
+
+int geometryCode(ivec2 texel) {
+  return int(texelFetch(uGeometry0, clamp(texel, ivec2(0), ivec2(uResolution) - 1), 0).w);
+}
+
+// Whether the rays pass must redo this pixel: a ray the targets could not
+// hold (re-marched whole), or with ANTIALIAS an edge, a neighbour of another
+// fate or another number of disk crossings (the shadow's rim, the disk's
+// edges, the photon ring's images).
+bool needsRays(ivec2 texel) {
+  int code = geometryCode(texel);
+  if (code / 4 > GBUFFER_CROSSINGS) return true;
+#ifdef ANTIALIAS
+  return geometryCode(texel + ivec2(1, 0)) != code || geometryCode(texel - ivec2(1, 0)) != code
+      || geometryCode(texel + ivec2(0, 1)) != code || geometryCode(texel - ivec2(0, 1)) != code;
+#else
+  return false;
+#endif
+}
+#endif

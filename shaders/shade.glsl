@@ -1,0 +1,39 @@
+// The shading pass: each pixel's colour from its geometry (gbuffer.glsl), so
+// that a frame where only the time or a shading option changed costs no march.
+// The crossings are lit in the order the ray met them, exactly as the single
+// pass lights them. Nothing here marches or looks up the sky: on a GPU that
+// runs both sides of a branch (a CPU rasteriser does) code that is almost never
+// taken still costs every pixel, so what needs rays is the rays pass's.
+
+#if defined(PASS_SHADE) || defined(PASS_RAYS)
+
+vec4 crossingAt(ivec2 texel, int i) {
+  if (i == 0) return texelFetch(uGeometry1, texel, 0);
+  if (i == 1) return texelFetch(uGeometry2, texel, 0);
+  return texelFetch(uGeometry3, texel, 0);
+}
+
+// The colour of one pixel's centre ray, in linear light, from its stored
+// crossings. A ray with more crossings than the targets hold comes out
+// unfinished here: the rays pass (rays.vert) redoes it.
+vec3 shadeCentre(ivec2 texel, vec2 pixel) {
+  vec4 g0 = texelFetch(uGeometry0, texel, 0);
+  int code = int(g0.w);
+  int fate = code % 4;
+  int crossings = code / 4;
+  if (fate == FATE_BROKEN) return BROKEN_COLOR;
+  cameraRay(pixel, gObserverShift);  // a moving camera's share of every g, as the geometry pass had it
+  March m = March(fate, crossings > 0, vec3(0.0), 1.0, vec3(0.0), 0.0);
+#ifdef EFFECT_DISK
+  for (int i = 0; i < GBUFFER_CROSSINGS; i++) {
+    if (i >= crossings) break;
+    vec4 c = crossingAt(texel, i);
+    diskCrossingLight(vec3(c.x, 0.0, c.y), octDecode(c.zw), m.radiance, m.transmittance);
+    // The single pass stops here, before the sky.
+    if (m.transmittance < OPAQUE_TRANSMITTANCE) return finishColor(m.radiance, false);
+  }
+#endif
+  return finishColor(m.radiance + (fate == FATE_ESCAPED ? m.transmittance * g0.rgb : vec3(0.0)), false);
+}
+
+#endif  // PASS_SHADE || PASS_RAYS
