@@ -2,9 +2,11 @@
 // needs of each pixel's ray, written by the geometry pass into four RGBA32F
 // render targets:
 //   0: the sky's light behind an escaped ray (rgb: a function of its direction
-//      at infinity alone, so looked up here once) and a code, fate + 4 × crossings
-//      (crossings counted up to GBUFFER_CROSSINGS + 1, which means "more");
-//      fate 3 marks a ray whose state went NaN or infinite;
+//      at infinity alone, so looked up here once) and, in w, a code, fate + 4 ×
+//      crossings (counted up to GBUFFER_CROSSINGS + 1, which means "more"; fate
+//      3 marks a ray whose state went NaN or infinite), plus in its fraction
+//      the azimuth the ray swept in its plane over SWEEP_RANGE (antialiasing's
+//      edges: neighbours whose sweeps differ much may hide a thin image between them);
 //   1…GBUFFER_CROSSINGS: each crossing of the disk's annulus, in order, as
 //      (point.x, point.z, the unit direction octahedrally encoded).
 // A ray that crosses more often than the targets hold is re-marched by the
@@ -12,6 +14,7 @@
 // ring's third and later images: a thin ring of pixels).
 
 const int GBUFFER_CROSSINGS = 3;
+const float SWEEP_RANGE = 64.0;  // rad; the code (< 32) keeps 19 bits of float32 for the fraction: 1e-4 rad
 const int FATE_BROKEN = 3;
 // The single pass stops a ray behind gas this opaque; the shading pass stops adding crossings there too.
 const float OPAQUE_TRANSMITTANCE = 0.002;
@@ -30,6 +33,11 @@ vec3 octDecode(vec2 e) {
 #ifdef PASS_GEOMETRY
 vec4 gCrossing[GBUFFER_CROSSINGS];
 int gCrossings = 0;
+float gSweep = 0.0;  // set by the plane march as it goes
+
+float geometryWord(int fate) {
+  return float(fate + 4 * min(gCrossings, GBUFFER_CROSSINGS + 1)) + clamp(gSweep / SWEEP_RANGE, 0.0, 0.999);
+}
 
 // Called by the marches at each crossing of the annulus in place of its light.
 void recordCrossing(vec3 point, vec3 n) {
@@ -49,20 +57,33 @@ uniform highp sampler2D uGeometry1;
 uniform highp sampler2D uGeometry2;
 uniform highp sampler2D uGeometry3;
 
+float geometryWord(ivec2 texel) {
+  return texelFetch(uGeometry0, clamp(texel, ivec2(0), ivec2(uResolution) - 1), 0).w;
+}
+
 int geometryCode(ivec2 texel) {
-  return int(texelFetch(uGeometry0, clamp(texel, ivec2(0), ivec2(uResolution) - 1), 0).w);
+  return int(geometryWord(texel));
 }
 
 // Whether the rays pass must redo this pixel: a ray the targets could not
-// hold (re-marched whole), or with ANTIALIAS an edge, a neighbour of another
+// hold (re-marched whole), or with ANTIALIAS an edge: a neighbour of another
 // fate or another number of disk crossings (the shadow's rim, the disk's
-// edges, the photon ring's images).
-bool needsRays(ivec2 texel) {
-  int code = geometryCode(texel);
-  if (code / 4 > GBUFFER_CROSSINGS) return true;
+// edges, the photon ring's images), or one whose ray swept ANTIALIAS_SWEEP
+// more or less (a thinner image may lie between them).
 #ifdef ANTIALIAS
-  return geometryCode(texel + ivec2(1, 0)) != code || geometryCode(texel - ivec2(1, 0)) != code
-      || geometryCode(texel + ivec2(0, 1)) != code || geometryCode(texel - ivec2(0, 1)) != code;
+const float ANTIALIAS_SWEEP = 0.5;  // rad
+bool differs(float word, ivec2 texel) {
+  float other = geometryWord(texel);
+  return floor(other) != floor(word) || abs(fract(other) - fract(word)) * SWEEP_RANGE > ANTIALIAS_SWEEP;
+}
+#endif
+
+bool needsRays(ivec2 texel) {
+  float word = geometryWord(texel);
+  if (int(word) / 4 > GBUFFER_CROSSINGS) return true;
+#ifdef ANTIALIAS
+  return differs(word, texel + ivec2(1, 0)) || differs(word, texel - ivec2(1, 0))
+      || differs(word, texel + ivec2(0, 1)) || differs(word, texel - ivec2(0, 1));
 #else
   return false;
 #endif

@@ -61,7 +61,7 @@ void main() {
   int fate = brokenMarch(m) ? FATE_BROKEN : m.fate;
   // The sky behind the ray is a function of its direction alone: looked up once here, not every frame.
   vec3 skyLight = m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? sky(normalize(m.direction)) : vec3(0.0);
-  geometry0 = vec4(skyLight, float(fate + 4 * min(gCrossings, GBUFFER_CROSSINGS + 1)));
+  geometry0 = vec4(skyLight, geometryWord(fate));
   geometry1 = gCrossings > 0 ? gCrossing[0] : vec4(0.0);
   geometry2 = gCrossings > 1 ? gCrossing[1] : vec4(0.0);
   geometry3 = gCrossings > 2 ? gCrossing[2] : vec4(0.0);
@@ -76,8 +76,8 @@ void main() {
 
 #elif defined(PASS_RAYS)
 // The pixels rays.vert keeps: a ray the targets could not hold, marched here
-// whole; with ANTIALIAS every kept pixel (an edge) is ANTIALIAS_GRID² rays on
-// a regular sub-pixel grid, shaded and averaged in linear light.
+// whole; with ANTIALIAS every kept pixel (an edge) is ANTIALIAS_RAYS rays
+// spread over it, shaded and averaged in linear light.
 out vec4 fragColor;
 
 vec3 centreColor(ivec2 texel, vec2 pixel) {
@@ -92,19 +92,16 @@ void main() {
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
   vec3 color = centreColor(texel, pixel);
 #ifdef ANTIALIAS
+  // ANTIALIAS_RAYS rays on a rank-1 lattice (Fibonacci: n = F_k, generator
+  // F_(k−1)): n distinct rows and n distinct columns, so an image thinner
+  // than a pixel, at any angle, is met in proportion to the area it covers.
   vec3 sum = vec3(0.0);
-  for (int j = 0; j < ANTIALIAS_GRID; j++) {
-    for (int i = 0; i < ANTIALIAS_GRID; i++) {
-      vec2 offset = (vec2(i, j) + 0.5) / float(ANTIALIAS_GRID) - 0.5;
-      if (offset == vec2(0.0)) {
-        sum += color;  // the centre ray (an odd grid has one) is shaded already
-        continue;
-      }
-      March m = tracePixel(pixel + offset);
-      sum += linearColor(m, brokenMarch(m));
-    }
+  for (int i = 0; i < ANTIALIAS_RAYS; i++) {
+    vec2 offset = vec2((float(i) + 0.5) / float(ANTIALIAS_RAYS), fract((float(i) + 0.5) * float(ANTIALIAS_GENERATOR) / float(ANTIALIAS_RAYS))) - 0.5;
+    March m = tracePixel(pixel + offset);
+    sum += linearColor(m, brokenMarch(m));
   }
-  color = sum / float(ANTIALIAS_GRID * ANTIALIAS_GRID);
+  color = sum / float(ANTIALIAS_RAYS);
 #endif
   fragColor = displayColor(color);
 }

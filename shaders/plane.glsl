@@ -75,6 +75,9 @@ March marchPlane(vec3 origin, vec3 d) {
     }
     state = next;
     phi += dphi;
+#ifdef PASS_GEOMETRY
+    gSweep = phi;
+#endif
     if (landing) {
       vec3 er = cos(phi) * e1 + sin(phi) * e2;
       vec3 ephi = cos(phi) * e2 - sin(phi) * e1;

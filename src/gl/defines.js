@@ -31,8 +31,13 @@ export function constantDefines() {
   return `${lines.join('\n')}\n`;
 }
 
-/** Rays per edge pixel of the antialiased shading pass: ANTIALIAS_GRID² on a regular grid. */
-export const ANTIALIAS_GRID = 3;
+/**
+ * Rays per edge pixel with antialiasing, on the rank-1 lattice of a Fibonacci
+ * number and its predecessor (shaders/main.frag, PASS_RAYS): 13 distinct rows
+ * and columns, so an image 0.1 pixel thin is met by one ray or two in every pixel.
+ */
+export const ANTIALIAS_RAYS = 13;
+export const ANTIALIAS_GENERATOR = 8;
 
 export function buildDefines({ quality, cameraModel, effects, output, moving = false, diskTexture = 'baked', pass = 'single', antialias = false, raysBlock = 4 }) {
   const lines = ['#version 300 es', 'precision highp float;', 'precision highp int;', constantDefines().trimEnd()];
@@ -57,7 +62,7 @@ export function buildDefines({ quality, cameraModel, effects, output, moving = f
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
   if (pass === 'shade') lines.push('#define PASS_SHADE');
   if (pass === 'rays') lines.push('#define PASS_RAYS', `#define RAYS_BLOCK ${raysBlock}`);
-  if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_GRID ${ANTIALIAS_GRID}`);
+  if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
   const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${effects.disk && diskTexture !== 'baked' && pass !== 'geometry' ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}`;
   return { header, key };

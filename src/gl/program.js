@@ -67,8 +67,12 @@ export function startProgram(gl, vertexSource, fragmentSource, parallel) {
   };
 }
 
-/** How many compiled programs a renderer keeps: enough for every switch of one section's controls. */
-export const PROGRAM_CACHE_SIZE = 8;
+/**
+ * How many compiled programs a renderer keeps: enough for every switch of one
+ * section's controls (a split frame has three programs: geometry, shade, rays;
+ * a shading-only switch changes two of them).
+ */
+export const PROGRAM_CACHE_SIZE = 12;
 
 /** A bounded map of compiled programs; the least recently used is deleted beyond `capacity`. */
 export function createProgramCache(gl, capacity = PROGRAM_CACHE_SIZE) {

@@ -10,7 +10,7 @@ import { buildDefines } from './defines.js';
 /** Render targets of the geometry pass; GBUFFER_CROSSINGS = this − 1 disk crossings each. */
 export const GEOMETRY_TARGETS = 4;
 /** Pixels across a block of the rays pass (one point each), where the GPU draws points that large. */
-export const RAYS_BLOCK = 4;
+export const RAYS_BLOCK = 2;
 
 /**
  * The effects the geometry pass depends on (the march, and the sky, looked up

@@ -74,7 +74,8 @@ describe('errors', () => {
       renderer.dispose();
       return { before, during, after: window.liveObjects() };
     });
-    expect(result.during.Program - result.before.Program).toBe(2); // two cached programs
+    // Cached: the split colour frame's three programs and the 'fate' output's one; and the disk texture's bake program.
+    expect(result.during.Program - result.before.Program).toBe(5);
     expect(result.after).toEqual(result.before);
   });
 });

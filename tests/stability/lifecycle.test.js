@@ -7,6 +7,27 @@ import { DISK_TIME_SCALE } from '../../src/physics/constants.js';
 import { SHEAR_PERIOD } from '../../src/gl/shear.js';
 import { PROGRAM_CACHE_SIZE } from '../../src/gl/program.js';
 import { usePage } from '../browser/harness.js';
+import { DEFAULT_OPTIONS, resolveScene } from '../../src/physics/scene.js';
+import { splitDefines } from '../../src/gl/split.js';
+
+/**
+ * The programs a renderer compiles for a sequence of option changes, counted
+ * from their define headers (one compile per header not seen before; a split
+ * frame has three programs), and the disk texture's bake program, made once.
+ */
+function expectedCompiles(changes) {
+  const seen = new Set();
+  const counts = [];
+  let options = DEFAULT_OPTIONS;
+  for (const change of changes) {
+    const scene = resolveScene(change, options);
+    options = scene.options;
+    const { geometry, shade, rays } = splitDefines(scene);
+    for (const d of [geometry, shade, rays]) seen.add(d.header);
+    counts.push(seen.size + 1);
+  }
+  return counts;
+}
 
 describe('renderer lifecycle under stress', () => {
   const context = usePage('/tests/pages/lifecycle.html');
@@ -22,15 +43,24 @@ describe('renderer lifecycle under stress', () => {
     const result = await context.page.evaluate(() => window.manyChanges());
     expect(result.elapsed).toBeLessThan(200); // no compiles in a burst of set() (measured ≈ 2 ms)
     expect(result.same).toBe(true);
-    expect(result.programsDuring).toBeLessThanOrEqual(PROGRAM_CACHE_SIZE);
+    expect(result.programsDuring).toBeLessThanOrEqual(PROGRAM_CACHE_SIZE + 1); // the cache's bound, and the bake program
     expect(result.after).toEqual(result.baseline);
   });
 
   it('reuses cached programs, evicts and deletes beyond the bound, and leaks nothing', async () => {
     const result = await context.page.evaluate(() => window.cacheBehaviour());
-    expect(result.toggles).toBe(2); // a hundred toggles between two scenes: two compiles
-    expect(result.variants).toBe(11); // nine more variants: one compile each
-    expect(result.livePrograms).toBe(PROGRAM_CACHE_SIZE); // the cache's bound; the rest were deleted
+    // A hundred toggles of a shading switch between two scenes: one geometry
+    // program, two shading and two rays programs, one bake (6); then nine more
+    // variants, switched off one after another as the page does, each compiled
+    // once (its shading programs, and its geometry program where the switch
+    // acts on the geometry).
+    const toggles = [{ time: 0 }, { effects: { doppler: false } }, { effects: { doppler: true } }];
+    const names = ['lensing', 'disk', 'diskVolume', 'diskAnimation', 'beaming', 'gravitationalRedshift', 'stars', 'galaxy', 'tonemap'];
+    const counts = expectedCompiles([...toggles, ...names.map((name) => ({ effects: { doppler: true, [name]: false } }))]);
+    expect(counts[2]).toBe(6);
+    expect(result.toggles).toBe(counts[2]);
+    expect(result.variants).toBe(counts.at(-1));
+    expect(result.livePrograms).toBe(PROGRAM_CACHE_SIZE + 1); // the cache's bound (the rest were deleted), and the bake program
     expect(result.after).toEqual(result.baseline);
   });
 
