@@ -1,6 +1,6 @@
 // Counts the GL objects created and deleted through every WebGL2 context on a
 // test page, so tests can check that dispose() frees all it made.
-const live = { Program: 0, Shader: 0, Buffer: 0, VertexArray: 0 };
+const live = { Program: 0, Shader: 0, Buffer: 0, VertexArray: 0, Texture: 0, Framebuffer: 0 };
 for (const kind of Object.keys(live)) {
   const proto = WebGL2RenderingContext.prototype;
   const create = proto[`create${kind}`];

@@ -85,3 +85,69 @@ describe('the photon ring under a 1° field of view', () => {
     }
   });
 });
+
+describe('the photon ring’s thinner images, antialiased', () => {
+  const context = usePage();
+  // The same 1° view of the top of the shadow's edge. Along its middle column
+  // the CPU twin finds the disk's images at rows 60.45–71.48 (the first),
+  // 79.77–80.21 (the second, 0.44 pixel) and 80.57–80.59 (the third, 0.02
+  // pixel) of 108, the horizon from 80.60: each image lies a fixed fraction of
+  // a pixel above the shadow's edge, which curves down by two rows towards the
+  // sides. With one ray per pixel no pixel centre meets the second image; with
+  // antialiasing every column must show it, and, drawn ten times taller (1080
+  // rows: the third image is 0.2 pixel, 0.1–0.3 pixel above the edge), the third too.
+  const options = { quality: 'default', time: 5, effects: { stars: false, galaxy: false }, camera: { position: [0, 3.473, 19.696], target: [0, 2.62, 0], fov: 1 } };
+  const luminance = (image, x, y) => {
+    const i = (y * image.width + x) * 4;
+    return 0.2126 * image.data[i] + 0.7152 * image.data[i + 1] + 0.0722 * image.data[i + 2];
+  };
+  /** Each column's first row, from the top, whose ray falls into the hole. */
+  const shadowEdge = (fate) => Array.from({ length: fate.width }, (_, x) => {
+    for (let y = 0; y < fate.height; y++) {
+      const i = (y * fate.width + x) * 4;
+      if (fate.data[i] === 0 && fate.data[i + 2] === 0) return y;
+    }
+    return fate.height;
+  });
+  /**
+   * Each column's light among the rows `from`…`to` counted from its shadow
+   * edge (negative: above it), summed: an image thinner than a pixel falls
+   * across one row or two, as the edge's row rounds.
+   */
+  const peaks = (image, edge, from, to) => edge.map((e, x) => {
+    let sum = 0;
+    for (let y = e + from; y <= e + to; y++) sum += luminance(image, x, y);
+    return sum;
+  });
+  const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+  /** As for the first image: no column darker than half its neighbours' (two on each side, the middle two). */
+  const expectContinuous = (peaks) => {
+    for (let x = 2; x < peaks.length - 2; x++) {
+      const around = [peaks[x - 2], peaks[x - 1], peaks[x + 1], peaks[x + 2]].sort((a, b) => a - b);
+      expect(peaks[x], `column ${x}`).toBeGreaterThan(0.5 * (around[1] + around[2]) / 2);
+    }
+  };
+
+  it('shows the second image in every column', async () => {
+    const edge = shadowEdge(await renderInPage(context.page, 192, 108, { ...options, output: 'fate' }));
+    expect(edge[96]).toBe(81); // the first pixel centre below 80.60
+    const plain = peaks(await renderInPage(context.page, 192, 108, options), edge, -2, 0);
+    const refined = peaks(await renderInPage(context.page, 192, 108, { ...options, antialias: true }), edge, -2, 0);
+    expect(median(plain)).toBeLessThan(5); // missed by one ray per pixel
+    expect(median(refined)).toBeGreaterThan(20);
+    expectContinuous(refined);
+  });
+
+  it('shows the third image in every column, drawn ten times taller', async () => {
+    const tall = { ...options, antialias: true };
+    const edge = shadowEdge(await renderInPage(context.page, 48, 1080, { ...tall, output: 'fate' }));
+    const image = await renderInPage(context.page, 48, 1080, tall);
+    const second = peaks(image, edge, -8, -4);
+    const gap = peaks(image, edge, -3, -2);
+    const third = peaks(image, edge, -1, -1);
+    expect(median(second)).toBeGreaterThan(60);
+    expect(median(gap)).toBeLessThan(0.5 * median(third)); // a separate image, not the second's tail
+    expect(median(third)).toBeGreaterThan(10);
+    expectContinuous(third);
+  });
+});

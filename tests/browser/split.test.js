@@ -1,0 +1,101 @@
+// The split frame against the single pass it replaces: a geometry pass into
+// float targets, rerun only when the geometry changes, and shading passes
+// that colour it; the fallback where the browser has no float targets; frames
+// cut into slices by a frame budget; antialiasing; the baked disk texture.
+
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness.js';
+import { orbitPosition } from '../../src/physics/orbit.js';
+
+const FULL = { time: 4, camera: { position: orbitPosition(20, 85), fov: 45 } };
+const SCENES = {
+  'full disk, r0 = 20': FULL,
+  'near camera, r0 = 6, 80°': { time: 2, camera: { position: orbitPosition(6, 80, 25), fov: 80 } },
+  'far camera, r0 = 100, 10°': { time: 7, camera: { position: orbitPosition(100, 82, -15), fov: 10 } },
+  'edge-on, thick disk': { time: 1, disk: { halfThickness: 0.4 }, camera: { position: orbitPosition(15, 90), fov: 50 } },
+  'falling camera at r0 = 3': { time: 2, camera: { position: orbitPosition(3, 80), fov: 90, motion: 'fall' } },
+  'orbiting camera at r0 = 6, thin disk, no volume': { time: 3, effects: { diskVolume: false }, camera: { position: orbitPosition(6, 84), fov: 70, motion: 'orbit' } },
+  'straight rays': { ...FULL, effects: { lensing: false } },
+};
+/** The issue's bound for the split against the single pass, per colour channel, in 1/255. */
+const MAX = 2;
+const MEAN = 0.2;
+
+describe('the split frame', () => {
+  const context = usePage('/tests/pages/split.html');
+
+  const cases = ['draft', 'default', 'high', 'reference'].flatMap((quality) => Object.keys(SCENES).map((scene) => [quality, scene]));
+  it.each(cases)('equals the single pass (%s, %s)', async (quality, scene) => {
+    const result = await context.page.evaluate((o) => window.splitAgainstSingle(128, 72, o), { ...SCENES[scene], quality });
+    expect(result.split.path).toBe('split');
+    expect(result.single.path).toBe('single');
+    expect(result.difference.max).toBeLessThanOrEqual(MAX);
+    expect(result.difference.mean).toBeLessThanOrEqual(MEAN);
+    expect(context.errors).toEqual([]);
+  });
+
+  it('is not used by the Verlet preset, nor for the fate, direction and shift outputs, and says why', async () => {
+    const seed = await context.page.evaluate((o) => window.splitAgainstSingle(32, 18, o), { ...FULL, quality: 'seed' });
+    expect(seed.split.path).toBe('single');
+    expect(seed.split.pathReason).toMatch(/Verlet/);
+    for (const output of ['fate', 'direction', 'shift']) {
+      const other = await context.page.evaluate((o) => window.splitAgainstSingle(32, 18, o), { ...FULL, output });
+      expect(other.split.path).toBe('single');
+      expect(other.split.pathReason).toBe(`output '${output}'`);
+      expect(other.difference.max).toBe(0);
+    }
+  });
+
+  it('runs its geometry pass once for a hundred frames with the camera at rest, again when the camera or the sky changes', async () => {
+    const result = await context.page.evaluate(() => window.stillCamera());
+    expect(result.still).toEqual({ geometry: 1, shading: 100 });
+    expect(result.moved).toEqual({ geometry: 2, shading: 102 });
+    expect(result.sky).toBe(3); // the stars are looked up in the geometry pass
+    expect(result.shading).toBe(3); // beaming acts in the shading pass alone
+  });
+
+  it('falls back to the single pass without EXT_color_buffer_float, with the same picture', async () => {
+    const result = await context.page.evaluate((o) => window.withoutFloatTargets(96, 54, o), FULL);
+    expect(result.fallback.path).toBe('single');
+    expect(result.fallback.pathReason).toBe('no EXT_color_buffer_float');
+    expect(result.split.path).toBe('split');
+    expect(result.difference.max).toBeLessThanOrEqual(MAX);
+    expect(result.difference.mean).toBeLessThanOrEqual(MEAN);
+  });
+
+  it.each([['split', FULL], ['single', { ...FULL, quality: 'seed' }]])('cut into slices by a frame budget (%s), shows nothing until done, then the unsliced frame', async (path, options) => {
+    const result = await context.page.evaluate((o) => window.slicedFrame(64, 36, o, 1), options);
+    expect(result.path).toBe(path);
+    expect(result.slices).toBeGreaterThan(2);
+    expect(result.calls).toBeGreaterThanOrEqual(result.slices);
+    expect(result.untouchedUntilDone).toBe(true);
+    expect(result.difference.max).toBe(0);
+  });
+
+  it('antialiases only the edges, on request, and leaves the options as they were', async () => {
+    const result = await context.page.evaluate((o) => window.antialiasing(192, 108, o), FULL);
+    expect(result.refinedStats).toBe(true);
+    expect(result.optionsAfter).toBe(false);
+    expect(result.statsAfter).toBe(false);
+    expect(result.plainAgain).toBe(0);
+    // Measured: 1165 of 20736 pixels, 111 of them inside a 5×5 block of one fate (crossing-count and sweep edges).
+    expect(result.changed).toBeGreaterThan(0.02 * result.pixels);
+    expect(result.changed).toBeLessThan(0.1 * result.pixels);
+    expect(result.changedInsideUniform).toBeLessThan(0.2 * result.changed);
+  });
+
+  it('bakes the disk texture so that the picture stays the procedural one', async () => {
+    const result = await context.page.evaluate((o) => window.bakedAgainstProcedural(192, 108, o), FULL);
+    expect(result.key).toMatch(/\/procedural$/);
+    // Measured at 3 texels per cell of the finest octave: max 1/255, mean 0.01/255.
+    expect(result.difference.max).toBeLessThanOrEqual(1);
+    expect(result.difference.mean).toBeLessThan(0.05);
+  });
+
+  it('frees every GL object it made', async () => {
+    const result = await context.page.evaluate(() => window.splitLeaks());
+    expect(result.during.Texture).toBeGreaterThanOrEqual(6); // 4 geometry targets, the disk texture, the sliced frame's target
+    expect(result.after).toEqual(result.before);
+    expect(context.errors).toEqual([]);
+  });
+});
