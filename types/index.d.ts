@@ -184,6 +184,10 @@ export interface BlackHoleViewElement extends HTMLElement {
   diskOuter: number;
   output: Output;
   pixelRatio: number | null;
+  /** ms of GPU work per submission (frames that cost more are sliced); 0: whole frames. */
+  frameBudget: number;
+  /** Extra rays at the image's edges. */
+  antialias: boolean;
   controls: Controls;
   motion: CameraMotion;
   timeScale: number;
@@ -194,8 +198,8 @@ export interface BlackHoleViewElement extends HTMLElement {
   readonly state: ViewState | undefined;
   /** The renderer inside, once connected. */
   readonly renderer: BlackHole | null;
-  /** The current frame as an image (PNG by default), at full resolution. */
-  toBlob(type?: string, quality?: number): Promise<Blob>;
+  /** The current frame as an image (PNG by default), at full resolution; { antialias: true } refines its edges. */
+  toBlob(type?: string, quality?: number, request?: { antialias?: boolean }): Promise<Blob>;
   /** Runs the camera along its motion's path (an orbit, or the fall until r = 1.05); a drag pauses it. */
   play(): void;
   pause(): void;

@@ -10,6 +10,7 @@ import { ORBIT_DEFAULTS } from '../physics/orbit.js';
 import { PRESET_NAMES } from '../physics/presets.js';
 import { CAMERA_MOTIONS } from '../physics/motion.js';
 import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS } from '../physics/scene.js';
+import { DEFAULT_FRAME_BUDGET_MS } from './slices.js';
 
 /** How the element treats gestures: see README, "Gestures". */
 export const CONTROLS = Object.freeze(['cooperative', 'greedy', 'none']);
@@ -36,6 +37,8 @@ export const ATTRIBUTE_TABLE = Object.freeze([
   { attribute: 'disk-outer', property: 'diskOuter', type: 'number', default: DISK_DEFAULTS.outer, description: 'Outer edge of the disk in rs.' },
   { attribute: 'output', property: 'output', type: 'string', default: DEFAULT_OPTIONS.output, values: OUTPUTS, description: 'What the pixels show: the picture, or each ray’s fate or direction (for tests).' },
   { attribute: 'pixel-ratio', property: 'pixelRatio', type: 'number', default: null, description: 'Drawing-buffer pixels per CSS pixel; unset: the device’s.' },
+  { attribute: 'frame-budget', property: 'frameBudget', type: 'number', default: DEFAULT_FRAME_BUDGET_MS, description: 'Milliseconds of GPU work per submission: a frame that costs more is drawn in slices across animation frames (the page keeps scrolling meanwhile) and shown when complete; 0: whole frames.' },
+  { attribute: 'antialias', property: 'antialias', type: 'boolean', default: false, description: 'Extra rays at the image’s edges (the shadow’s rim, the disk’s edges, the photon ring’s thin images).' },
   { attribute: 'controls', property: 'controls', type: 'string', default: 'cooperative', values: CONTROLS, description: 'cooperative: the page keeps plain wheel and vertical swipes; greedy: the view takes every gesture; none: a still picture with no listeners.' },
   { attribute: 'alt', property: 'alt', type: 'string', default: null, description: 'The view’s accessible name.' },
   { attribute: 'readout', property: 'readout', type: 'boolean', default: false, description: 'Shows the renderer’s readout (preset, steps per pixel, frame and GPU time).' },
@@ -53,6 +56,13 @@ function number(name, text) {
     throw new TypeError(`<black-hole-view ${name}="${text}">: expected a number`);
   }
   return value;
+}
+
+/** `frame-budget`: milliseconds > 0, or 0 for whole frames (the renderer's null). */
+function frameBudget(text) {
+  const value = number('frame-budget', text);
+  if (!(value >= 0)) throw new RangeError(`<black-hole-view frame-budget="${text}">: expected milliseconds ≥ 0 (0: whole frames)`);
+  return value === 0 ? null : value;
 }
 
 /** The `controls` policy, or a RangeError naming the allowed ones. */
@@ -109,6 +119,8 @@ export function parseAttributes(element) {
     disk: { outer: has('disk-outer') ? number('disk-outer', get('disk-outer')) : DISK_DEFAULTS.outer },
     effects: has('effects') ? parseEffects(get('effects')) : { ...EFFECT_DEFAULTS },
     pixelRatio: has('pixel-ratio') ? number('pixel-ratio', get('pixel-ratio')) : null,
+    frameBudget: has('frame-budget') ? frameBudget(get('frame-budget')) : DEFAULT_FRAME_BUDGET_MS,
+    antialias: has('antialias'),
   };
   parseControls(get('controls'));
   const timeScale = has('time-scale') ? number('time-scale', get('time-scale')) : 1;

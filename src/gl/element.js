@@ -244,27 +244,29 @@ export function defineBlackHoleView(name = 'black-hole-view') {
         this.frame = 0;
         if (this.clock && !this.visible) this.clock.last = null; // off screen the path waits, with no jump on return
         if (!this.renderer || !this.visible || this.dataset.state === 'error') return;
+        let pending = false;
         try {
           if (this.clock) this.advanceClock(performance.now());
-          this.renderer.render();
+          // At most the frame budget of GPU work per animation frame; a frame that costs more is sliced.
+          ({ pending } = this.renderer.advance());
         } catch (error) {
           this.fail(error);
           return;
         }
         this.updateReadout();
-        if (this.animated || this.clock) this.schedule();
+        if (this.animated || this.clock || pending) this.schedule();
       });
     }
 
-    /** The current frame as an image (PNG unless `type` says otherwise), at full resolution. */
-    async toBlob(type = 'image/png', quality) {
+    /** The current frame as an image (PNG unless `type` says otherwise), at full resolution; { antialias: true } refines its edges. */
+    async toBlob(type = 'image/png', quality, request) {
       if (!this.renderer) throw new Error('<black-hole-view>: toBlob() needs the element to be in a document');
       if (this.moving) {
         clearTimeout(this.refine);
         this.moving = false;
         this.renderer.set({ pixelRatio: this.basePixelRatio });
       }
-      return this.renderer.toBlob(type, quality);
+      return this.renderer.toBlob(type, quality, request);
     }
 
     /** The readout: preset, steps per pixel (CPU twin, coarse grid, redone when the view settles), frame and GPU time. */
