@@ -103,7 +103,8 @@ export function createBlackHole(canvas, options = {}) {
 
   const clockStart = now();
   const syncPixel = new Uint8Array(4);
-  // frameMs: a one-off render() to completion, or the loop's smoothed frame interval;
+  // frameMs: a one-off render() to completion, the loop's smoothed frame interval, or
+  // under advance() a sliced frame's time from its first slice to the canvas;
   // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null;
   // path: 'split' (geometry + shading passes) or 'single', pathReason why single;
   // geometryPasses / shadingPasses: passes run so far; slices: submissions of the last frame shown.
@@ -236,7 +237,9 @@ export function createBlackHole(canvas, options = {}) {
       if (key !== geometryKey) geometry = key;
       Object.assign(frameUniforms, geometryTargets.uniforms);
     }
-    return { plan, uniforms: frameUniforms, geometry, width, height };
+    const frame = { plan, uniforms: frameUniforms, geometry, width, height };
+    frameStats(frame);
+    return frame;
   }
 
   /** The frame's passes in order: [kind, entry] ('geometry', 'shade', 'rays'; or 'single'). */
@@ -279,14 +282,19 @@ export function createBlackHole(canvas, options = {}) {
     if ((kind === 'shade' || kind === 'single') && y1 === height) stats.shadingPasses += 1;
   }
 
-  function finishStats(frame, slicesShown) {
+  /** What a frame is, said in stats as soon as it starts (a sliced frame shows later). */
+  function frameStats(frame) {
     const { plan, width, height } = frame;
     const key = plan.path === 'split' ? plan.rays.key : plan.single.key;
     Object.assign(stats, {
       programKey: currentDefines().key, compileMs: plan.entries.reduce((sum, entry) => sum + (entry.compileMs ?? 0), 0), width, height,
-      frames: stats.frames + 1, gpuMs: timer.lastMs, quality: scene.quality.name, cameraModel: scene.cameraModel,
-      path: plan.path, pathReason: plan.reason, slices: slicesShown, antialias: key.endsWith('+aa'),
+      quality: scene.quality.name, cameraModel: scene.cameraModel, path: plan.path, pathReason: plan.reason, antialias: key.endsWith('+aa'),
     });
+  }
+
+  /** A frame is on the canvas. */
+  function shownStats(slicesShown) {
+    Object.assign(stats, { frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown });
   }
 
   /** A whole frame now, straight to the canvas. */
@@ -305,7 +313,7 @@ export function createBlackHole(canvas, options = {}) {
     // A one-off frame is timed to completion: reading one pixel waits for the
     // GPU (gl.finish() need not). The loop times frame intervals instead.
     if (!loop) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
-    finishStats(frame, 1);
+    shownStats(1);
     if (!loop) stats.frameMs = now() - started;
     return true;
   }
@@ -358,10 +366,11 @@ export function createBlackHole(canvas, options = {}) {
       if (costs.every((c) => c !== undefined) && costs.reduce((a, b) => a + b, 0) <= budgetMs) {
         for (const [kind, entry] of passes) drawPass(frame, kind, entry, 0, frame.height, null);
         slices.submitted(passes.map(([kind]) => [kind, pixels]));
-        finishStats(frame, 1);
+        shownStats(1);
+        stats.frameMs = costs.reduce((a, b) => a + b, 0); // the learnt cost: this frame has not been waited for
         return { presented: true, pending: false };
       }
-      pending = { frame, passes, index: 0, y: 0, lastRows: 0, count: 0, width: frame.width, height: frame.height, wroteGeometry: false };
+      pending = { frame, passes, index: 0, y: 0, lastRows: 0, count: 0, width: frame.width, height: frame.height, wroteGeometry: false, started: now() };
     }
     const p = pending;
     const [kind, entry] = p.passes[p.index];
@@ -385,7 +394,8 @@ export function createBlackHole(canvas, options = {}) {
     gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     pending = null;
-    finishStats(p.frame, p.count);
+    shownStats(p.count);
+    stats.frameMs = now() - p.started; // from its first slice to the canvas
     return { presented: true, pending: false };
   }
 

@@ -50,7 +50,8 @@ window.run = async () => {
   const direct = summary(hole.readPixels());
   const view = document.getElementById('view');
   if (view.state !== 'ready') await new Promise((resolve) => view.addEventListener('load', resolve, { once: true }));
-  await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+  // The element draws in animation frames, a costly frame in several slices: wait until one is shown.
+  await new Promise((resolve) => { const shown = () => (view.renderer.stats.frames > 0 ? resolve() : requestAnimationFrame(shown)); shown(); });
   const element = { ...summary(view.renderer.readPixels()), state: view.state, distance: view.distance };
   return { direct, element, presets: PRESET_NAMES, fragmentLines: shaderSources({ quality: 'draft' }).fragment.split('\\n').length };
 };
