@@ -3,7 +3,10 @@
 // (SwiftShader, 640×360) with its ratio to 'seed' from the same run, and from
 // the CPU twin on a pixel grid of the same scenes the errors of
 // bench/accuracy.js and the steps per pixel; then what each effect switch
-// saves on the full scene. Prints Markdown tables and writes bench/results.json.
+// saves on the full scene; a moving camera's cost; and what a frame costs each
+// way the renderer can draw it (one pass or split, procedural or baked disk,
+// antialiased, against the cost floor of any deferred shading). Prints
+// Markdown tables and writes bench/results.json.
 
 import fs from 'node:fs';
 import os from 'node:os';
@@ -14,7 +17,7 @@ import { startServer } from '../tests/browser/server.js';
 import { PRESET_NAMES } from '../src/physics/presets.js';
 import { EFFECT_NAMES } from '../src/physics/scene.js';
 import { measureAccuracy } from './accuracy.js';
-import { BENCH_SCENES, BENCH_SIZE, MOVING_VARIANTS } from './scenes.js';
+import { BENCH_SCENES, BENCH_SIZE, FRAME_COST_SIZE, FRAME_COST_VARIANTS, MOVING_VARIANTS } from './scenes.js';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 7);
 const GRID = { width: 64, height: 36 };
@@ -43,17 +46,28 @@ for (const [scene, options] of Object.entries(BENCH_SCENES)) {
   for (const quality of PRESET_NAMES) results.scenes[scene][quality].timeRatio = results.scenes[scene][quality].frameMs / seed;
 }
 // What each effect costs: the full scene at 'default' with one switch off at a
-// time, as a ratio to the full program timed in the same run, and each variant's compile time.
+// time, as a ratio to the full program, each frame after a camera move (the
+// whole frame's work), one frame of each variant per round so that the
+// machine's noise hits them alike; and each variant's compile time.
 const fullScene = { ...BENCH_SCENES['full disk, r0 = 20'], quality: 'default' };
-const time = (options) => page.evaluate((w, h, o, n) => window.timeScene(w, h, o, n), BENCH_SIZE.width, BENCH_SIZE.height, options, FRAMES);
-const full = await time(fullScene);
-results.effects = { full: { frameMs: full.median, compileMs: full.compileMs } };
 // skyShift does nothing for a camera at rest (the same program): it is timed with the moving camera below.
 const STATIC_EFFECTS = EFFECT_NAMES.filter((name) => name !== 'skyShift');
+const effectVariants = { full: fullScene, ...Object.fromEntries(STATIC_EFFECTS.map((name) => [name, { ...fullScene, effects: { [name]: false } }])) };
+results.effects = {};
+for (const [name, options] of Object.entries(effectVariants)) {
+  const made = await page.evaluate((n, w, h, o) => window.makeVariant(n, w, h, o), `effect ${name}`, BENCH_SIZE.width, BENCH_SIZE.height, options);
+  results.effects[name] = { compileMs: made.compileMs, frameTimes: [] };
+}
+for (let round = 0; round < FRAMES; round++) {
+  for (const name of Object.keys(effectVariants)) {
+    results.effects[name].frameTimes.push((await page.evaluate((n) => window.timeVariant(n, 'moved'), `effect ${name}`)).ms);
+  }
+}
+await page.evaluate(() => window.disposeVariants());
+for (const m of Object.values(results.effects)) m.frameMs = [...m.frameTimes].sort((a, b) => a - b)[Math.floor(m.frameTimes.length / 2)];
 for (const name of STATIC_EFFECTS) {
-  const variant = await time({ ...fullScene, effects: { [name]: false } });
-  results.effects[name] = { frameMs: variant.median, ratio: variant.median / full.median, compileMs: variant.compileMs };
-  process.stderr.write(`  full scene without ${name}: ${variant.median.toFixed(1)} ms\n`);
+  results.effects[name].ratio = results.effects[name].frameMs / results.effects.full.frameMs;
+  process.stderr.write(`  full scene without ${name}: ${results.effects[name].frameMs.toFixed(1)} ms\n`);
 }
 // What a moving camera costs: the full scene at 'default', the same camera at rest, orbiting and falling.
 // Round-robin, one frame of each variant per round, so that the machine's noise hits them alike.
@@ -74,6 +88,37 @@ for (const [name, times] of Object.entries(movingTimes)) {
   process.stderr.write(`  full scene, camera ${name}: ${results.moving[name].frameMs.toFixed(1)} ms\n`);
 }
 for (const m of Object.values(results.moving)) m.ratio = m.frameMs / results.moving['at rest'].frameMs;
+
+// What a frame costs, drawn each way the renderer can, at 960×540: one frame
+// of each variant per round, so that the machine's noise hits them alike.
+results.frameCost = { size: FRAME_COST_SIZE, variants: {} };
+const { width: cw, height: ch } = FRAME_COST_SIZE;
+for (const [name, variant] of Object.entries(FRAME_COST_VARIANTS)) {
+  const made = variant.floor
+    ? await page.evaluate((w, h) => window.makeFloor(w, h), cw, ch)
+    : await page.evaluate((n, w, h, o) => window.makeVariant(n, w, h, o), name, cw, ch, { ...fullScene, ...variant.patch });
+  results.frameCost.variants[name] = { ...made, mode: variant.mode ?? 'floor', frameTimes: [] };
+}
+for (let round = 0; round < 2 * FRAMES + 1; round++) {
+  for (const [name, variant] of Object.entries(FRAME_COST_VARIANTS)) {
+    const one = variant.floor ? await page.evaluate(() => window.timeFloor()) : await page.evaluate((n, m) => window.timeVariant(n, m), name, variant.mode);
+    const entry = results.frameCost.variants[name];
+    entry.frameTimes.push(one.ms);
+    if (one.geometryPasses !== undefined) Object.assign(entry, { geometryPasses: one.geometryPasses, shadingPasses: one.shadingPasses });
+  }
+}
+await page.evaluate(() => window.disposeVariants());
+const before = Object.keys(FRAME_COST_VARIANTS)[0];
+for (const [name, entry] of Object.entries(results.frameCost.variants)) {
+  const sorted = [...entry.frameTimes].sort((a, b) => a - b);
+  entry.frameMs = sorted[Math.floor(sorted.length / 2)];
+  process.stderr.write(`  frame cost, ${name}: ${entry.frameMs.toFixed(1)} ms\n`);
+}
+const floorMs = results.frameCost.variants['cost floor (a pass reading the same targets)'].frameMs;
+for (const entry of Object.values(results.frameCost.variants)) {
+  entry.ratio = entry.frameMs / results.frameCost.variants[before].frameMs;
+  entry.floorRatio = entry.frameMs / floorMs;
+}
 results.seconds = (Date.now() - started) / 1000;
 await browser.close();
 server.close();
@@ -108,6 +153,18 @@ lines.push(
   '| camera | ms/frame | × at rest | compile ms |',
   '| --- | ---: | ---: | ---: |',
   ...Object.entries(results.moving).map(([name, m]) => `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(2)} | ${m.compileMs.toFixed(0)} |`),
+);
+lines.push(
+  '',
+  `What a frame costs, the full scene at 'default', ${cw}×${ch} (one frame of each in turn, median of ${2 * FRAMES + 1}; ratios to the single pass with the procedural disk, the frame before the split):`,
+  '',
+  '| frame | ms/frame | × before | × floor | passes per frame (geometry / shading) |',
+  '| --- | ---: | ---: | ---: | --- |',
+  ...Object.entries(results.frameCost.variants).map(([name, m]) => {
+    const rounds = m.frameTimes.length + 1; // and the first, untimed frame
+    const passes = m.geometryPasses === undefined ? '' : `${(m.geometryPasses / rounds).toFixed(2)} / ${(m.shadingPasses / rounds).toFixed(2)}`;
+    return `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(3)} | ${m.floorRatio.toFixed(1)} | ${passes} |`;
+  }),
 );
 const table = lines.join('\n');
 console.log(table);

@@ -60,6 +60,10 @@ export function createBlackHole(canvas, options = {}) {
   let slices;
   let geometryKey = null; // what the geometry targets hold now
   let pending = null; // a sliced frame under way
+  // Whether the rays pass draws anything for what the geometry targets hold: an
+  // occlusion query on its first whole draw answers (a few frames later); while
+  // it says no pixel needs rays, the pass is skipped.
+  let raysNeed = { key: null, needed: true, query: null };
   const drawTriangle = () => {
     gl.bindVertexArray(vertexArray);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
@@ -84,6 +88,7 @@ export function createBlackHole(canvas, options = {}) {
     slices = createSliceScheduler(gl);
     geometryKey = null;
     pending = null;
+    raysNeed = { key: null, needed: true, query: null };
   }
   createResources();
 
@@ -246,8 +251,21 @@ export function createBlackHole(canvas, options = {}) {
   function framePasses(frame) {
     const { plan } = frame;
     if (plan.path === 'single') return [['single', plan.single]];
-    const shading = [['shade', plan.shade], ['rays', plan.rays]];
+    const skipRays = !frame.geometry && raysNeedFor(plan) === false;
+    const shading = skipRays ? [['shade', plan.shade]] : [['shade', plan.shade], ['rays', plan.rays]];
     return frame.geometry ? [['geometry', plan.geometry], ...shading] : shading;
+  }
+
+  /** true / false once the query about the current geometry has answered, else undefined. */
+  function raysNeedFor(plan) {
+    const key = `${geometryKey}|${plan.rays.header}`;
+    if (raysNeed.key !== key) return undefined;
+    if (raysNeed.query && gl.getQueryParameter(raysNeed.query, gl.QUERY_RESULT_AVAILABLE)) {
+      raysNeed.needed = gl.getQueryParameter(raysNeed.query, gl.QUERY_RESULT) > 0;
+      gl.deleteQuery(raysNeed.query);
+      raysNeed.query = null;
+    }
+    return raysNeed.query ? undefined : raysNeed.needed;
   }
 
   /** Draws rows [y0, y1) (counted from the bottom) of one pass; the picture goes to `target` (null: the canvas). */
@@ -267,9 +285,18 @@ export function createBlackHole(canvas, options = {}) {
       const block = capabilities.raysBlock;
       const across = Math.ceil(width / block);
       const first = Math.floor(y0 / block);
+      // A whole pass over geometry not asked about yet asks whether any pixel needed rays.
+      const key = `${geometryKey}|${entry.header}`;
+      const ask = whole && raysNeed.key !== key;
+      if (ask) {
+        if (raysNeed.query) gl.deleteQuery(raysNeed.query);
+        raysNeed = { key, needed: true, query: gl.createQuery() };
+        gl.beginQuery(gl.ANY_SAMPLES_PASSED_CONSERVATIVE, raysNeed.query);
+      }
       gl.bindVertexArray(pointsArray);
       gl.drawArrays(gl.POINTS, first * across, (Math.ceil(y1 / block) - first) * across);
       gl.bindVertexArray(null);
+      if (ask) gl.endQuery(gl.ANY_SAMPLES_PASSED_CONSERVATIVE);
     } else {
       drawTriangle();
     }
@@ -505,6 +532,7 @@ export function createBlackHole(canvas, options = {}) {
       diskNoise.dispose();
       geometryTargets.dispose();
       slices.dispose();
+      if (raysNeed.query) gl.deleteQuery(raysNeed.query);
       if (frameTarget) {
         gl.deleteFramebuffer(frameTarget.framebuffer);
         gl.deleteTexture(frameTarget.texture);

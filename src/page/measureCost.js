@@ -1,32 +1,48 @@
 // Frame time per preset, measured in the reader's own browser: each preset
-// renders a few frames of the classic scene offscreen. The GPU's own time
-// where the browser offers a timer query, otherwise the frame's time to completion.
+// renders a few frames of the classic scene offscreen, twice: with the camera
+// moving (every ray marched again) and at rest (the disk turns: the split
+// frame only re-shades, src/gl/split.js). The GPU's own time where the
+// browser offers a timer query, otherwise the frame's time to completion.
 
 import { createBlackHole } from '../gl/renderer.js';
 import { PRESET_NAMES } from '../physics/presets.js';
+import { orbitPosition } from '../physics/orbit.js';
 
 const nextFrame = () => new Promise((resolve) => requestAnimationFrame(resolve));
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-/** { preset: { ms, source: 'gpu timer' | 'frame time' } } for every preset, one at a time. */
+/**
+ * { preset: { ms (camera moving), stillMs (camera at rest), source: 'gpu timer' | 'frame time', path } }
+ * for every preset, one at a time.
+ */
 export async function measurePresetCosts({ width = 320, height = 180, frames = 5, presets = PRESET_NAMES, onResult } = {}) {
   const canvas = Object.assign(document.createElement('canvas'), { width, height });
-  const renderer = createBlackHole(canvas, { time: 4 });
+  const position = orbitPosition(20, 85);
+  const renderer = createBlackHole(canvas, { time: 4, camera: { position } });
   const results = {};
+  // One frame, timed: after a move of the camera by a hair, or with only the clock moved.
+  const timed = async (i, moving) => {
+    await nextFrame(); // leave the page responsive between frames
+    renderer.set({ time: 4 + 0.01 * i, ...(moving ? { camera: { position: [position[0], position[1], position[2] + 1e-4 * (i % 2)] } } : {}) });
+    renderer.render();
+    return { cpu: renderer.stats.frameMs, gpu: renderer.stats.gpuMs };
+  };
   try {
     for (const quality of presets) {
       renderer.set({ quality });
       await renderer.ready;
-      renderer.render(); // warms the program up; not counted
-      const cpu = [];
-      const gpu = [];
+      renderer.render(); // warms the programs up; not counted
+      const sample = { moving: { cpu: [], gpu: [] }, still: { cpu: [], gpu: [] } };
       for (let i = 0; i < frames; i++) {
-        await nextFrame(); // leave the page responsive between frames
-        renderer.render();
-        cpu.push(renderer.stats.frameMs);
-        if (renderer.stats.gpuMs !== null) gpu.push(renderer.stats.gpuMs);
+        for (const kind of ['moving', 'still']) {
+          const t = await timed(2 * i + (kind === 'moving' ? 1 : 0), kind === 'moving');
+          sample[kind].cpu.push(t.cpu);
+          if (t.gpu !== null) sample[kind].gpu.push(t.gpu);
+        }
       }
-      results[quality] = gpu.length >= 2 ? { ms: median(gpu), source: 'gpu timer' } : { ms: median(cpu), source: 'frame time' };
+      const gpu = sample.moving.gpu.length >= 2 && sample.still.gpu.length >= 2;
+      const pick = (kind) => median(gpu ? sample[kind].gpu : sample[kind].cpu);
+      results[quality] = { ms: pick('moving'), stillMs: pick('still'), source: gpu ? 'gpu timer' : 'frame time', path: renderer.stats.path };
       onResult?.(quality, results[quality]);
     }
   } finally {

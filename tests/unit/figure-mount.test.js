@@ -25,8 +25,13 @@ describe('figure modules', () => {
     const element = document.createElement('div');
     const figure = cost.mount(element, { quality: 'default', costs: {} });
     expect(element.querySelectorAll('.bar').length).toBe(0);
-    figure.update({ quality: 'default', costs: { seed: { ms: 12, source: 'frame time' }, default: { ms: 5, source: 'gpu timer' } } });
+    figure.update({ quality: 'default', costs: { seed: { ms: 12, stillMs: 12, source: 'frame time' }, default: { ms: 5, stillMs: 0.5, source: 'gpu timer' } } });
     expect([...element.querySelectorAll('.bar')].map((g) => g.getAttribute('data-preset'))).toEqual(['seed', 'default']);
+    // Two bars a preset, the camera moving and at rest, to one scale.
+    const widths = [...element.querySelectorAll('.bar rect')].map((r) => Number(r.getAttribute('width')));
+    expect(widths.length).toBe(4);
+    expect(widths[3] / widths[0]).toBeCloseTo(0.5 / 12, 3);
+    expect(element.querySelector('title').textContent).toContain('default 5.0 ms moving, 0.5 ms at rest');
     expect(element.querySelector('.bar.current').getAttribute('data-preset')).toBe('default');
     expect(element.innerHTML).not.toMatch(/NaN/);
   });

@@ -40,6 +40,11 @@ describe('renderer options', () => {
     [{ camera: { motion: 'orbit', position: [0, 20, 0], up: [0, 0, 1] } }, /axis/],
     [{ camera: { motion: 'fall', velocity: [0, 0, -0.1] } }, /camera.velocity or camera.motion, not both/],
     [{ quality: 'seed', camera: { motion: 'fall' } }, /a moving camera needs the 'static' camera model \(the seed preset implies 'coordinate'\)/],
+    [{ diskTexture: 'noise' }, /diskTexture: unknown texture "noise"; expected one of 'baked', 'procedural'/],
+    [{ passes: 'two' }, /passes: unknown value "two"; expected one of 'auto', 'single'/],
+    [{ antialias: 1 }, /antialias: expected true or false, got 1/],
+    [{ frameBudget: 0 }, /frameBudget: must lie in \(0, 10000\)/],
+    [{ frameBudget: '30' }, /frameBudget: expected a finite number/],
   ])('reject %j', (partial, message) => {
     expect(() => check(partial)).toThrow(message);
   });
@@ -79,5 +84,14 @@ describe('<black-hole-view> attributes', () => {
     expect(parseAttributes(element({ distance: '12', fov: '30' }))).toMatchObject({ view: { distance: 12 }, options: { camera: { fov: 30 } } });
     expect(() => parseAttributes(element({ distance: 'far' }))).toThrow(/<black-hole-view distance="far">: expected a number/);
     expect(() => parseAttributes(element({ exposure: '' }))).toThrow(/exposure=""/);
+  });
+
+  it('give the frame budget in ms, 30 unless told, 0 for whole frames, and antialias by presence', () => {
+    expect(parseAttributes(element({})).options).toMatchObject({ frameBudget: 30, antialias: false });
+    expect(parseAttributes(element({ 'frame-budget': '12.5', antialias: '' })).options).toMatchObject({ frameBudget: 12.5, antialias: true });
+    expect(parseAttributes(element({ 'frame-budget': '0' })).options.frameBudget).toBe(null);
+    expect(() => parseAttributes(element({ 'frame-budget': '-5' }))).toThrow(/frame-budget="-5">: expected milliseconds ≥ 0/);
+    // Every attribute's options are valid renderer options.
+    expect(() => check(parseAttributes(element({ 'frame-budget': '12.5', antialias: '' })).options)).not.toThrow();
   });
 });
