@@ -2,8 +2,9 @@
 // budget cuts a frame that costs more than 30 ms into slices, one per
 // animation frame, so the GPU (which also draws the page: SwiftShader here,
 // a weak laptop's GPU elsewhere) is never held much longer than that, and a
-// wheel scroll over the text is applied at once. Measured here before the
-// budget: 8.6 s with the single pass, 0.46 s with the split frame (median of five).
+// wheel scroll over the text is applied at once. Measured here side by side
+// (1280×800, medians of five, interleaved): one pass with no budget 6.9 s,
+// the split frame with no budget 0.41 s, with the 30 ms budget 36 ms.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
