@@ -2,8 +2,8 @@
 // exact Kerr reference (../shared/oracle/kerr/kerr-reference.json, 40-digit
 // values along two independent routes): per spin the horizons, ISCOs and
 // photon orbits (with their 25-digit strings), and every fourth point of the
-// critical curve at each inclination. The rays stay out until a Kerr march
-// is tested against them.
+// critical curve at each inclination, and the rays from ZAMO cameras (their
+// constants, fate, direction at infinity and disk-plane crossings).
 // Usage: node scripts/kerr-fixture.mjs [path to kerr-reference.json]
 
 import fs from 'node:fs';
@@ -31,6 +31,21 @@ const spins = oracle.spins.map((s) => ({
     alpha_beta: every(c.alpha_beta, 4),
     r_p: every(c.r_p, 4),
     xi_eta: every(c.xi_eta, 4),
+  })),
+  rays: s.rays.map((r) => ({
+    id: r.id,
+    kind: r.kind,
+    r0: r.camera.r0,
+    theta0: r.camera.theta0,
+    n_zamo: r.n_zamo,
+    delta_rad: r.delta_rad ?? null,
+    xi: r.xi,
+    eta: r.eta,
+    E_cam: r.E_cam,
+    fate: r.fate,
+    theta_inf: r.theta_inf,
+    phi_inf: r.phi_inf,
+    crossings: r.crossings.map((c) => ({ r: c.r, g: c.g })),
   })),
 }));
 const out = { source: 'shared/oracle/kerr/kerr-reference.json (see its README for the conventions)', units: oracle.meta.units, spins };
