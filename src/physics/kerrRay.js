@@ -54,8 +54,7 @@ export function kerrDiskShift(r, spin, xi, Ecam) {
   return Ecam / (ut * (1 - keplerOmega(r, spin) * xi));
 }
 
-// Dormand–Prince 5(4) tableau.
-const C = [0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1, 1];
+// Dormand–Prince 5(4) tableau (the system is autonomous: no nodes needed).
 const A = [
   [],
   [1 / 5],

@@ -7,7 +7,7 @@
 
 import { describe, expect, it } from 'vitest';
 import oracle from '../fixtures/kerr-oracle.json';
-import { kerrDiskShift, traceKerrRay } from '../../src/physics/kerrRay.js';
+import { kerrDiskShift, kerrPotentials, traceKerrRay, zamoPhoton } from '../../src/physics/kerrRay.js';
 
 const rays = oracle.spins.flatMap((s) => s.rays.map((ray) => ({ ...ray, spin: s.a_star })));
 const traced = new Map(rays.map((ray) => [ray.id, traceKerrRay(ray.spin, ray.r0, ray.theta0, ray.n_zamo)]));
@@ -21,6 +21,16 @@ describe('a ray near a spinning hole, traced in double precision', () => {
       expect(Math.abs(t.xi - ray.xi) / (1 + Math.abs(ray.xi)), ray.id).toBeLessThan(2e-15); // measured 4.7e-16
       expect(Math.abs(t.eta - ray.eta) / (1 + Math.abs(ray.eta)), ray.id).toBeLessThan(3e-15); // measured 8.3e-16
       expect(Math.abs(t.Ecam - ray.E_cam), ray.id).toBeLessThan(1e-15);
+    }
+  });
+
+  it('starts on the photon’s first integrals: (dr/dλ)² = R(r0) and (dθ/dλ)² = Θ(θ0)', () => {
+    for (const ray of rays) {
+      const p = zamoPhoton(ray.spin, ray.r0, ray.theta0, ray.n_zamo);
+      const { R, Theta } = kerrPotentials(ray.r0, ray.theta0, ray.spin, p.xi, p.eta);
+      // Against the size of the terms R and Θ are differences of (r⁴, and η + ξ² cot²θ).
+      expect(Math.abs(p.vr ** 2 - R) / ray.r0 ** 4, ray.id).toBeLessThan(1e-14);
+      expect(Math.abs(p.vtheta ** 2 - Theta) / (1 + Math.abs(p.eta) + p.xi ** 2 / Math.tan(ray.theta0) ** 2), ray.id).toBeLessThan(1e-14);
     }
   });
 
