@@ -32,11 +32,11 @@ export const FRAME_COST_SIZE = { width: 960, height: 540 };
  * mode 'moved': the camera moves before each frame; 'still': only the clock.
  */
 export const FRAME_COST_VARIANTS = {
-  'one pass, procedural disk (before)': { patch: { passes: 'single', diskTexture: 'procedural' }, mode: 'moved' },
+  'one pass, procedural textures (before)': { patch: { passes: 'single', textures: 'procedural' }, mode: 'moved' },
   'one pass, baked disk': { patch: { passes: 'single' }, mode: 'moved' },
   'split, first frame after a camera move': { patch: {}, mode: 'moved' },
   'split, camera at rest (shading only)': { patch: {}, mode: 'still' },
-  'split, camera at rest, procedural disk': { patch: { diskTexture: 'procedural' }, mode: 'still' },
+  'split, camera at rest, procedural textures': { patch: { textures: 'procedural' }, mode: 'still' },
   'split, after a camera move, antialiased': { patch: { antialias: true }, mode: 'moved' },
   'split, camera at rest, antialiased': { patch: { antialias: true }, mode: 'still' },
   'cost floor (a pass reading the same targets)': { floor: true },

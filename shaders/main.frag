@@ -28,6 +28,7 @@ struct March {
 #include "uniforms.glsl"
 #include "noise.glsl"
 #include "diskNoise.glsl"
+#include "galaxyNoise.glsl"
 #ifdef CAMERA_MOVING
 #include "motion.glsl"
 #endif

@@ -70,7 +70,7 @@ vec3 galacticBand(vec3 d) {
   vec3 normal = normalize(vec3(0.25, 1.0, 0.4));
   float latitude = dot(d, normal);
   float band = exp(-latitude * latitude / 0.03);
-  float dust = 0.6 * valueNoise3(d * 5.0, 3) + 0.4 * valueNoise3(d * 11.0, 5);
+  float dust = galaxyDust(d);
   vec3 color = vec3(0.55, 0.5, 0.62);
 #if defined(EFFECT_SKY_SHIFT) && defined(CAMERA_MOVING)
   // The band's light taken as a blackbody at GALAXY_TEMPERATURE, its hue moved as g·T moves it.

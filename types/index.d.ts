@@ -34,8 +34,8 @@ export interface BlackHoleOptions {
   output?: Output;
   /** null: draw at the canvas's own size; a number: its CSS size × this. */
   pixelRatio?: number | null;
-  /** The disk's noise baked into a texture once per disk (default) or hashed per lookup. */
-  diskTexture?: DiskTexture;
+  /** The disk's and the galactic band's noise baked into textures once (default) or hashed per lookup. */
+  textures?: Textures;
   /** 'auto': geometry and shading passes where the scene and browser allow; 'single': one pass. */
   passes?: Passes;
   /** Extra rays at edges (the shadow's rim, the disk's edges, the ring's images); needs the split passes. */
@@ -43,7 +43,7 @@ export interface BlackHoleOptions {
   /** ms: advance() and start() cut a frame into slices of about this much GPU work; null: whole frames. */
   frameBudget?: number | null;
 }
-export type DiskTexture = 'baked' | 'procedural';
+export type Textures = 'baked' | 'procedural';
 export type Passes = 'auto' | 'single';
 
 export interface ResolvedOptions {
@@ -55,7 +55,7 @@ export interface ResolvedOptions {
   exposure: number;
   output: Output;
   pixelRatio: number | null;
-  diskTexture: DiskTexture;
+  textures: Textures;
   passes: Passes;
   antialias: boolean;
   frameBudget: number | null;

@@ -39,7 +39,12 @@ export function constantDefines() {
 export const ANTIALIAS_RAYS = 13;
 export const ANTIALIAS_GENERATOR = 8;
 
-export function buildDefines({ quality, cameraModel, effects, output, moving = false, diskTexture = 'baked', pass = 'single', antialias = false, raysBlock = 4 }) {
+/**
+ * textures 'baked': the disk's noise and the galactic band's are fetched from
+ * textures baked once (src/gl/diskTexture.js, galaxyTexture.js); the geometry
+ * pass reads the band's (galaxyBaked) but not the disk's.
+ */
+export function buildDefines({ quality, cameraModel, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked' }) {
   const lines = ['#version 300 es', 'precision highp float;', 'precision highp int;', constantDefines().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -58,16 +63,17 @@ export function buildDefines({ quality, cameraModel, effects, output, moving = f
   // The sky's shift exists only for a moving camera: at rest nothing of it is compiled, and the key says so.
   const on = EFFECT_NAMES.filter((name) => effects[name] && (name !== 'skyShift' || moving));
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
-  if (effects.disk && diskTexture === 'baked') lines.push('#define DISK_TEXTURE_BAKED');
+  if (effects.disk && textures === 'baked') lines.push('#define DISK_TEXTURE_BAKED');
+  if (effects.galaxy && galaxyBaked) lines.push('#define GALAXY_TEXTURE_BAKED');
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
   if (pass === 'shade') lines.push('#define PASS_SHADE');
   if (pass === 'rays') lines.push('#define PASS_RAYS', `#define RAYS_BLOCK ${raysBlock}`);
   if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
-  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${effects.disk && diskTexture !== 'baked' && pass !== 'geometry' ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}`;
+  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${!galaxyBaked || (textures !== 'baked' && pass !== 'geometry') ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}`;
   return { header, key };
 }
 
 /** The defines of a resolved scene (resolveScene in src/physics/scene.js). */
 export const sceneDefines = (scene) =>
-  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, diskTexture: scene.options.diskTexture });
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures });

@@ -14,6 +14,7 @@ import { fragmentSource, raysVertexSource, vertexSource } from './shaderSource.j
 import { shearClocks } from './shear.js';
 import { createGpuTimer } from './gpuTimer.js';
 import { createDiskTexture } from './diskTexture.js';
+import { createGalaxyTexture } from './galaxyTexture.js';
 import { createGeometryTargets, singlePassReason, splitCapabilities, splitDefines } from './split.js';
 import { createSliceScheduler } from './slices.js';
 
@@ -54,6 +55,7 @@ export function createBlackHole(canvas, options = {}) {
   let pointsArray; // no attributes: the rays pass's points come from gl_VertexID
   let timer;
   let diskNoise;
+  let galaxyDust;
   let capabilities;
   let geometryTargets;
   let frameTarget; // { framebuffer, texture, width, height }: where a sliced frame is drawn before it is shown
@@ -82,6 +84,7 @@ export function createBlackHole(canvas, options = {}) {
     gl.bindVertexArray(null);
     pointsArray = gl.createVertexArray();
     diskNoise = createDiskTexture(gl, drawTriangle);
+    galaxyDust = createGalaxyTexture(gl, drawTriangle);
     capabilities = splitCapabilities(gl);
     geometryTargets = createGeometryTargets(gl);
     frameTarget = null;
@@ -234,6 +237,7 @@ export function createBlackHole(canvas, options = {}) {
       frameUniforms.uDiskNoise = baked.texture;
       frameUniforms.uDiskNoiseRange = baked.range;
     }
+    if (plan.entries.some((entry) => entry.header.includes('#define GALAXY_TEXTURE_BAKED'))) frameUniforms.uGalaxyDust = galaxyDust.update();
     let geometry = null;
     if (plan.path === 'split') {
       if (geometryTargets.ensure(width, height)) geometryKey = null;
@@ -530,6 +534,7 @@ export function createBlackHole(canvas, options = {}) {
       cache.clear();
       timer.dispose();
       diskNoise.dispose();
+      galaxyDust.dispose();
       geometryTargets.dispose();
       slices.dispose();
       if (raysNeed.query) gl.deleteQuery(raysNeed.query);

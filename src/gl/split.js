@@ -42,9 +42,9 @@ export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
   const effects = scene.options.effects;
   const inGeometry = (name) => GEOMETRY_EFFECTS.includes(name) || (scene.moving && MOVING_SKY_EFFECTS.includes(name));
   const geometryEffects = Object.fromEntries(Object.keys(effects).map((name) => [name, inGeometry(name) && effects[name]]));
-  const geometry = buildDefines({ ...base, effects: geometryEffects, diskTexture: 'procedural', pass: 'geometry' });
-  const shade = buildDefines({ ...base, effects, diskTexture: scene.options.diskTexture, pass: 'shade' });
-  const rays = buildDefines({ ...base, effects, diskTexture: scene.options.diskTexture, pass: 'rays', antialias: scene.options.antialias, raysBlock });
+  const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry', galaxyBaked: scene.options.textures === 'baked' });
+  const shade = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'shade' });
+  const rays = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'rays', antialias: scene.options.antialias, raysBlock });
   return { geometry, shade, rays };
 }
 

@@ -39,10 +39,11 @@ export const EFFECT_NAMES = Object.freeze(Object.keys(EFFECT_DEFAULTS));
  */
 export const OUTPUTS = Object.freeze(['color', 'fate', 'direction', 'shift']);
 /**
- * The disk's noise: 'baked' into a texture once per disk and fetched (the
- * default), or 'procedural', hashed per lookup (kept for comparison).
+ * The disk's and the galactic band's noise: 'baked' into textures once (the
+ * disk's per disk) and fetched (the default), or 'procedural', hashed per
+ * lookup (kept for comparison).
  */
-export const DISK_TEXTURES = Object.freeze(['baked', 'procedural']);
+export const TEXTURES = Object.freeze(['baked', 'procedural']);
 /**
  * 'auto': a geometry pass that marches every ray into float render targets and
  * a shading pass that colours them, so that a frame where only the time or a
@@ -61,7 +62,7 @@ export const DEFAULT_OPTIONS = Object.freeze({
   exposure: 1,
   output: 'color',
   pixelRatio: null,
-  diskTexture: 'baked',
+  textures: 'baked',
   passes: 'auto',
   antialias: false,
   frameBudget: null,
@@ -135,8 +136,8 @@ export function validateOptions(options) {
   if (!OUTPUTS.includes(options.output)) {
     throw new RangeError(`output: unknown output "${options.output}"; expected one of ${list(OUTPUTS)}`);
   }
-  if (!DISK_TEXTURES.includes(options.diskTexture)) {
-    throw new RangeError(`diskTexture: unknown texture "${options.diskTexture}"; expected one of ${list(DISK_TEXTURES)}`);
+  if (!TEXTURES.includes(options.textures)) {
+    throw new RangeError(`textures: unknown value "${options.textures}"; expected one of ${list(TEXTURES)}`);
   }
   if (!PASSES.includes(options.passes)) {
     throw new RangeError(`passes: unknown value "${options.passes}"; expected one of ${list(PASSES)}`);

@@ -84,17 +84,21 @@ describe('the split frame', () => {
     expect(result.changedInsideUniform).toBeLessThan(0.2 * result.changed);
   });
 
-  it('bakes the disk texture so that the picture stays the procedural one', async () => {
+  it('bakes the disk’s and the galactic band’s noise so that the picture stays the procedural one', async () => {
     const result = await context.page.evaluate((o) => window.bakedAgainstProcedural(192, 108, o), FULL);
     expect(result.key).toMatch(/\/procedural$/);
-    // Measured at 3 texels per cell of the finest octave: max 1/255, mean 0.01/255.
+    // Measured (the disk at 3 texels per cell of its finest octave, the band's cube map 256² a face): max 1/255, mean 0.01/255.
     expect(result.difference.max).toBeLessThanOrEqual(1);
     expect(result.difference.mean).toBeLessThan(0.05);
+    // The band alone, twenty times brighter than it is drawn: measured max 1/255, mean 0.016/255.
+    const band = await context.page.evaluate((o) => window.bakedAgainstProcedural(320, 180, o), { time: 1, exposure: 20, effects: { disk: false, stars: false }, camera: { position: [0, 3, 20], fov: 90 } });
+    expect(band.difference.max).toBeLessThanOrEqual(1);
+    expect(band.difference.mean).toBeLessThan(0.05);
   });
 
   it('frees every GL object it made', async () => {
     const result = await context.page.evaluate(() => window.splitLeaks());
-    expect(result.during.Texture).toBeGreaterThanOrEqual(6); // 4 geometry targets, the disk texture, the sliced frame's target
+    expect(result.during.Texture).toBeGreaterThanOrEqual(7); // 4 geometry targets, the disk's texture, the band's cube map, the sliced frame's target
     expect(result.after).toEqual(result.before);
     expect(context.errors).toEqual([]);
   });

@@ -13,7 +13,9 @@ import { splitDefines } from '../../src/gl/split.js';
 /**
  * The programs a renderer compiles for a sequence of option changes, counted
  * from their define headers (one compile per header not seen before; a split
- * frame has three programs), and the disk texture's bake program, made once.
+ * frame has three programs), and the two bake programs, made once each (the
+ * disk texture's, kept for a disk of other radii; the galactic band's, deleted
+ * once its cube map is made).
  */
 function expectedCompiles(changes) {
   const seen = new Set();
@@ -24,7 +26,7 @@ function expectedCompiles(changes) {
     options = scene.options;
     const { geometry, shade, rays } = splitDefines(scene);
     for (const d of [geometry, shade, rays]) seen.add(d.header);
-    counts.push(seen.size + 1);
+    counts.push(seen.size + 2);
   }
   return counts;
 }
@@ -50,14 +52,14 @@ describe('renderer lifecycle under stress', () => {
   it('reuses cached programs, evicts and deletes beyond the bound, and leaks nothing', async () => {
     const result = await context.page.evaluate(() => window.cacheBehaviour());
     // A hundred toggles of a shading switch between two scenes: one geometry
-    // program, two shading and two rays programs, one bake (6); then nine more
+    // program, two shading and two rays programs, two bakes (7); then nine more
     // variants, switched off one after another as the page does, each compiled
     // once (its shading programs, and its geometry program where the switch
     // acts on the geometry).
     const toggles = [{ time: 0 }, { effects: { doppler: false } }, { effects: { doppler: true } }];
     const names = ['lensing', 'disk', 'diskVolume', 'diskAnimation', 'beaming', 'gravitationalRedshift', 'stars', 'galaxy', 'tonemap'];
     const counts = expectedCompiles([...toggles, ...names.map((name) => ({ effects: { doppler: true, [name]: false } }))]);
-    expect(counts[2]).toBe(6);
+    expect(counts[2]).toBe(7);
     expect(result.toggles).toBe(counts[2]);
     expect(result.variants).toBe(counts.at(-1));
     expect(result.livePrograms).toBe(PROGRAM_CACHE_SIZE + 1); // the cache's bound (the rest were deleted), and the bake program
