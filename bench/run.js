@@ -156,7 +156,7 @@ lines.push(
 );
 lines.push(
   '',
-  `What a frame costs, the full scene at 'default', ${cw}×${ch} (one frame of each in turn, median of ${2 * FRAMES + 1}; ratios to the single pass with the procedural disk, the frame before the split):`,
+  `What a frame costs, the full scene at 'default', ${cw}×${ch} (one frame of each in turn, median of ${2 * FRAMES + 1}; ratios to the single pass with the procedural textures, the frame before the split):`,
   '',
   '| frame | ms/frame | × before | × floor | passes per frame (geometry / shading) |',
   '| --- | ---: | ---: | ---: | --- |',

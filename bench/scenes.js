@@ -33,7 +33,7 @@ export const FRAME_COST_SIZE = { width: 960, height: 540 };
  */
 export const FRAME_COST_VARIANTS = {
   'one pass, procedural textures (before)': { patch: { passes: 'single', textures: 'procedural' }, mode: 'moved' },
-  'one pass, baked disk': { patch: { passes: 'single' }, mode: 'moved' },
+  'one pass, baked textures': { patch: { passes: 'single' }, mode: 'moved' },
   'split, first frame after a camera move': { patch: {}, mode: 'moved' },
   'split, camera at rest (shading only)': { patch: {}, mode: 'still' },
   'split, camera at rest, procedural textures': { patch: { textures: 'procedural' }, mode: 'still' },
