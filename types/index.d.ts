@@ -78,9 +78,10 @@ export interface RendererStats {
   path: 'split' | 'single' | '';
   /** Why the frame is drawn in one pass (the preset, the output, the browser), or null. */
   pathReason: string | null;
-  /** Geometry passes and shading passes completed so far. */
+  /** Geometry, shading and rays passes completed so far (the rays pass is skipped where no pixel needs rays). */
   geometryPasses: number;
   shadingPasses: number;
+  raysPasses: number;
   /** Submissions that made the last frame shown (1 unless it was sliced to fit the frame budget). */
   slices: number;
   /** Whether the last frame had antialiased edges. */

@@ -17,6 +17,7 @@ import { createDiskTexture } from './diskTexture.js';
 import { createGalaxyTexture } from './galaxyTexture.js';
 import { createGeometryTargets, singlePassReason, splitCapabilities, splitDefines } from './split.js';
 import { createSliceScheduler } from './slices.js';
+import { createFrameTarget, createRaysQuery } from './targets.js';
 
 /** Thrown when the browser offers no WebGL2 context. */
 export class WebGLUnavailableError extends Error {
@@ -58,14 +59,12 @@ export function createBlackHole(canvas, options = {}) {
   let galaxyDust;
   let capabilities;
   let geometryTargets;
-  let frameTarget; // { framebuffer, texture, width, height }: where a sliced frame is drawn before it is shown
+  let frameTarget; // where a sliced frame is drawn before it is shown
   let slices;
   let geometryKey = null; // what the geometry targets hold now
   let pending = null; // a sliced frame under way
-  // Whether the rays pass draws anything for what the geometry targets hold: an
-  // occlusion query on its first whole draw answers (a few frames later); while
-  // it says no pixel needs rays, the pass is skipped.
-  let raysNeed = { key: null, needed: true, query: null };
+  // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
+  let raysQuery;
   const drawTriangle = () => {
     gl.bindVertexArray(vertexArray);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
@@ -87,11 +86,11 @@ export function createBlackHole(canvas, options = {}) {
     galaxyDust = createGalaxyTexture(gl, drawTriangle);
     capabilities = splitCapabilities(gl);
     geometryTargets = createGeometryTargets(gl);
-    frameTarget = null;
+    frameTarget = createFrameTarget(gl);
     slices = createSliceScheduler(gl);
     geometryKey = null;
     pending = null;
-    raysNeed = { key: null, needed: true, query: null };
+    raysQuery = createRaysQuery(gl);
   }
   createResources();
 
@@ -115,10 +114,10 @@ export function createBlackHole(canvas, options = {}) {
   // under advance() a sliced frame's time from its first slice to the canvas;
   // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null;
   // path: 'split' (geometry + shading passes) or 'single', pathReason why single;
-  // geometryPasses / shadingPasses: passes run so far; slices: submissions of the last frame shown.
+  // geometryPasses / shadingPasses / raysPasses: passes run so far; slices: submissions of the last frame shown.
   const stats = {
     frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false,
-    path: '', pathReason: null, geometryPasses: 0, shadingPasses: 0, slices: 0, antialias: false,
+    path: '', pathReason: null, geometryPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
   };
   // The programs the options ask for, looked up (and compiled) only when a
   // frame or `ready` needs them: a burst of set() calls costs no compiles.
@@ -255,22 +254,11 @@ export function createBlackHole(canvas, options = {}) {
   function framePasses(frame) {
     const { plan } = frame;
     if (plan.path === 'single') return [['single', plan.single]];
-    const skipRays = !frame.geometry && raysNeedFor(plan) === false;
+    const skipRays = !frame.geometry && raysQuery.needed(`${geometryKey}|${plan.rays.header}`) === false;
     const shading = skipRays ? [['shade', plan.shade]] : [['shade', plan.shade], ['rays', plan.rays]];
     return frame.geometry ? [['geometry', plan.geometry], ...shading] : shading;
   }
 
-  /** true / false once the query about the current geometry has answered, else undefined. */
-  function raysNeedFor(plan) {
-    const key = `${geometryKey}|${plan.rays.header}`;
-    if (raysNeed.key !== key) return undefined;
-    if (raysNeed.query && gl.getQueryParameter(raysNeed.query, gl.QUERY_RESULT_AVAILABLE)) {
-      raysNeed.needed = gl.getQueryParameter(raysNeed.query, gl.QUERY_RESULT) > 0;
-      gl.deleteQuery(raysNeed.query);
-      raysNeed.query = null;
-    }
-    return raysNeed.query ? undefined : raysNeed.needed;
-  }
 
   /** Draws rows [y0, y1) (counted from the bottom) of one pass; the picture goes to `target` (null: the canvas). */
   function drawPass(frame, kind, entry, y0, y1, target) {
@@ -290,17 +278,11 @@ export function createBlackHole(canvas, options = {}) {
       const across = Math.ceil(width / block);
       const first = Math.floor(y0 / block);
       // A whole pass over geometry not asked about yet asks whether any pixel needed rays.
-      const key = `${geometryKey}|${entry.header}`;
-      const ask = whole && raysNeed.key !== key;
-      if (ask) {
-        if (raysNeed.query) gl.deleteQuery(raysNeed.query);
-        raysNeed = { key, needed: true, query: gl.createQuery() };
-        gl.beginQuery(gl.ANY_SAMPLES_PASSED_CONSERVATIVE, raysNeed.query);
-      }
+      const ask = whole && raysQuery.begin(`${geometryKey}|${entry.header}`);
       gl.bindVertexArray(pointsArray);
       gl.drawArrays(gl.POINTS, first * across, (Math.ceil(y1 / block) - first) * across);
       gl.bindVertexArray(null);
-      if (ask) gl.endQuery(gl.ANY_SAMPLES_PASSED_CONSERVATIVE);
+      if (ask) raysQuery.end();
     } else {
       drawTriangle();
     }
@@ -311,6 +293,7 @@ export function createBlackHole(canvas, options = {}) {
       stats.geometryPasses += 1;
     }
     if ((kind === 'shade' || kind === 'single') && y1 === height) stats.shadingPasses += 1;
+    if (kind === 'rays' && y1 === height) stats.raysPasses += 1;
   }
 
   /** What a frame is, said in stats as soon as it starts (a sliced frame shows later). */
@@ -355,23 +338,6 @@ export function createBlackHole(canvas, options = {}) {
     pending = null;
   }
 
-  function ensureFrameTarget(width, height) {
-    if (frameTarget && frameTarget.width === width && frameTarget.height === height) return frameTarget;
-    if (frameTarget) {
-      gl.deleteFramebuffer(frameTarget.framebuffer);
-      gl.deleteTexture(frameTarget.texture);
-    }
-    const texture = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, width, height);
-    const framebuffer = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    frameTarget = { framebuffer, texture, width, height };
-    return frameTarget;
-  }
-
   /**
    * At most `budgetMs` (the frameBudget option unless given) of GPU work
    * towards the next frame. A frame whose learnt cost fits is drawn whole;
@@ -407,7 +373,7 @@ export function createBlackHole(canvas, options = {}) {
     const [kind, entry] = p.passes[p.index];
     const { width, height } = p.frame;
     const rows = slices.rows(kind, width, budgetMs, height - p.y, p.lastRows);
-    const target = ensureFrameTarget(width, height).framebuffer;
+    const target = frameTarget.ensure(width, height);
     drawPass(p.frame, kind, entry, p.y, p.y + rows, target);
     if (kind === 'geometry') p.wroteGeometry = true;
     slices.submitted([[kind, rows * width]]);
@@ -420,10 +386,7 @@ export function createBlackHole(canvas, options = {}) {
     p.lastRows = 0;
     if (p.index < p.passes.length) return { presented: false, pending: true };
     // The last band is in: show the frame.
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, frameTarget.framebuffer);
-    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
-    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    frameTarget.show();
     pending = null;
     shownStats(p.count);
     stats.frameMs = now() - p.started; // from its first slice to the canvas
@@ -537,12 +500,8 @@ export function createBlackHole(canvas, options = {}) {
       galaxyDust.dispose();
       geometryTargets.dispose();
       slices.dispose();
-      if (raysNeed.query) gl.deleteQuery(raysNeed.query);
-      if (frameTarget) {
-        gl.deleteFramebuffer(frameTarget.framebuffer);
-        gl.deleteTexture(frameTarget.texture);
-        frameTarget = null;
-      }
+      raysQuery.dispose();
+      frameTarget.dispose();
       gl.deleteBuffer(bufferInfo.attribs.position.buffer);
       gl.deleteVertexArray(vertexArray);
       gl.deleteVertexArray(pointsArray);

@@ -52,6 +52,11 @@ describe('the split frame', () => {
     expect(result.moved).toEqual({ geometry: 2, shading: 102 });
     expect(result.sky).toBe(3); // the stars are looked up in the geometry pass
     expect(result.shading).toBe(3); // beaming acts in the shading pass alone
+    // The rays pass: drawn while its query has not answered, then skipped (no ray here crosses
+    // the disk more than three times); with antialiasing the edges need it every frame.
+    expect(result.rays.during).toBeGreaterThan(0);
+    expect(result.rays.after - result.rays.during).toBeLessThanOrEqual(3);
+    expect(result.rays.antialiased).toBe(5);
   });
 
   it('falls back to the single pass without EXT_color_buffer_float, with the same picture', async () => {
