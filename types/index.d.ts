@@ -110,7 +110,8 @@ export interface BlackHole {
   render(): boolean;
   /**
    * At most about `budgetMs` (default: the frameBudget option) of GPU work towards the next frame,
-   * shown when complete; without a budget the same as render().
+   * shown when complete; without a budget the same as render(). `pending`: there is more to draw
+   * (a frame under way, or options set since the frame just shown began).
    */
   advance(budgetMs?: number | null): { presented: boolean; pending: boolean };
   /** The drawing buffer, top row first; with { antialias: true } a promise of the refined frame drawn now. */

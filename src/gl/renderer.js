@@ -63,6 +63,7 @@ export function createBlackHole(canvas, options = {}) {
   let slices;
   let geometryKey = null; // what the geometry targets hold now
   let pending = null; // a sliced frame under way
+  let version = 0; // set() calls so far: a sliced frame shown after one is already out of date
   // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
   let raysQuery;
   const drawTriangle = () => {
@@ -343,15 +344,19 @@ export function createBlackHole(canvas, options = {}) {
    * towards the next frame. A frame whose learnt cost fits is drawn whole;
    * one that does not is drawn in bands of rows into an offscreen target,
    * one band per call, and shown (copied to the canvas) when its last band is
-   * done. Returns { presented, pending }: whether a new frame is on the
-   * canvas now, and whether a frame is still under way.
+   * done; a frame under way keeps the options it started with. Returns
+   * { presented, pending }: whether a new frame is on the canvas now, and
+   * whether there is more to draw (a frame under way, or options newer than
+   * the frame just shown).
    */
   function advance(budgetMs = opts.frameBudget) {
     if (disposed) throw new Error('createBlackHole: advance() after dispose()');
     if (budgetMs === null || budgetMs === undefined) return { presented: render(), pending: false };
     if (gl.isContextLost()) return { presented: false, pending: false };
     if (slices.busy()) return { presented: false, pending: true };
-    if (pending && (pending.width !== canvas.width || pending.height !== canvas.height || pending.frame.plan !== current
+    // A frame under way finishes with the options it started with (so that a drag still shows
+    // frames on a slow GPU), unless the canvas changed size or one of its programs was evicted.
+    if (pending && (pending.width !== canvas.width || pending.height !== canvas.height
       || !pending.frame.plan.entries.every((entry) => gl.isProgram(entry.program)))) abandonPending();
     if (!pending) {
       const plan = readyPlan();
@@ -367,7 +372,7 @@ export function createBlackHole(canvas, options = {}) {
         stats.frameMs = costs.reduce((a, b) => a + b, 0); // the learnt cost: this frame has not been waited for
         return { presented: true, pending: false };
       }
-      pending = { frame, passes, index: 0, y: 0, lastRows: 0, count: 0, width: frame.width, height: frame.height, wroteGeometry: false, started: now() };
+      pending = { frame, passes, index: 0, y: 0, lastRows: 0, count: 0, width: frame.width, height: frame.height, wroteGeometry: false, started: now(), version };
     }
     const p = pending;
     const [kind, entry] = p.passes[p.index];
@@ -390,7 +395,8 @@ export function createBlackHole(canvas, options = {}) {
     pending = null;
     shownStats(p.count);
     stats.frameMs = now() - p.started; // from its first slice to the canvas
-    return { presented: true, pending: false };
+    // Options changed while it was drawn: the caller has a newer frame to draw.
+    return { presented: true, pending: p.version !== version };
   }
 
   function encode(type, quality) {
@@ -428,6 +434,7 @@ export function createBlackHole(canvas, options = {}) {
       scene = resolved;
       opts = resolved.options;
       current = null;
+      version += 1;
       return renderer;
     },
     render,

@@ -77,6 +77,15 @@ describe('the split frame', () => {
     expect(result.difference.max).toBe(0);
   });
 
+  it('finishes a sliced frame with the options it began with, then says there is more to draw', async () => {
+    const result = await context.page.evaluate((o) => window.changedWhileSliced(64, 36, o, 1), FULL);
+    expect(result.shown).toBe(2);
+    expect(result.firstPending).toBe(true); // the exposure changed while it was drawn
+    expect(result.secondPending).toBe(false);
+    expect(result.firstIsOld).toBe(0);
+    expect(result.secondIsNew).toBe(0);
+  });
+
   it('antialiases only the edges, on request, and leaves the options as they were', async () => {
     const result = await context.page.evaluate((o) => window.antialiasing(192, 108, o), FULL);
     expect(result.refinedStats).toBe(true);
