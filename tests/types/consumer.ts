@@ -31,6 +31,13 @@ hole.set({ quality: { method: 'plane', stepFactor: 0.1 } }).set({ time: 3 });
 void hole.ready.then((h) => h.render());
 const blob: Promise<Blob> = hole.toBlob('image/png');
 const fps: number = 1000 / hole.stats.frameMs;
+// The split frame, its textures, antialiasing and the frame budget.
+hole.set({ passes: 'auto', textures: 'baked', antialias: true, frameBudget: 30 });
+const step: { presented: boolean; pending: boolean } = hole.advance(16);
+const path: 'split' | 'single' | '' = hole.stats.path;
+const pixels: Uint8Array = hole.readPixels().data;
+const refined: Promise<{ width: number; height: number; data: Uint8Array }> = hole.readPixels({ antialias: true });
+const refinedBlob: Promise<Blob> = hole.toBlob('image/png', undefined, { antialias: true });
 const names: readonly EffectName[] = EFFECT_NAMES;
 const presets: readonly string[] = PRESET_NAMES;
 defineBlackHoleView('my-black-hole');
@@ -55,6 +62,8 @@ view.addEventListener('camera-change', (event) => {
 view.addEventListener('load', (event) => console.log(event.detail.programKey));
 view.addEventListener('error', (event) => console.log(event.error, event.message));
 const picture: Promise<Blob> = view.toBlob();
+view.frameBudget = 0;
+view.antialias = true;
 const found = document.querySelector('black-hole-view');
 if (found) found.exposure = 2;
 
@@ -68,6 +77,10 @@ createBlackHole(canvas, { quality: 42 });
 createBlackHole(canvas, { effects: { doplper: false } });
 // @ts-expect-error 'sepia' is not an output
 hole.set({ output: 'sepia' });
+// @ts-expect-error passes is 'auto' or 'single'
+hole.set({ passes: 'double' });
+// @ts-expect-error the refined pixels are a promise
+const notYet: Uint8Array = hole.readPixels({ antialias: true }).data;
 // @ts-expect-error the camera's fov is a number of degrees
 createBlackHole(canvas, { camera: { fov: '45' } });
 // @ts-expect-error controls take 'cooperative', 'greedy' or 'none'
