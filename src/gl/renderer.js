@@ -4,20 +4,18 @@
 // changes recompile (or hit the cache). Where it can (src/gl/split.js) a frame
 // is a geometry pass into float targets, redone only when the geometry
 // changes, and a shading pass; with a frame budget (advance(), the element)
-// the work is cut into slices that each fit it (src/gl/slices.js).
+// the work is cut into slices that each fit it. The passes themselves and
+// what they draw with are src/gl/frame.js's.
 
-import { createBufferInfoFromArrays, createProgramInfoFromProgram, setUniforms } from 'twgl.js';
+import { createProgramInfoFromProgram } from 'twgl.js';
 import { sceneDefines } from './defines.js';
 import { resolveScene } from '../physics/scene.js';
 import { PROGRAM_CACHE_SIZE, createProgramCache, startProgram } from './program.js';
 import { fragmentSource, raysVertexSource, vertexSource } from './shaderSource.js';
 import { shearClocks } from './shear.js';
 import { createGpuTimer } from './gpuTimer.js';
-import { createDiskTexture } from './diskTexture.js';
-import { createGalaxyTexture } from './galaxyTexture.js';
-import { createGeometryTargets, singlePassReason, splitCapabilities, splitDefines } from './split.js';
-import { createSliceScheduler } from './slices.js';
-import { createFrameTarget, createRaysQuery } from './targets.js';
+import { singlePassReason, splitDefines } from './split.js';
+import { createFrameDrawer } from './frame.js';
 
 /** Thrown when the browser offers no WebGL2 context. */
 export class WebGLUnavailableError extends Error {
@@ -48,50 +46,26 @@ export function createBlackHole(canvas, options = {}) {
   });
   if (!gl) throw new WebGLUnavailableError();
 
+  // frameMs: a one-off render() to completion, the loop's smoothed frame interval, or
+  // under advance() a sliced frame's time from its first slice to the canvas;
+  // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null;
+  // path: 'split' (geometry + shading passes) or 'single', pathReason why single;
+  // geometryPasses / shadingPasses / raysPasses: passes run so far; slices: submissions of the last frame shown.
+  const stats = {
+    frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false,
+    path: '', pathReason: null, geometryPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
+  };
   // Everything that lives on the GL context, made again after a context loss.
   let parallel;
   let cache;
-  let bufferInfo;
-  let vertexArray;
-  let pointsArray; // no attributes: the rays pass's points come from gl_VertexID
   let timer;
-  let diskNoise;
-  let galaxyDust;
-  let capabilities;
-  let geometryTargets;
-  let frameTarget; // where a sliced frame is drawn before it is shown
-  let slices;
-  let geometryKey = null; // what the geometry targets hold now
-  let pending = null; // a sliced frame under way
+  let drawer;
   let version = 0; // set() calls so far: a sliced frame shown after one is already out of date
-  // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
-  let raysQuery;
-  const drawTriangle = () => {
-    gl.bindVertexArray(vertexArray);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    gl.bindVertexArray(null);
-  };
   function createResources() {
     timer = createGpuTimer(gl);
     parallel = gl.getExtension('KHR_parallel_shader_compile');
     cache = createProgramCache(gl, PROGRAM_CACHE_SIZE);
-    bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
-    vertexArray = gl.createVertexArray();
-    gl.bindVertexArray(vertexArray);
-    gl.bindBuffer(gl.ARRAY_BUFFER, bufferInfo.attribs.position.buffer);
-    gl.enableVertexAttribArray(0);
-    gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
-    gl.bindVertexArray(null);
-    pointsArray = gl.createVertexArray();
-    diskNoise = createDiskTexture(gl, drawTriangle);
-    galaxyDust = createGalaxyTexture(gl, drawTriangle);
-    capabilities = splitCapabilities(gl);
-    geometryTargets = createGeometryTargets(gl);
-    frameTarget = createFrameTarget(gl);
-    slices = createSliceScheduler(gl);
-    geometryKey = null;
-    pending = null;
-    raysQuery = createRaysQuery(gl);
+    drawer = createFrameDrawer(gl, stats);
   }
   createResources();
 
@@ -111,15 +85,7 @@ export function createBlackHole(canvas, options = {}) {
 
   const clockStart = now();
   const syncPixel = new Uint8Array(4);
-  // frameMs: a one-off render() to completion, the loop's smoothed frame interval, or
-  // under advance() a sliced frame's time from its first slice to the canvas;
-  // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null;
-  // path: 'split' (geometry + shading passes) or 'single', pathReason why single;
-  // geometryPasses / shadingPasses / raysPasses: passes run so far; slices: submissions of the last frame shown.
-  const stats = {
-    frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false,
-    path: '', pathReason: null, geometryPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
-  };
+
   // The programs the options ask for, looked up (and compiled) only when a
   // frame or `ready` needs them: a burst of set() calls costs no compiles.
   let current = null;
@@ -131,10 +97,10 @@ export function createBlackHole(canvas, options = {}) {
 
   /** The passes of a frame of the current scene: { path, reason, entries, geometry?, shade?, single?, ready }. */
   function planFor() {
-    const reason = singlePassReason(scene, capabilities);
+    const reason = singlePassReason(scene, drawer.capabilities);
     let plan;
     if (reason === null) {
-      const defines = splitDefines(scene, capabilities.raysBlock);
+      const defines = splitDefines(scene, drawer.capabilities.raysBlock);
       const geometry = entryFor(defines.geometry);
       const shade = entryFor(defines.shade);
       const rays = entryFor(defines.rays, raysVertexSource(defines.rays.header));
@@ -226,75 +192,14 @@ export function createBlackHole(canvas, options = {}) {
     return plan;
   }
 
-  /** Everything a frame's passes read, fixed when the frame starts: { plan, uniforms, geometry (its key, or null if the targets hold it), width, height }. */
+  /** The frame the current options ask for, its textures baked and its geometry checked (frame.js). */
   function prepareFrame(plan) {
     resize();
     const { width, height } = canvas;
-    const frameUniforms = uniforms(width, height);
-    const shading = plan.shade ?? plan.single;
-    if (shading.header.includes('#define DISK_TEXTURE_BAKED')) {
-      const baked = diskNoise.update(opts.disk);
-      frameUniforms.uDiskNoise = baked.texture;
-      frameUniforms.uDiskNoiseRange = baked.range;
-    }
-    if (plan.entries.some((entry) => entry.header.includes('#define GALAXY_TEXTURE_BAKED'))) frameUniforms.uGalaxyDust = galaxyDust.update();
-    let geometry = null;
-    if (plan.path === 'split') {
-      if (geometryTargets.ensure(width, height)) geometryKey = null;
-      const { camera, disk } = opts;
-      const key = JSON.stringify([plan.geometry.header, width, height, camera.position, scene.basis, camera.fov, scene.velocity, disk.inner, disk.outer]);
-      if (key !== geometryKey) geometry = key;
-      Object.assign(frameUniforms, geometryTargets.uniforms);
-    }
-    const frame = { plan, uniforms: frameUniforms, geometry, width, height };
+    const { camera, disk } = opts;
+    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.position, scene.basis, camera.fov, scene.velocity, disk.inner, disk.outer]);
     frameStats(frame);
     return frame;
-  }
-
-  /** The frame's passes in order: [kind, entry] ('geometry', 'shade', 'rays'; or 'single'). */
-  function framePasses(frame) {
-    const { plan } = frame;
-    if (plan.path === 'single') return [['single', plan.single]];
-    const skipRays = !frame.geometry && raysQuery.needed(`${geometryKey}|${plan.rays.header}`) === false;
-    const shading = skipRays ? [['shade', plan.shade]] : [['shade', plan.shade], ['rays', plan.rays]];
-    return frame.geometry ? [['geometry', plan.geometry], ...shading] : shading;
-  }
-
-
-  /** Draws rows [y0, y1) (counted from the bottom) of one pass; the picture goes to `target` (null: the canvas). */
-  function drawPass(frame, kind, entry, y0, y1, target) {
-    const { width, height } = frame;
-    gl.bindFramebuffer(gl.FRAMEBUFFER, kind === 'geometry' ? geometryTargets.framebuffer : target);
-    gl.viewport(0, 0, width, height);
-    const whole = y0 === 0 && y1 === height;
-    if (!whole) {
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(0, y0, width, y1 - y0);
-    }
-    gl.useProgram(entry.program);
-    setUniforms(entry.programInfo, frame.uniforms);
-    if (kind === 'rays') {
-      // One point per block of these rows; rays.vert keeps those that need rays.
-      const block = capabilities.raysBlock;
-      const across = Math.ceil(width / block);
-      const first = Math.floor(y0 / block);
-      // A whole pass over geometry not asked about yet asks whether any pixel needed rays.
-      const ask = whole && raysQuery.begin(`${geometryKey}|${entry.header}`);
-      gl.bindVertexArray(pointsArray);
-      gl.drawArrays(gl.POINTS, first * across, (Math.ceil(y1 / block) - first) * across);
-      gl.bindVertexArray(null);
-      if (ask) raysQuery.end();
-    } else {
-      drawTriangle();
-    }
-    if (!whole) gl.disable(gl.SCISSOR_TEST);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    if (kind === 'geometry' && y1 === height) {
-      geometryKey = frame.geometry;
-      stats.geometryPasses += 1;
-    }
-    if ((kind === 'shade' || kind === 'single') && y1 === height) stats.shadingPasses += 1;
-    if (kind === 'rays' && y1 === height) stats.raysPasses += 1;
   }
 
   /** What a frame is, said in stats as soon as it starts (a sliced frame shows later). */
@@ -319,11 +224,11 @@ export function createBlackHole(canvas, options = {}) {
     const started = now();
     const plan = readyPlan();
     if (!plan) return false;
-    abandonPending();
+    drawer.abandon();
     const frame = prepareFrame(plan);
     timer.poll();
     const query = timer.begin();
-    for (const [kind, entry] of framePasses(frame)) drawPass(frame, kind, entry, 0, frame.height, null);
+    drawer.drawWhole(frame);
     timer.end(query);
     // A one-off frame is timed to completion: reading one pixel waits for the
     // GPU (gl.finish() need not). The loop times frame intervals instead.
@@ -333,70 +238,25 @@ export function createBlackHole(canvas, options = {}) {
     return true;
   }
 
-  /** A sliced frame stopped half-way leaves the geometry targets half-written. */
-  function abandonPending() {
-    if (pending?.wroteGeometry) geometryKey = null;
-    pending = null;
-  }
-
   /**
    * At most `budgetMs` (the frameBudget option unless given) of GPU work
-   * towards the next frame. A frame whose learnt cost fits is drawn whole;
-   * one that does not is drawn in bands of rows into an offscreen target,
-   * one band per call, and shown (copied to the canvas) when its last band is
-   * done; a frame under way keeps the options it started with. Returns
-   * { presented, pending }: whether a new frame is on the canvas now, and
-   * whether there is more to draw (a frame under way, or options newer than
-   * the frame just shown).
+   * towards the next frame (frame.js: whole if its learnt cost fits, else in
+   * slices, shown when complete). Returns { presented, pending }: whether a
+   * new frame is on the canvas now, and whether there is more to draw.
    */
   function advance(budgetMs = opts.frameBudget) {
     if (disposed) throw new Error('createBlackHole: advance() after dispose()');
     if (budgetMs === null || budgetMs === undefined) return { presented: render(), pending: false };
     if (gl.isContextLost()) return { presented: false, pending: false };
-    if (slices.busy()) return { presented: false, pending: true };
-    // A frame under way finishes with the options it started with (so that a drag still shows
-    // frames on a slow GPU), unless the canvas changed size or one of its programs was evicted.
-    if (pending && (pending.width !== canvas.width || pending.height !== canvas.height
-      || !pending.frame.plan.entries.every((entry) => gl.isProgram(entry.program)))) abandonPending();
-    if (!pending) {
+    const result = drawer.advance(budgetMs, version, () => {
       const plan = readyPlan();
-      if (!plan) return { presented: false, pending: true };
-      const frame = prepareFrame(plan);
-      const passes = framePasses(frame);
-      const pixels = frame.width * frame.height;
-      const costs = passes.map(([kind]) => slices.cost(kind, pixels));
-      if (costs.every((c) => c !== undefined) && costs.reduce((a, b) => a + b, 0) <= budgetMs) {
-        for (const [kind, entry] of passes) drawPass(frame, kind, entry, 0, frame.height, null);
-        slices.submitted(passes.map(([kind]) => [kind, pixels]));
-        shownStats(1);
-        stats.frameMs = costs.reduce((a, b) => a + b, 0); // the learnt cost: this frame has not been waited for
-        return { presented: true, pending: false };
-      }
-      pending = { frame, passes, index: 0, y: 0, lastRows: 0, count: 0, width: frame.width, height: frame.height, wroteGeometry: false, started: now(), version };
+      return plan ? prepareFrame(plan) : null;
+    }, canvas.width, canvas.height);
+    if (result.presented) {
+      shownStats(result.slices);
+      stats.frameMs = result.frameMs;
     }
-    const p = pending;
-    const [kind, entry] = p.passes[p.index];
-    const { width, height } = p.frame;
-    const rows = slices.rows(kind, width, budgetMs, height - p.y, p.lastRows);
-    const target = frameTarget.ensure(width, height);
-    drawPass(p.frame, kind, entry, p.y, p.y + rows, target);
-    if (kind === 'geometry') p.wroteGeometry = true;
-    slices.submitted([[kind, rows * width]]);
-    p.count += 1;
-    p.y += rows;
-    p.lastRows = rows;
-    if (p.y < height) return { presented: false, pending: true };
-    p.index += 1;
-    p.y = 0;
-    p.lastRows = 0;
-    if (p.index < p.passes.length) return { presented: false, pending: true };
-    // The last band is in: show the frame.
-    frameTarget.show();
-    pending = null;
-    shownStats(p.count);
-    stats.frameMs = now() - p.started; // from its first slice to the canvas
-    // Options changed while it was drawn: the caller has a newer frame to draw.
-    return { presented: true, pending: p.version !== version };
+    return { presented: result.presented, pending: result.pending };
   }
 
   function encode(type, quality) {
@@ -503,15 +363,7 @@ export function createBlackHole(canvas, options = {}) {
       canvas.removeEventListener('webglcontextrestored', onRestored);
       cache.clear();
       timer.dispose();
-      diskNoise.dispose();
-      galaxyDust.dispose();
-      geometryTargets.dispose();
-      slices.dispose();
-      raysQuery.dispose();
-      frameTarget.dispose();
-      gl.deleteBuffer(bufferInfo.attribs.position.buffer);
-      gl.deleteVertexArray(vertexArray);
-      gl.deleteVertexArray(pointsArray);
+      drawer.dispose();
       current = null;
     },
   };

@@ -1,0 +1,190 @@
+// Drawing a frame on the GL context: the full-screen triangle and the rays
+// pass's points, the textures the passes read (baked disk and galaxy noise,
+// the geometry targets), the passes of a frame in order, and frames cut into
+// slices that fit a time budget. The renderer (src/gl/renderer.js) owns the
+// options and the programs; this owns what the passes draw with. Made again
+// after a lost context.
+
+import { createBufferInfoFromArrays, setUniforms } from 'twgl.js';
+import { createDiskTexture } from './diskTexture.js';
+import { createGalaxyTexture } from './galaxyTexture.js';
+import { createGeometryTargets, splitCapabilities } from './split.js';
+import { createSliceScheduler } from './slices.js';
+import { createFrameTarget, createRaysQuery } from './targets.js';
+
+const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+
+/**
+ * `stats`: the renderer's stats, whose pass counters this advances.
+ * Returns { capabilities, prepare, drawWhole, advance, abandon, dispose }.
+ */
+export function createFrameDrawer(gl, stats) {
+  const bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
+  const vertexArray = gl.createVertexArray();
+  gl.bindVertexArray(vertexArray);
+  gl.bindBuffer(gl.ARRAY_BUFFER, bufferInfo.attribs.position.buffer);
+  gl.enableVertexAttribArray(0);
+  gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+  gl.bindVertexArray(null);
+  const pointsArray = gl.createVertexArray(); // no attributes: the rays pass's points come from gl_VertexID
+  const drawTriangle = () => {
+    gl.bindVertexArray(vertexArray);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindVertexArray(null);
+  };
+  const diskNoise = createDiskTexture(gl, drawTriangle);
+  const galaxyDust = createGalaxyTexture(gl, drawTriangle);
+  const capabilities = splitCapabilities(gl);
+  const geometryTargets = createGeometryTargets(gl);
+  const frameTarget = createFrameTarget(gl); // where a sliced frame is drawn before it is shown
+  const slices = createSliceScheduler(gl);
+  // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
+  const raysQuery = createRaysQuery(gl);
+  let geometryKey = null; // what the geometry targets hold now
+  let pending = null; // a sliced frame under way
+
+  /**
+   * Everything a frame's passes read, fixed when it starts: { plan, uniforms,
+   * geometry (its key, or null if the targets hold it), width, height }.
+   * `geometryInputs`: what, besides the program and the size, the geometry depends on.
+   */
+  function prepare(plan, uniforms, width, height, disk, geometryInputs) {
+    const shading = plan.shade ?? plan.single;
+    if (shading.header.includes('#define DISK_TEXTURE_BAKED')) {
+      const baked = diskNoise.update(disk);
+      uniforms.uDiskNoise = baked.texture;
+      uniforms.uDiskNoiseRange = baked.range;
+    }
+    if (plan.entries.some((entry) => entry.header.includes('#define GALAXY_TEXTURE_BAKED'))) uniforms.uGalaxyDust = galaxyDust.update();
+    let geometry = null;
+    if (plan.path === 'split') {
+      if (geometryTargets.ensure(width, height)) geometryKey = null;
+      const key = JSON.stringify([plan.geometry.header, width, height, ...geometryInputs]);
+      if (key !== geometryKey) geometry = key;
+      Object.assign(uniforms, geometryTargets.uniforms);
+    }
+    return { plan, uniforms, geometry, width, height };
+  }
+
+  /** The frame's passes in order: [kind, entry] ('geometry', 'shade', 'rays'; or 'single'). */
+  function framePasses(frame) {
+    const { plan } = frame;
+    if (plan.path === 'single') return [['single', plan.single]];
+    const skipRays = !frame.geometry && raysQuery.needed(`${geometryKey}|${plan.rays.header}`) === false;
+    const shading = skipRays ? [['shade', plan.shade]] : [['shade', plan.shade], ['rays', plan.rays]];
+    return frame.geometry ? [['geometry', plan.geometry], ...shading] : shading;
+  }
+
+  /** Draws rows [y0, y1) (counted from the bottom) of one pass; the picture goes to `target` (null: the canvas). */
+  function drawPass(frame, kind, entry, y0, y1, target) {
+    const { width, height } = frame;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, kind === 'geometry' ? geometryTargets.framebuffer : target);
+    gl.viewport(0, 0, width, height);
+    const whole = y0 === 0 && y1 === height;
+    if (!whole) {
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(0, y0, width, y1 - y0);
+    }
+    gl.useProgram(entry.program);
+    setUniforms(entry.programInfo, frame.uniforms);
+    if (kind === 'rays') {
+      // One point per block of these rows; rays.vert keeps those that need rays.
+      const block = capabilities.raysBlock;
+      const across = Math.ceil(width / block);
+      const first = Math.floor(y0 / block);
+      // A whole pass over geometry not asked about yet asks whether any pixel needed rays.
+      const ask = whole && raysQuery.begin(`${geometryKey}|${entry.header}`);
+      gl.bindVertexArray(pointsArray);
+      gl.drawArrays(gl.POINTS, first * across, (Math.ceil(y1 / block) - first) * across);
+      gl.bindVertexArray(null);
+      if (ask) raysQuery.end();
+    } else {
+      drawTriangle();
+    }
+    if (!whole) gl.disable(gl.SCISSOR_TEST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    if (y1 !== height) return;
+    if (kind === 'geometry') {
+      geometryKey = frame.geometry;
+      stats.geometryPasses += 1;
+    }
+    if (kind === 'shade' || kind === 'single') stats.shadingPasses += 1;
+    if (kind === 'rays') stats.raysPasses += 1;
+  }
+
+  /** A sliced frame stopped half-way leaves the geometry targets half-written. */
+  function abandon() {
+    if (pending?.wroteGeometry) geometryKey = null;
+    pending = null;
+  }
+
+  return {
+    get capabilities() {
+      return capabilities;
+    },
+    prepare,
+    /** Every pass of `frame`, whole, straight to the canvas (a sliced frame under way is dropped). */
+    drawWhole(frame) {
+      for (const [kind, entry] of framePasses(frame)) drawPass(frame, kind, entry, 0, frame.height, null);
+    },
+    abandon,
+    /**
+     * At most `budgetMs` of GPU work towards the next frame; `startFrame()`
+     * gives the next frame to draw (from prepare), or null while its programs
+     * compile; `version` counts the option changes. A frame whose learnt cost
+     * fits is drawn whole; one that does not is drawn in bands of rows into
+     * an offscreen target, one band per call and never more than one in
+     * flight, and shown when its last band is done; a frame under way keeps
+     * the options it started with. Returns { presented, pending, slices,
+     * frameMs }: pending when there is more to draw (a frame under way, or
+     * options newer than the frame just shown).
+     */
+    advance(budgetMs, version, startFrame, width, height) {
+      if (slices.busy()) return { presented: false, pending: true };
+      // A frame under way finishes with the options it started with (so that a drag still shows
+      // frames on a slow GPU), unless the canvas changed size or one of its programs was evicted.
+      if (pending && (pending.width !== width || pending.height !== height
+        || !pending.frame.plan.entries.every((entry) => gl.isProgram(entry.program)))) abandon();
+      if (!pending) {
+        const frame = startFrame();
+        if (!frame) return { presented: false, pending: true };
+        const passes = framePasses(frame);
+        const pixels = frame.width * frame.height;
+        const costs = passes.map(([kind]) => slices.cost(kind, pixels));
+        if (costs.every((c) => c !== undefined) && costs.reduce((a, b) => a + b, 0) <= budgetMs) {
+          for (const [kind, entry] of passes) drawPass(frame, kind, entry, 0, frame.height, null);
+          slices.submitted(passes.map(([kind]) => [kind, pixels]));
+          // frameMs: the learnt cost; this frame has not been waited for.
+          return { presented: true, pending: false, slices: 1, frameMs: costs.reduce((a, b) => a + b, 0) };
+        }
+        pending = { frame, passes, index: 0, y: 0, lastRows: 0, count: 0, width: frame.width, height: frame.height, wroteGeometry: false, started: now(), version };
+      }
+      const p = pending;
+      const [kind, entry] = p.passes[p.index];
+      const rows = slices.rows(kind, p.width, budgetMs, p.height - p.y, p.lastRows);
+      drawPass(p.frame, kind, entry, p.y, p.y + rows, frameTarget.ensure(p.width, p.height));
+      if (kind === 'geometry') p.wroteGeometry = true;
+      slices.submitted([[kind, rows * p.width]]);
+      p.count += 1;
+      p.y += rows;
+      p.lastRows = rows;
+      if (p.y < p.height) return { presented: false, pending: true };
+      p.index += 1;
+      p.y = 0;
+      p.lastRows = 0;
+      if (p.index < p.passes.length) return { presented: false, pending: true };
+      // The last band is in: show the frame.
+      frameTarget.show();
+      pending = null;
+      // frameMs: from its first slice to the canvas; pending when options changed while it was drawn.
+      return { presented: true, pending: p.version !== version, slices: p.count, frameMs: now() - p.started };
+    },
+    dispose() {
+      for (const part of [diskNoise, galaxyDust, geometryTargets, slices, raysQuery, frameTarget]) part.dispose();
+      gl.deleteBuffer(bufferInfo.attribs.position.buffer);
+      gl.deleteVertexArray(vertexArray);
+      gl.deleteVertexArray(pointsArray);
+      pending = null;
+    },
+  };
+}
