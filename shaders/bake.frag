@@ -7,15 +7,11 @@
 out vec4 fragColor;
 
 #include "noise.glsl"
+#include "pack16.glsl"
 #include "diskNoise.glsl"
 
 uniform vec2 uBakeSize;       // texels across (phase) and up (ln r)
 uniform vec2 uDiskNoiseBake;  // (ln r at the bottom edge, span in ln r)
-
-vec2 pack16(float v) {
-  float q = floor(clamp(v, 0.0, 1.0) * 65535.0 + 0.5);
-  return vec2(floor(q / 256.0), mod(q, 256.0)) / 255.0;
-}
 
 void main() {
   vec2 t = gl_FragCoord.xy / uBakeSize;  // texel centres: (i + 0.5) / size

@@ -7,6 +7,7 @@
 out vec4 fragColor;
 
 #include "noise.glsl"
+#include "pack16.glsl"
 #include "galaxyNoise.glsl"
 
 uniform float uBakeSize;  // texels across a face
@@ -21,11 +22,6 @@ vec3 faceDirection(int face, vec2 st) {
   if (face == 3) return vec3(sc, -1.0, -tc);
   if (face == 4) return vec3(sc, -tc, 1.0);
   return vec3(-sc, -tc, -1.0);
-}
-
-vec2 pack16(float v) {
-  float q = floor(clamp(v, 0.0, 1.0) * 65535.0 + 0.5);
-  return vec2(floor(q / 256.0), mod(q, 256.0)) / 255.0;
 }
 
 void main() {

@@ -3,7 +3,10 @@
 // hashing 4 lattice corners × 5 octaves per lookup the renderer bakes it once
 // per disk into a periodic texture (bake.frag, when the disk's radii change)
 // and the shader fetches it (DISK_TEXTURE_BAKED); the procedural path stays
-// for comparison (option diskTexture: 'procedural').
+// for comparison (option textures: 'procedural').
+
+// Outside every #if: a file is pasted once, where it is first included.
+#include "pack16.glsl"
 
 #ifdef EFFECT_DISK  // none of this is compiled without a disk
 
@@ -16,16 +19,13 @@ float diskNoiseProcedural(float phase, float lnRho, int seed) {
 }
 
 #ifdef DISK_TEXTURE_BAKED
-// Both layers, 16 bits each (R·256 + G for seed 11, B·256 + A for seed 23):
-// an RGBA8 target is renderable and filterable everywhere, and the decoding
-// is linear, so bilinear filtering of the bytes filters the value.
+// Both layers, 16 bits each (pack16.glsl): RG for seed 11, BA for seed 23.
 uniform sampler2D uDiskNoise;
 uniform vec2 uDiskNoiseRange;  // (ln r at the texture's bottom edge, 1 / its span in ln r)
 
 float diskNoise(float phase, float lnRho, int seed) {
   vec4 t = texture(uDiskNoise, vec2(fract(phase), (lnRho - uDiskNoiseRange.x) * uDiskNoiseRange.y));
-  vec2 bytes = seed == 11 ? t.rg : t.ba;
-  return dot(bytes, vec2(65280.0, 255.0) / 65535.0);
+  return unpack16(seed == 11 ? t.rg : t.ba);
 }
 #else
 #define diskNoise diskNoiseProcedural

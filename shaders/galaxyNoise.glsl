@@ -3,6 +3,9 @@
 // map (bakeGalaxy.frag) and the sky fetches it (GALAXY_TEXTURE_BAKED); the
 // procedural path stays for comparison (option textures: 'procedural').
 
+// Outside every #if: a file is pasted once, where it is first included.
+#include "pack16.glsl"
+
 #ifdef EFFECT_GALAXY
 
 float galaxyDustProcedural(vec3 d) {
@@ -10,11 +13,10 @@ float galaxyDustProcedural(vec3 d) {
 }
 
 #ifdef GALAXY_TEXTURE_BAKED
-// 16 bits in R·256 + G, as the disk's texture (diskNoise.glsl).
-uniform samplerCube uGalaxyDust;
+uniform samplerCube uGalaxyDust;  // 16 bits in RG (pack16.glsl)
 
 float galaxyDust(vec3 d) {
-  return dot(texture(uGalaxyDust, d).rg, vec2(65280.0, 255.0) / 65535.0);
+  return unpack16(texture(uGalaxyDust, d).rg);
 }
 #else
 #define galaxyDust galaxyDustProcedural

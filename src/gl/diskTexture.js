@@ -7,8 +7,7 @@
 import { createProgramInfoFromProgram, setUniforms } from 'twgl.js';
 import { DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS } from '../physics/constants.js';
 import { startProgram } from './program.js';
-import { resolveIncludes, vertexSource } from './shaderSource.js';
-import { constantDefines } from './defines.js';
+import { bakeSource, vertexSource } from './shaderSource.js';
 
 /** Texels per cell of the finest octave, along both axes. */
 export const DISK_TEXELS_PER_CELL = 3;
@@ -25,13 +24,6 @@ export function diskTextureSize(disk, maxSize = 4096, texelsPerCell = DISK_TEXEL
   };
 }
 
-const BAKE_HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n#define EFFECT_DISK\n';
-
-/** The bake program's source: the constants every program is given, then bake.frag. */
-export function bakeSource() {
-  return BAKE_HEADER + constantDefines() + resolveIncludes('bake.frag');
-}
-
 export function createDiskTexture(gl, drawTriangle, texelsPerCell = DISK_TEXELS_PER_CELL) {
   let program = null;
   let programInfo = null;
@@ -40,14 +32,15 @@ export function createDiskTexture(gl, drawTriangle, texelsPerCell = DISK_TEXELS_
   let key = '';
   let size = null;
   let bakes = 0;
+  const maxSize = gl.getParameter(gl.MAX_TEXTURE_SIZE); // asked once: a GL query per frame can stall
   return {
     /** Bakes the texture for `disk` unless it is baked already; returns { texture, range: [lnInner, 1/span] }. */
     update(disk) {
-      const wanted = diskTextureSize(disk, gl.getParameter(gl.MAX_TEXTURE_SIZE), texelsPerCell);
+      const wanted = diskTextureSize(disk, maxSize, texelsPerCell);
       const wantedKey = `${wanted.width}x${wanted.height}/${wanted.lnInner}/${wanted.span}`;
       if (wantedKey !== key) {
         if (!program) {
-          program = startProgram(gl, vertexSource(), bakeSource(), null).finish();
+          program = startProgram(gl, vertexSource(), bakeSource('EFFECT_DISK', 'bake.frag'), null).finish();
           programInfo = createProgramInfoFromProgram(gl, program);
         }
         if (!texture || size.width !== wanted.width || size.height !== wanted.height) {

@@ -49,13 +49,12 @@ export function createFrameDrawer(gl, stats) {
    * `geometryInputs`: what, besides the program and the size, the geometry depends on.
    */
   function prepare(plan, uniforms, width, height, disk, geometryInputs) {
-    const shading = plan.shade ?? plan.single;
-    if (shading.header.includes('#define DISK_TEXTURE_BAKED')) {
+    if (plan.bakedDisk) {
       const baked = diskNoise.update(disk);
       uniforms.uDiskNoise = baked.texture;
       uniforms.uDiskNoiseRange = baked.range;
     }
-    if (plan.entries.some((entry) => entry.header.includes('#define GALAXY_TEXTURE_BAKED'))) uniforms.uGalaxyDust = galaxyDust.update();
+    if (plan.bakedGalaxy) uniforms.uGalaxyDust = galaxyDust.update();
     let geometry = null;
     if (plan.path === 'split') {
       if (geometryTargets.ensure(width, height)) geometryKey = null;

@@ -6,16 +6,10 @@
 
 import { createProgramInfoFromProgram, setUniforms } from 'twgl.js';
 import { startProgram } from './program.js';
-import { resolveIncludes, vertexSource } from './shaderSource.js';
-import { constantDefines } from './defines.js';
+import { bakeSource, vertexSource } from './shaderSource.js';
 
 /** Texels across each face of the cube map. */
 export const GALAXY_FACE_TEXELS = 256;
-
-const BAKE_HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n#define EFFECT_GALAXY\n';
-
-/** The bake program's source: the constants every program is given, then bakeGalaxy.frag. */
-export const galaxyBakeSource = () => BAKE_HEADER + constantDefines() + resolveIncludes('bakeGalaxy.frag');
 
 export function createGalaxyTexture(gl, drawTriangle, size = GALAXY_FACE_TEXELS) {
   let texture = null;
@@ -24,7 +18,7 @@ export function createGalaxyTexture(gl, drawTriangle, size = GALAXY_FACE_TEXELS)
     /** The baked cube map (baked on the first call). */
     update() {
       if (texture) return texture;
-      const program = startProgram(gl, vertexSource(), galaxyBakeSource(), null).finish();
+      const program = startProgram(gl, vertexSource(), bakeSource('EFFECT_GALAXY', 'bakeGalaxy.frag'), null).finish();
       const programInfo = createProgramInfoFromProgram(gl, program);
       texture = gl.createTexture();
       gl.bindTexture(gl.TEXTURE_CUBE_MAP, texture);

@@ -109,6 +109,9 @@ export function createBlackHole(canvas, options = {}) {
       const single = entryFor(currentDefines());
       plan = { path: 'single', reason, single, entries: [single] };
     }
+    // Which baked textures the plan's programs read, said once rather than looked up every frame.
+    plan.bakedDisk = (plan.shade ?? plan.single).header.includes('#define DISK_TEXTURE_BAKED');
+    plan.bakedGalaxy = plan.entries.some((entry) => entry.header.includes('#define GALAXY_TEXTURE_BAKED'));
     plan.ready = Promise.all(plan.entries.map((entry) => entry.ready)).then(() => renderer);
     plan.ready.catch(() => {});
     return plan;
