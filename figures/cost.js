@@ -7,9 +7,11 @@
 import { svgEl } from './svg.js';
 
 const W = 560;
-const ROW = 40;
-const BAR = 13;
-const M = { left: 92, right: 150, top: 8 };
+// Each preset a row: its name and both times on one line (labels keep their
+// size on a phone, so they get a line of their own), then the two bars.
+const ROW = 58;
+const BAR = 11;
+const M = { left: 8, right: 8, top: 4 };
 
 export function mount(element, state) {
   const svg = svgEl('svg', { role: 'img', 'aria-labelledby': 'cost-figure-title', class: 'figure-svg' });
@@ -26,12 +28,12 @@ export function mount(element, state) {
       svgEl('text', { x: 8, y: M.top + 18, class: 'figure-message' }, svg).textContent = `Not measurable here: ${next.costError}`;
       return;
     }
-    const said = (n) => {
+    const timesOf = (n) => {
       const { ms, stillMs } = next.costs[n];
-      return stillMs === undefined ? `${n} ${ms.toFixed(1)} ms` : `${n} ${ms.toFixed(1)} ms moving, ${stillMs.toFixed(1)} ms at rest`;
+      return stillMs === undefined ? `${ms.toFixed(1)} ms` : `${ms.toFixed(1)} ms moving, ${stillMs.toFixed(1)} ms at rest`;
     };
     title.textContent = names.length
-      ? `Frame time per preset on this device, camera moving and at rest: ${names.map(said).join('; ')}`
+      ? `Frame time per preset on this device, camera moving and at rest: ${names.map((n) => `${n} ${timesOf(n)}`).join('; ')}`
       : 'Frame time per preset on this device: not measured yet';
     const max = Math.max(1e-9, ...names.map((n) => next.costs[n].ms), ...names.map((n) => next.costs[n].stillMs ?? 0));
     const scale = (ms) => Math.max(1, ((W - M.left - M.right) * ms) / max);
@@ -40,13 +42,9 @@ export function mount(element, state) {
       const g = svgEl('g', { class: `bar${name === next.quality ? ' current' : ''}`, 'data-preset': name }, svg);
       const y = M.top + i * ROW;
       const gpu = source === 'gpu timer' ? ' (GPU)' : '';
-      svgEl('text', { x: M.left - 8, y: y + 22, 'text-anchor': 'end' }, g).textContent = name;
-      svgEl('rect', { x: M.left, y: y + 4, width: scale(ms), height: BAR, rx: 3, class: 'moving' }, g);
-      svgEl('text', { x: M.left + scale(ms) + 6, y: y + 15 }, g).textContent = `${ms.toFixed(1)} ms moving${gpu}`;
-      if (stillMs !== undefined) {
-        svgEl('rect', { x: M.left, y: y + 5 + BAR, width: scale(stillMs), height: BAR, rx: 3, class: 'still' }, g);
-        svgEl('text', { x: M.left + scale(stillMs) + 6, y: y + 16 + BAR }, g).textContent = `${stillMs.toFixed(1)} ms at rest`;
-      }
+      svgEl('text', { x: M.left, y: y + 16 }, g).textContent = `${name}: ${timesOf(name)}${gpu}`;
+      svgEl('rect', { x: M.left, y: y + 24, width: scale(ms), height: BAR, rx: 3, class: 'moving' }, g);
+      if (stillMs !== undefined) svgEl('rect', { x: M.left, y: y + 26 + BAR, width: scale(stillMs), height: BAR, rx: 3, class: 'still' }, g);
     });
   }
   update(state);

@@ -20,10 +20,13 @@ export async function measurePresetCosts({ width = 320, height = 180, frames = 5
   const position = orbitPosition(20, 85);
   const renderer = createBlackHole(canvas, { time: 4, camera: { position } });
   const results = {};
-  // One frame, timed: after a move of the camera by a hair, or with only the clock moved.
+  // One frame, timed: after a move of the camera by a hair (to and fro, so that
+  // every moving frame marches again), or with only the clock moved.
+  let moves = 0;
   const timed = async (i, moving) => {
     await nextFrame(); // leave the page responsive between frames
-    renderer.set({ time: 4 + 0.01 * i, ...(moving ? { camera: { position: [position[0], position[1], position[2] + 1e-4 * (i % 2)] } } : {}) });
+    if (moving) moves += 1;
+    renderer.set({ time: 4 + 0.01 * i, ...(moving ? { camera: { position: [position[0], position[1], position[2] + 1e-4 * (moves % 2)] } } : {}) });
     renderer.render();
     return { cpu: renderer.stats.frameMs, gpu: renderer.stats.gpuMs };
   };
