@@ -4,7 +4,8 @@
 // (tan θ_local = √(1 − 1/r0) · tan θ_coord); otherwise it is used as is.
 // With CAMERA_MOVING the pixel measures the moving camera's own frame, and is
 // first aberrated into the static one; `shift` is then ν_camera/ν_static for
-// this pixel's light (1 for a camera at rest).
+// this pixel's light (1 for a camera at rest). With KERR (a spinning hole)
+// the pixel measures the ZAMO's frame, and its photon is set up here (kerrCamera.glsl).
 
 vec3 localToCoordinate(vec3 position, vec3 n) {
   float r0 = length(position);
@@ -30,7 +31,10 @@ vec3 cameraRay(vec2 pixel, out float shift) {
   local = aberrateToStatic(local, uCameraVelocity);
   shift = observerShift(local, uCameraVelocity);
 #endif
-#ifdef CAMERA_STATIC
+#if defined(KERR)
+  gKerr = kerrPhoton(local);  // the ZAMO's photon: the Kerr march and the disk's redshift read it
+  return local;
+#elif defined(CAMERA_STATIC)
   return localToCoordinate(uCameraPosition, local);
 #else
   return local;

@@ -32,6 +32,7 @@ struct March {
 #ifdef CAMERA_MOVING
 #include "motion.glsl"
 #endif
+#include "kerrCamera.glsl"
 #include "camera.glsl"
 #include "integrator.glsl"
 #include "color.glsl"
@@ -42,6 +43,8 @@ struct March {
 #include "gbuffer.glsl"
 #if !defined(EFFECT_LENSING)
 #include "straight.glsl"
+#elif defined(KERR)
+#include "kerr.glsl"
 #elif defined(METHOD_PLANE)
 #include "plane.glsl"
 #else

@@ -9,6 +9,32 @@
 
 #ifdef EFFECT_DISK  // only the disk's light is shifted
 
+#ifdef KERR
+// A spinning hole (twin: kerrDiskRedshift in src/physics/kerrMarch.js): the
+// gravitational part is what a ZAMO at the gas would see, E_cam/E_zamo; the
+// Doppler part the gas's motion through that ZAMO's frame, v = ϖ(Ω − ω)/α.
+// Both need only the radius and the photon's ξ: the ray's direction is unused.
+float diskRedshift(vec3 point, vec3 rayDirection) {
+  float r = length(point.xz);
+  float a = uKerrA;
+  float delta = r * r - 2.0 * MASS * r + a * a;
+  float bigA = (r * r + a * a) * (r * r + a * a) - a * a * delta;
+  float omega = 2.0 * MASS * a * r / bigA;
+  float alpha = r * sqrt(delta / bigA);
+  float ezamo = (1.0 - omega * gKerr.xi) / alpha;
+  float g = 1.0;
+#ifdef EFFECT_GRAVITATIONAL_REDSHIFT
+  g *= gKerr.ecam / ezamo;
+#endif
+#ifdef EFFECT_DOPPLER
+  float varpi = sqrt(bigA) / r;
+  float v = varpi * (sqrt(MASS) / (r * sqrt(r) + a * sqrt(MASS)) - omega) / alpha;
+  g *= sqrt(1.0 - v * v) / (1.0 - v * gKerr.xi / (varpi * ezamo));
+#endif
+  return g;
+}
+#else
+
 #ifdef EFFECT_DOPPLER
 float orbitalSpeed(float r) {
   return sqrt(MASS / (r - 2.0 * MASS));
@@ -30,4 +56,5 @@ float diskRedshift(vec3 point, vec3 rayDirection) {
   return g;
 }
 
+#endif  // KERR
 #endif  // EFFECT_DISK

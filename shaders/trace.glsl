@@ -7,13 +7,15 @@ March tracePixel(vec2 pixel) {
   vec3 v = cameraRay(pixel, gObserverShift);
 #if !defined(EFFECT_LENSING)
   March m = marchStraight(p, v);
+#elif defined(KERR)
+  March m = marchKerr(v);
 #elif defined(METHOD_PLANE)
   March m = marchPlane(p, v);
 #else
   March m = marchVerlet(p, v);
 #endif
 
-#if defined(FATE_GUARD) && defined(EFFECT_LENSING)
+#if defined(FATE_GUARD) && defined(EFFECT_LENSING) && !defined(KERR)
   // Near bc the march's own error decides the outcome: a fate that contradicts
   // the exact capture criterion is reported as undecided, not drawn wrong.
   vec3 hv = cross(p, v);

@@ -18,6 +18,14 @@ uniform vec2 uShearWeight;       // their cross-fade weights
 #ifdef CAMERA_MOVING
 uniform vec3 uCameraVelocity;    // β of the camera, measured by the static observer there
 #endif
+#ifdef KERR
+// A spinning hole (src/physics/kerrMarch.js, kerrCamera): a = spin·M, and the ZAMO camera there.
+uniform float uKerrA;
+uniform mat3 uKerrAxes;          // the ZAMO's ê_r, ê_θ, ê_φ at the camera (columns), in the renderer's axes
+uniform vec4 uKerrZamo;          // ω, ϖ, α, ϖ/sin θ at the camera
+uniform vec4 uKerrMetric;        // √Σ, √(ΣΔ), cos θ, 1/r at the camera (BL)
+uniform vec2 uKerrLimits;        // 1/r+, and 1/r of the innermost spherical photon orbit (capture)
+#endif
 // ν_camera/ν_static for this pixel's light, set once per pixel by cameraRay: 1 for a
 // camera at rest; a moving camera's share of every g.
 float gObserverShift = 1.0;

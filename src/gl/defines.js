@@ -58,6 +58,7 @@ export function buildDefines({ quality, cameraModel, effects, output, moving = f
   }
   if (quality.fateGuard) lines.push('#define FATE_GUARD');
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
+  if (cameraModel === 'zamo') lines.push('#define KERR'); // a spinning hole (the ZAMO camera exists only with a spin): shaders/kerr.glsl
   if (moving) lines.push('#define CAMERA_MOVING');
   if (output !== 'color') lines.push(`#define OUTPUT_${output.toUpperCase()}`);
   // The sky's shift exists only for a moving camera: at rest nothing of it is compiled, and the key says so.

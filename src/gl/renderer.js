@@ -10,6 +10,15 @@
 import { createProgramInfoFromProgram } from 'twgl.js';
 import { sceneDefines } from './defines.js';
 import { resolveScene } from '../physics/scene.js';
+
+/** The Kerr camera's uniforms (shaders/uniforms.glsl) from the scene's kerrCamera constants. */
+const kerrUniforms = (k) => ({
+  uKerrA: k.a,
+  uKerrAxes: [...k.axes.r, ...k.axes.theta, ...k.axes.phi],
+  uKerrZamo: [k.omega, k.varpi, k.alpha, k.axisFactor],
+  uKerrMetric: [k.sqrtSigma, k.sqrtSigmaDelta, Math.cos(k.theta), 1 / k.r],
+  uKerrLimits: [k.uHorizon, k.uCapture],
+});
 import { PROGRAM_CACHE_SIZE, createProgramCache, startProgram } from './program.js';
 import { fragmentSource, raysVertexSource, vertexSource } from './shaderSource.js';
 import { shearClocks } from './shear.js';
@@ -163,7 +172,8 @@ export function createBlackHole(canvas, options = {}) {
   }
 
   function uniforms(width, height) {
-    const { camera, disk } = opts;
+    const { camera } = opts;
+    const disk = scene.diskShape;
     const tanHalfFov = Math.tan((camera.fov * Math.PI) / 360);
     const seconds = opts.time ?? (now() - clockStart) / 1000;
     const shear = shearClocks(seconds);
@@ -184,6 +194,7 @@ export function createBlackHole(canvas, options = {}) {
       uDiskTemperature: disk.temperature,
       uShearTime: shear.times,
       uShearWeight: shear.weights,
+      ...(scene.kerr ? kerrUniforms(scene.kerr) : {}),
     };
   }
 
@@ -199,8 +210,9 @@ export function createBlackHole(canvas, options = {}) {
   function prepareFrame(plan) {
     resize();
     const { width, height } = canvas;
-    const { camera, disk } = opts;
-    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.position, scene.basis, camera.fov, scene.velocity, disk.inner, disk.outer]);
+    const { camera } = opts;
+    const disk = scene.diskShape;
+    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.position, scene.basis, camera.fov, scene.velocity, disk.inner, disk.outer, scene.spin]);
     frameStats(frame);
     return frame;
   }

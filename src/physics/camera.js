@@ -15,7 +15,7 @@ import { aberrateToStatic, checkVelocity, motionVelocity, observerShift } from '
 
 export { orbitPosition }; // re-exported: older imports of it from here keep working
 
-export const CAMERA_MODELS = Object.freeze(['static', 'coordinate']);
+export const CAMERA_MODELS = Object.freeze(['static', 'coordinate', 'zamo']);
 
 /** The classic view (ORBIT_DEFAULTS): 20 rs out, 5° above the disk plane. */
 export const CAMERA_DEFAULTS = Object.freeze({

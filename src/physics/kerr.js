@@ -158,3 +158,41 @@ export function criticalCurve(spin, thetaO, points = 64) {
   }
   return curve;
 }
+
+// The Boyer–Lindquist ↔ renderer mapping, stated once (the oracle's
+// convention): a renderer point (x, y, z) is the flat oblate-spheroidal
+// embedding x = √(r²+a²) sinθ cosφ, y = r cosθ, z = −√(r²+a²) sinθ sinφ of
+// (r, θ, φ); far away it is the spherical one, so directions at infinity are
+// (sinθ cosφ, cosθ, −sinθ sinφ). The disk's gas, in the plane θ = π/2, is
+// drawn at BL radius r: its texture and temperature are functions of r.
+
+/** (r, θ, φ) of the renderer point `position` for `spin` (inverts the embedding above). */
+export function boyerLindquist(position, spin) {
+  const a = checkSpin(spin);
+  const [x, y, z] = position;
+  const b = x * x + y * y + z * z - a * a;
+  const r = Math.sqrt(0.5 * (b + Math.sqrt(b * b + 4 * a * a * y * y)));
+  const theta = Math.acos(Math.min(1, Math.max(-1, y / r)));
+  return { r, theta, phi: x === 0 && z === 0 ? 0 : Math.atan2(-z, x) };
+}
+
+/** The renderer point of (r, θ, φ). */
+export function renderPoint(r, theta, phi, spin) {
+  const a = checkSpin(spin);
+  const rho = Math.sqrt(r * r + a * a) * Math.sin(theta);
+  return [rho * Math.cos(phi), r * Math.cos(theta), -rho * Math.sin(phi)];
+}
+
+/** The unit vector of the BL direction (θ, φ) at infinity (also each direction's ê_r). */
+export const skyDirection = (theta, phi) => [Math.sin(theta) * Math.cos(phi), Math.cos(theta), -Math.sin(theta) * Math.sin(phi)];
+
+/**
+ * The ZAMO's spatial axes at (θ, φ) drawn in the renderer's flat frame: ê_r,
+ * ê_θ (towards +θ: "down" at the equator) and ê_φ (towards +φ: −z at φ = 0).
+ * A camera's pixel direction, measured in this frame, has the tetrad
+ * components n = (n·ê_r, n·ê_θ, n·ê_φ); at spin 0 this is the static camera.
+ */
+export function zamoAxes(theta, phi) {
+  const [st, ct, sp, cp] = [Math.sin(theta), Math.cos(theta), Math.sin(phi), Math.cos(phi)];
+  return { r: [st * cp, ct, -st * sp], theta: [ct * cp, -st, -ct * sp], phi: [-sp, 0, -cp] };
+}

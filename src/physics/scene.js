@@ -1,10 +1,13 @@
 // A scene: the renderer's options, their defaults, deep merging of partial
 // updates, validation that names the option and the allowed values when input
 // is bad, and the resolved scene the shader and its CPU twin both draw from
-// (step rule, camera model and basis, disk, observer factor). Pure: the
+// (step rule, camera model and basis, disk, observer factor, and with a spin
+// the ZAMO camera's Kerr constants). Pure: the
 // renderer, the bench, the tests and the figures resolve a scene the same way.
 
-import { DISK_DEFAULTS, R_HORIZON, ESCAPE_RADIUS } from './constants.js';
+import { DISK_DEFAULTS, R_HORIZON, R_ISCO, ESCAPE_RADIUS } from './constants.js';
+import { boyerLindquist, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii } from './kerr.js';
+import { kerrCamera } from './kerrMarch.js';
 import { CAMERA_DEFAULTS, CAMERA_MODELS, cameraBasis, cameraVelocity } from './camera.js';
 import { resolveQuality } from './presets.js';
 import { observerFactor } from './redshift.js';
@@ -53,11 +56,17 @@ export const TEXTURES = Object.freeze(['baked', 'procedural']);
  */
 export const PASSES = Object.freeze(['auto', 'single']);
 
+/**
+ * disk.inner null: the innermost stable circular orbit of the hole's spin
+ * (3 rs at spin 0). spin = a/M in (−1, 1), 0 a Schwarzschild hole; negative:
+ * the hole turns against the disk (src/physics/kerr.js has the conventions).
+ */
 export const DEFAULT_OPTIONS = Object.freeze({
   camera: CAMERA_DEFAULTS,
   quality: 'default',
   effects: EFFECT_DEFAULTS,
-  disk: DISK_DEFAULTS,
+  disk: Object.freeze({ ...DISK_DEFAULTS, inner: null }),
+  spin: 0,
   time: null,
   exposure: 1,
   output: 'color',
@@ -71,6 +80,7 @@ export const DEFAULT_OPTIONS = Object.freeze({
 const TOP_KEYS = Object.keys(DEFAULT_OPTIONS);
 const CAMERA_KEYS = ['position', 'target', 'up', 'fov', 'model', 'velocity', 'motion'];
 const DISK_KEYS = Object.keys(DISK_DEFAULTS);
+const PLANE_PRESETS = "'draft', 'default', 'high', 'reference'";
 const list = (names) => names.map((n) => `'${n}'`).join(', ');
 
 function checkKeys(object, allowed, where) {
@@ -107,16 +117,44 @@ export function mergeOptions(current, partial = {}) {
   return merged;
 }
 
-/** Throws a TypeError or RangeError naming the first bad option; returns the resolved scene. */
-export function validateOptions(options) {
-  const quality = resolveQuality(options.quality);
-  const camera = options.camera;
+/** The camera model a scene draws with; with a spin only the ZAMO, the one observer that exists down to the horizon. */
+function resolveCameraModel(camera, quality, spin) {
   if (camera.model !== undefined && !CAMERA_MODELS.includes(camera.model)) {
     throw new RangeError(`camera.model: unknown model "${camera.model}"; expected one of ${list(CAMERA_MODELS)}`);
   }
+  if (spin === 0) return camera.model === 'zamo' ? 'static' : (camera.model ?? quality.cameraModel); // the ZAMO of a hole at rest is the static observer
+  if (quality.method !== 'plane') {
+    throw new RangeError(`spin: a spinning hole is traced by the Kerr march of the presets ${PLANE_PRESETS}; the ${quality.name} preset (method '${quality.method}') is Schwarzschild-only`);
+  }
+  if (camera.model !== undefined && camera.model !== 'zamo') {
+    throw new RangeError(`camera.model: '${camera.model}' is Schwarzschild-only (inside a spinning hole's ergosphere no observer can stay static); with a spin the camera is the ZAMO: leave camera.model unset or give 'zamo'`);
+  }
+  return 'zamo';
+}
+
+/** The disk's inner edge and its lower limit: circular orbits exist outside the photon orbit of their sense. */
+function resolveDisk(disk, spin) {
+  const isco = spin === 0 ? R_ISCO : kerrDiskIsco(spin);
+  const photon = spin === 0 ? R_HORIZON : kerrPhotonOrbitRadii(spin)[spin > 0 ? 'prograde' : 'retrograde'];
+  const inner = disk.inner ?? isco;
+  checkNumber(inner, 'disk.inner', { min: photon, max: ESCAPE_RADIUS, open: true });
+  return { ...disk, inner };
+}
+
+/** Throws a TypeError or RangeError naming the first bad option; returns the resolved scene. */
+export function validateOptions(options) {
+  const quality = resolveQuality(options.quality);
+  checkNumber(options.spin, 'spin', { min: -1, max: 1, open: true });
+  const spin = options.spin;
+  const camera = options.camera;
+  const model = resolveCameraModel(camera, quality, spin);
   const basis = cameraBasis(camera);
   const r0 = length(camera.position);
-  if (!(r0 > R_HORIZON)) {
+  if (spin !== 0) {
+    const { outer } = kerrHorizons(spin);
+    const { r } = boyerLindquist(camera.position, spin);
+    if (!(r > outer)) throw new RangeError(`camera.position: Boyer–Lindquist r = ${r} is inside the horizon (r+ = ${outer} at spin ${spin}); a camera must stay outside it`);
+  } else if (!(r0 > R_HORIZON)) {
     throw new RangeError(`camera.position: r = ${r0} is inside the horizon (r ≤ ${R_HORIZON}); a camera must stay outside it`);
   }
   checkNumber(camera.fov, 'camera.fov', { min: 0, max: 180, open: true });
@@ -125,8 +163,7 @@ export function validateOptions(options) {
       throw new TypeError(`effects.${name}: expected true or false, got ${String(options.effects[name])}`);
     }
   }
-  const disk = options.disk;
-  checkNumber(disk.inner, 'disk.inner', { min: R_HORIZON, max: ESCAPE_RADIUS, open: true });
+  const disk = resolveDisk(options.disk, spin);
   checkNumber(disk.outer, 'disk.outer', { min: disk.inner, max: ESCAPE_RADIUS });
   if (!(disk.outer > disk.inner)) throw new RangeError(`disk.outer: must exceed disk.inner (${disk.inner}), got ${disk.outer}`);
   checkNumber(disk.halfThickness, 'disk.halfThickness', { min: 0, max: 2, open: true });
@@ -152,25 +189,30 @@ export function validateOptions(options) {
     throw new RangeError("output: 'shift' is written by the plane march and straight rays; the Verlet presets ('seed', method 'verlet') do not record it");
   }
   const velocity = cameraVelocity(camera); // checks |β| < 1 and where each named motion exists
-  const cameraModel = camera.model ?? quality.cameraModel;
+  const cameraModel = model;
   const moving = velocity.some((c) => c !== 0);
+  if (moving && spin !== 0) {
+    throw new RangeError(`camera.${camera.motion !== undefined ? 'motion' : 'velocity'}: a moving camera is drawn around a hole at rest only (its motions are Schwarzschild geodesics); set spin: 0`);
+  }
   if (moving && cameraModel !== 'static') {
     throw new RangeError(`camera.velocity: a moving camera needs the 'static' camera model (the ${quality.name} preset implies '${cameraModel}'); set camera.model: 'static'`);
   }
-  return { quality, cameraModel, basis, r0, velocity, moving };
+  return { quality, cameraModel, basis, r0, velocity, moving, disk };
 }
 
 /**
  * Options (partial, over the defaults) → the scene as both twins draw it:
  * { options (merged), quality (resolved step rule), cameraModel, camera (with
  * its model and velocity), velocity (β, [0, 0, 0] when static), moving, basis,
- * r0, disk (null when the disk is off), observerFactorInv
+ * r0, spin, kerr (null at spin 0, else the ZAMO camera's constants: kerrCamera
+ * in kerrMarch.js), diskShape (the disk's geometry, its inner edge resolved),
+ * disk (diskShape, or null when the disk is off), observerFactorInv
  * (1/√(1 − 1/r0), the static camera's share of every g) }. Throws like
  * validateOptions.
  */
 export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
   const options = mergeOptions(base, partial);
-  const { quality, cameraModel, basis, r0, velocity, moving } = validateOptions(options);
+  const { quality, cameraModel, basis, r0, velocity, moving, disk } = validateOptions(options);
   return {
     options,
     quality,
@@ -180,8 +222,10 @@ export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
     moving,
     basis,
     r0,
-    disk: options.effects.disk ? options.disk : null,
+    spin: options.spin,
+    kerr: options.spin === 0 ? null : kerrCamera(options.spin, options.camera.position),
+    diskShape: disk,
+    disk: options.effects.disk ? disk : null,
     observerFactorInv: 1 / observerFactor(r0),
   };
 }
-

@@ -1,0 +1,138 @@
+// The Kerr march (issue 13): a spinning hole's rays; twin of
+// src/physics/kerrMarch.js, which argues the formulation and is tested
+// against the exact reference. In Mino time λ: u = 1/r with the polynomial
+// u″ = R̃′(u)/2, the point n̂ on the unit sphere with n̂″ = −|n̂′|² n̂ + a² n_y (ŷ − n_y n̂)
+// (no pole), and the frame dragging as a quadrature φ_d about ŷ. A step
+// lands on each crossing of the disk plane (n_y = 0) and on u = 0 (infinity).
+
+vec2 kerrRadialRate(vec2 q) {
+  float a = uKerrA;
+  float u = q.x;
+  return vec2(q.y, u * (2.0 * gKerr.c - gKerr.k + u * (3.0 * MASS * gKerr.k + 2.0 * u * (gKerr.c * gKerr.c - a * a * gKerr.k))));
+}
+
+// ds/dλ (twin: kerrRates).
+KerrRay kerrRates(KerrRay s) {
+  float pull = uKerrA * uKerrA * s.n.y;
+  vec3 accel = -dot(s.v, s.v) * s.n + pull * (vec3(0.0, 1.0, 0.0) - s.n.y * s.n);
+  return KerrRay(kerrRadialRate(s.radial), s.v, accel);
+}
+
+KerrRay kerrAdd(KerrRay s, KerrRay d, float f) {
+  return KerrRay(s.radial + f * d.radial, s.n + f * d.n, s.v + f * d.v);
+}
+
+// The frame dragging's dφ/dλ of the backward ray (twin: kerrDragRate).
+float kerrDragRate(float u) {
+  float a = uKerrA;
+  return -(a * u * (2.0 * MASS - a * gKerr.xi * u)) / (1.0 - 2.0 * MASS * u + a * a * u * u);
+}
+
+// One RK4 step of (s, φ_d) over h (twin: kerrRk4).
+KerrRay kerrRk4(KerrRay s, float h, out float drag) {
+  KerrRay k1 = kerrRates(s);
+  KerrRay s2 = kerrAdd(s, k1, 0.5 * h);
+  KerrRay k2 = kerrRates(s2);
+  KerrRay s3 = kerrAdd(s, k2, 0.5 * h);
+  KerrRay k3 = kerrRates(s3);
+  KerrRay s4 = kerrAdd(s, k3, h);
+  KerrRay k4 = kerrRates(s4);
+  drag = (h / 6.0) * (kerrDragRate(s.radial.x) + 2.0 * kerrDragRate(s2.radial.x) + 2.0 * kerrDragRate(s3.radial.x) + kerrDragRate(s4.radial.x));
+  KerrRay sum = kerrAdd(kerrAdd(kerrAdd(k1, k2, 2.0), k3, 2.0), k4, 1.0);
+  return kerrAdd(s, sum, h / 6.0);
+}
+
+// The step in λ (twin: kerrStep; the rule is argued there).
+float kerrStep(KerrRay s) {
+  float a = uKerrA;
+  float u = s.radial.x;
+  float w = s.radial.y;
+  float radial = w / max(u, U_FLOOR);
+  float dragging = abs(a / MASS) * w * (2.0 * a * a * u - 2.0 * MASS) / (1.0 - 2.0 * MASS * u + a * a * u * u);
+  return STEP_FACTOR * inversesqrt(dot(s.v, s.v) + radial * radial + dragging * dragging);
+}
+
+// Newton from the step's start, each iterate an RK4 step (twin: kerrLand):
+// onto u = 0 (plane false) or onto n_y = 0 (plane true).
+float kerrLand(KerrRay s, float h, bool plane) {
+  float drag;
+  for (int i = 0; i < 2; i++) {
+    KerrRay e = kerrRk4(s, h, drag);
+    h -= plane ? e.n.y / e.v.y : e.radial.x / e.radial.y;
+  }
+  return h;
+}
+
+// v turned by φ about ŷ, x̂ towards −ẑ (twin: turnAboutAxis).
+vec3 turnAboutAxis(vec3 v, float phi) {
+  float c = cos(phi);
+  float s = sin(phi);
+  return vec3(c * v.x + s * v.z, v.y, c * v.z - s * v.x);
+}
+
+// The backward ray's unit direction at a crossing (twin: kerrCrossingDirection).
+vec3 kerrCrossingDirection(KerrRay s, float drag) {
+  float u = s.radial.x;
+  float r = 1.0 / u;
+  float rate = kerrDragRate(u);
+  vec3 d = (-s.radial.y / (u * u)) * s.n + r * s.v + r * rate * vec3(s.n.z, 0.0, -s.n.x);
+  return normalize(turnAboutAxis(d, drag));
+}
+
+March marchKerr(vec3 local) {
+  March m = March(FATE_UNDECIDED, false, vec3(0.0), 1.0, local, 0.0);
+  KerrRay s = gKerr.start;
+  float phiDrag = 0.0;
+  float sweep = 0.0;
+  for (int i = 0; i < MAX_STEPS; i++) {
+    float h = kerrStep(s);
+    float drag;
+    KerrRay next = kerrRk4(s, h, drag);
+    if (next.radial.x <= 0.0) {
+      KerrRay end = kerrRk4(s, kerrLand(s, -s.radial.x / s.radial.y, false), drag);
+      m.fate = FATE_ESCAPED;
+      m.direction = normalize(turnAboutAxis(end.n, phiDrag + drag));
+      return m;
+    }
+    bool landing = s.n.y * next.n.y < 0.0;
+    if (landing) {
+      h = kerrLand(s, h * s.n.y / (s.n.y - next.n.y), true);
+      next = kerrRk4(s, h, drag);
+      next.n.y = 0.0;  // exactly on it: the next step must not find this crossing again
+    }
+    sweep += h * length(s.v);
+#ifdef PASS_GEOMETRY
+    gSweep = sweep;
+#endif
+    s = next;
+    phiDrag += drag;
+#ifdef EFFECT_DISK
+    float r = 1.0 / s.radial.x;
+    if (landing && r >= uDiskInner && r <= uDiskOuter) {
+      m.crossedDisk = true;
+#if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
+      vec3 place = turnAboutAxis(s.n, phiDrag);
+      vec3 point = r * normalize(vec3(place.x, 0.0, place.z));  // the gas's place, at BL radius r
+      vec3 n = kerrCrossingDirection(s, phiDrag);
+#if defined(PASS_GEOMETRY)
+      recordCrossing(point, n);  // its light is the shading pass's (gbuffer.glsl)
+      if (crossingsFull()) break;
+#else
+#ifdef OUTPUT_SHIFT
+      if (m.diskShift == 0.0) m.diskShift = diskRedshift(point, n);
+#endif
+      diskCrossingLight(point, n, m.radiance, m.transmittance);
+#endif
+#endif
+    }
+#endif
+    if (s.radial.x > uKerrLimits.x || (s.radial.y > 0.0 && s.radial.x > uKerrLimits.y)) {
+      m.fate = FATE_HORIZON;
+      return m;
+    }
+#if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION) && !defined(PASS_GEOMETRY)
+    if (m.transmittance < OPAQUE_TRANSMITTANCE) break;  // opaque gas hides the rest of the ray
+#endif
+  }
+  return m;
+}

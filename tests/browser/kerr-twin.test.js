@@ -1,0 +1,103 @@
+// The Kerr march's GLSL twin (shaders/kerr.glsl, float32 on SwiftShader)
+// against its JS twin (src/physics/kerrMarch.js, float64) over every pixel:
+// the fate classes, the direction at infinity of every escaped ray and g at
+// the first crossing of the disk, for spins up to 0.998 and against the disk
+// (−0.9), cameras inside the ergosphere and near the axis included.
+
+import { describe, expect, it } from 'vitest';
+import { cameraRay } from '../../src/physics/camera.js';
+import { decodeDirection, decodeShift } from '../../src/physics/encode.js';
+import { kerrDiskRedshift, marchKerr } from '../../src/physics/kerrMarch.js';
+import { orbitPosition } from '../../src/physics/orbit.js';
+import { resolveScene } from '../../src/physics/scene.js';
+import { cross, dot } from '../../src/physics/vec3.js';
+import { compareFates } from './fate.js';
+import { renderInPage, usePage } from './harness.js';
+
+const WIDTH = 80;
+const HEIGHT = 45;
+/** Measured: no pixel off a class boundary differs; on boundaries ≤ 0.3% of the image. */
+const MAX_BOUNDARY_FRACTION = 0.01;
+/** rad; the 16-bit packing alone costs ~2e-5. Measured below. */
+const MAX_MEDIAN_ANGLE = 1e-4;
+const MAX_P99_ANGLE = 1e-3;
+/**
+ * A camera at r = 0.9 by a 0.998 hole sees the shadow's edge, where float32
+ * rays are chaotic, over much of its image: measured p99 1.2e-3 rad, 1/30 of
+ * its 0.038-rad pixels.
+ */
+const P99_ANGLE = { 'spin 0.998, camera in the ergosphere r = 0.9': 2e-3 };
+const MAX_MEDIAN_SHIFT = 2e-4;
+const MAX_P99_SHIFT = 3e-3;
+
+export const KERR_SCENES = {
+  'spin 0.9, classic view': { spin: 0.9, camera: { position: orbitPosition(20, 85) } },
+  'spin 0.998, tilted, high': { spin: 0.998, quality: 'high', camera: { position: orbitPosition(16, 70, 25), fov: 50 } },
+  'spin −0.9 (against the disk), draft': { spin: -0.9, quality: 'draft', camera: { position: orbitPosition(20, 80, -15) } },
+  'spin 0.998, camera in the ergosphere r = 0.9': { spin: 0.998, camera: { position: orbitPosition(0.9, 88), fov: 100 } },
+  'spin 0.9, near the axis (1°)': { spin: 0.9, camera: { position: orbitPosition(15, 1, 40), fov: 60 } },
+};
+
+/** Every pixel's JS-twin march, with the scene's camera (the ZAMO's pixel directions). */
+function traceKerrScene(options) {
+  const scene = resolveScene(options);
+  const traces = [];
+  for (let y = 0; y < HEIGHT; y++) {
+    for (let x = 0; x < WIDTH; x++) {
+      const { direction } = cameraRay(scene.camera, WIDTH, HEIGHT, x + 0.5, y + 0.5);
+      traces.push(marchKerr(scene.kerr, direction, scene.quality));
+    }
+  }
+  return { scene, traces };
+}
+
+const inAnnulus = (disk) => (c) => c.r >= disk.inner && c.r <= disk.outer;
+
+function expectedFates({ scene, traces }) {
+  const data = new Uint8Array(WIDTH * HEIGHT * 4);
+  traces.forEach((t, i) => data.set([t.fate === 'undecided' ? 255 : 0, t.crossings.some(inAnnulus(scene.disk)) ? 255 : 0, t.fate === 'escaped' ? 255 : 0, 255], i * 4));
+  return { width: WIDTH, height: HEIGHT, data };
+}
+
+const percentile = (sorted, q) => sorted[Math.floor(sorted.length * q)] ?? 0;
+
+describe('GLSL twin of the Kerr march', () => {
+  const context = usePage();
+
+  it.each(Object.keys(KERR_SCENES))('%s', async (name) => {
+    const options = KERR_SCENES[name];
+    const expected = traceKerrScene(options);
+    const fates = await renderInPage(context.page, WIDTH, HEIGHT, { ...options, output: 'fate' });
+    expect(context.errors).toEqual([]);
+    const result = compareFates(fates, expectedFates(expected));
+    expect(result.interior, `pixels off any boundary differ: ${JSON.stringify(result.interiorPixels)}`).toBe(0);
+    expect(result.boundary / result.total).toBeLessThanOrEqual(MAX_BOUNDARY_FRACTION);
+    // No ray broken (white), none undecided where the JS twin decided.
+    for (let i = 0; i < WIDTH * HEIGHT; i++) expect(fates.data[i * 4] === 255 && fates.data[i * 4 + 2] === 255).toBe(false);
+
+    const directions = await renderInPage(context.page, WIDTH, HEIGHT, { ...options, output: 'direction' });
+    const angles = [];
+    expected.traces.forEach((t, i) => {
+      if (t.fate !== 'escaped' || fates.data[i * 4 + 2] !== 255) return;
+      const d = decodeDirection(...directions.data.subarray(i * 4, i * 4 + 4));
+      angles.push(Math.atan2(Math.hypot(...cross(d, t.direction)), dot(d, t.direction)));
+    });
+    angles.sort((a, b) => a - b);
+    expect(angles.length).toBeGreaterThan(WIDTH * HEIGHT * 0.2);
+    expect(percentile(angles, 0.5)).toBeLessThan(MAX_MEDIAN_ANGLE);
+    expect(percentile(angles, 0.99)).toBeLessThan(P99_ANGLE[name] ?? MAX_P99_ANGLE);
+
+    const shifts = await renderInPage(context.page, WIDTH, HEIGHT, { ...options, output: 'shift' });
+    const differences = [];
+    expected.traces.forEach((t, i) => {
+      const hit = t.crossings.find(inAnnulus(expected.scene.disk));
+      const shader = decodeShift(shifts.data[i * 4], shifts.data[i * 4 + 1], shifts.data[i * 4 + 2]);
+      if (!hit || !shader.crossed) return;
+      differences.push(Math.abs(shader.g - kerrDiskRedshift(hit.r, options.spin, t.xi, t.Ecam)));
+    });
+    differences.sort((a, b) => a - b);
+    if (!name.includes('axis')) expect(differences.length).toBeGreaterThan(WIDTH * HEIGHT * 0.05);
+    expect(percentile(differences, 0.5)).toBeLessThan(MAX_MEDIAN_SHIFT);
+    expect(percentile(differences, 0.99)).toBeLessThan(MAX_P99_SHIFT);
+  });
+});
