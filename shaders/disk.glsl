@@ -67,7 +67,13 @@ vec3 nearestToPlane(vec3 p, vec3 pn) {
 // ∝ T⁴ locally and ∝ g³ for beaming (I_ν/ν³ is invariant).
 vec3 diskEmission(vec3 p, vec3 rayDirection, float density) {
   float rho = length(p.xz);
+#ifdef KERR
+  // With a spin the temperature is given at 3 rs, the inner edge at rest: the
+  // same disk keeps its look, and the gas the spin lets closer in is hotter.
+  float T = uDiskTemperature * pow(rho / R_ISCO, -0.75);
+#else
   float T = uDiskTemperature * pow(rho / uDiskInner, -0.75);
+#endif
   float g = diskRedshift(p, rayDirection);
   float brightness = DISK_EMISSIVITY * pow(T / uDiskTemperature, 4.0);
 #ifdef EFFECT_BEAMING

@@ -88,17 +88,25 @@ March marchKerr(vec3 local) {
     float h = kerrStep(s);
     float drag;
     KerrRay next = kerrRk4(s, h, drag);
-    if (next.radial.x <= 0.0) {
+    // A crossing of the disk plane first, if the ray meets it before infinity; then infinity.
+    bool landing = false;
+    if (s.n.y * next.n.y < 0.0) {
+      float hc = kerrLand(s, h * s.n.y / (s.n.y - next.n.y), true);
+      float dragc;
+      KerrRay onPlane = kerrRk4(s, hc, dragc);
+      landing = onPlane.radial.x > 0.0;
+      if (landing) {
+        h = hc;
+        next = onPlane;
+        drag = dragc;
+        next.n.y = 0.0;  // exactly on it: the next step must not find this crossing again
+      }
+    }
+    if (!landing && next.radial.x <= 0.0) {
       KerrRay end = kerrRk4(s, kerrLand(s, -s.radial.x / s.radial.y, false), drag);
       m.fate = FATE_ESCAPED;
       m.direction = normalize(turnAboutAxis(end.n, phiDrag + drag));
       return m;
-    }
-    bool landing = s.n.y * next.n.y < 0.0;
-    if (landing) {
-      h = kerrLand(s, h * s.n.y / (s.n.y - next.n.y), true);
-      next = kerrRk4(s, h, drag);
-      next.n.y = 0.0;  // exactly on it: the next step must not find this crossing again
     }
     sweep += h * length(s.v);
 #ifdef PASS_GEOMETRY

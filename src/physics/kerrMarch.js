@@ -208,17 +208,22 @@ export function marchKerr(camera, local, rule, { maxSteps = rule.maxSteps } = {}
   for (let step = 1; step <= maxSteps; step++) {
     let h = kerrStep(s, k, rule);
     let next = kerrRk4(s, h, k);
-    if (next.s[0] <= 0) {
+    // A crossing of the disk plane first, if the ray meets it before infinity; then infinity.
+    let landing = false;
+    if (s[3] * next.s[3] < 0) {
+      const hc = kerrLand(s, (h * s[3]) / (s[3] - next.s[3]), k, 3, 6);
+      const onPlane = kerrRk4(s, hc, k);
+      landing = onPlane.s[0] > 0;
+      if (landing) {
+        [h, next] = [hc, onPlane];
+        next.s[3] = 0; // exactly on it: the next step must not find this crossing again
+      }
+    }
+    if (!landing && next.s[0] <= 0) {
       const end = kerrRk4(s, kerrLand(s, -s[0] / s[1], k, 0, 1), k);
       const direction = turnAboutAxis(end.s.slice(2, 5), drag + end.drag);
       const length = Math.hypot(...direction);
       return done('escaped', step, { direction: direction.map((x) => x / length) });
-    }
-    const landing = s[3] * next.s[3] < 0;
-    if (landing) {
-      h = kerrLand(s, (h * s[3]) / (s[3] - next.s[3]), k, 3, 6);
-      next = kerrRk4(s, h, k);
-      next.s[3] = 0; // exactly on it: the next step must not find this crossing again
     }
     sweep += h * Math.hypot(s[5], s[6], s[7]);
     s = next.s;
