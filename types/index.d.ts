@@ -1,9 +1,9 @@
 // Types of 'interstellar-black-hole': createBlackHole, its options and
 // handle, the errors, the option tables, and <black-hole-view>.
 
-import type { CameraMotion, CameraModel, DiskParameters, MovingCamera, PresetName, Quality, ResolvedQuality, ReadonlyVec3 } from './physics.js';
+import type { CameraMotion, CameraModel, DiskOptions, MovingCamera, PresetName, Quality, ResolvedQuality, ReadonlyVec3 } from './physics.js';
 
-export type { Camera, CameraModel, CameraMotion, DiskParameters, MovingCamera, PresetName, Quality, ReadonlyVec3 } from './physics.js';
+export type { Camera, CameraModel, CameraMotion, DiskOptions, DiskParameters, MovingCamera, PresetName, Quality, ReadonlyVec3 } from './physics.js';
 
 export type EffectName =
   | 'lensing'
@@ -26,7 +26,9 @@ export interface BlackHoleOptions {
   quality?: Quality;
   /** Switches to change; the rest keep their defaults (or current values in set()). */
   effects?: Partial<Effects>;
-  disk?: Partial<DiskParameters>;
+  disk?: Partial<DiskOptions>;
+  /** The hole's spin a/M in (−1, 1); negative: it turns against the disk. 0 (default): Schwarzschild, and none of the Kerr code is compiled. */
+  spin?: number;
   /** Seconds: a number freezes the disk's animation there, null runs the clock. */
   time?: number | null;
   /** Before the ACES tonemap, in (0, 1e6). */
@@ -50,7 +52,8 @@ export interface ResolvedOptions {
   camera: MovingCamera & { position: ReadonlyVec3; target: ReadonlyVec3; up: ReadonlyVec3; fov: number };
   quality: Quality;
   effects: Readonly<Effects>;
-  disk: Readonly<DiskParameters>;
+  disk: Readonly<DiskOptions>;
+  spin: number;
   time: number | null;
   exposure: number;
   output: Output;
@@ -184,6 +187,8 @@ export interface BlackHoleViewElement extends HTMLElement {
   exposure: number;
   time: number | null;
   diskOuter: number;
+  /** The hole's spin a/M in (−1, 1). */
+  spin: number;
   output: Output;
   pixelRatio: number | null;
   /** ms of GPU work per submission (frames that cost more are sliced); 0: whole frames. */

@@ -18,8 +18,12 @@ export interface DiskParameters {
   outer: number;
   /** Half-thickness of the volumetric slab, rs. */
   halfThickness: number;
-  /** Temperature at the inner edge, K. */
+  /** Temperature at the inner edge, K (with a spin: at 3 rs, the inner edge of a hole at rest). */
   temperature: number;
+}
+/** The disk as an option: inner null is the ISCO of the hole's spin (3 at spin 0). */
+export interface DiskOptions extends Omit<DiskParameters, 'inner'> {
+  inner: number | null;
 }
 export const DISK_DEFAULTS: Readonly<DiskParameters>;
 export const DISK_TIME_SCALE: number;
@@ -32,7 +36,8 @@ export const DISK_AXIS: ReadonlyVec3;
 
 // Quality presets (src/physics/presets.js)
 export type PresetName = 'seed' | 'draft' | 'default' | 'high' | 'reference';
-export type CameraModel = 'static' | 'coordinate';
+/** 'zamo': the locally non-rotating observer, the camera of a spinning hole (at spin 0 it is 'static'). */
+export type CameraModel = 'static' | 'coordinate' | 'zamo';
 export interface VerletRule {
   method?: 'verlet';
   stepFactor?: number;
@@ -197,7 +202,7 @@ export function decodeDirection(r: number, g: number, b: number, a: number): Vec
 export const SHIFT_RANGE: number;
 export function encodeShift(g: number, crossed: boolean): [number, number, number, number];
 export function decodeShift(r: number, g: number, b: number): { g: number; crossed: boolean };
-export function estimateSteps(camera: Camera, quality: Quality, disk: Partial<DiskParameters> | null, cols?: number, rows?: number): { mean: number; max: number };
+export function estimateSteps(camera: Camera, quality: Quality, disk: Partial<DiskOptions> | null, cols?: number, rows?: number, spin?: number): { mean: number; max: number };
 export function wavefronts(v: number, count: number, period?: number): { cx: number; cy: number; r: number; t: number }[];
 export function aberrate(thetaSource: number, beta: number): { theta: number; doppler: number };
 
@@ -231,9 +236,75 @@ export interface ResolvedScene {
   camera: ResolvedOptions['camera'] & { model: CameraModel };
   basis: { forward: Vec3; right: Vec3; up: Vec3 };
   r0: number;
-  /** null when the disk effect is off. */
+  spin: number;
+  /** The ZAMO camera's Kerr constants (kerrCamera); null at spin 0. */
+  kerr: KerrCamera | null;
+  /** The disk's geometry, its inner edge resolved. */
+  diskShape: Readonly<DiskParameters>;
+  /** diskShape, or null when the disk effect is off. */
   disk: Readonly<DiskParameters> | null;
   /** 1/√(1 − 1/r0): the static camera's share of every g. */
   observerFactorInv: number;
 }
 export function resolveScene(partial?: BlackHoleOptions, base?: ResolvedOptions): ResolvedScene;
+
+// A spinning (Kerr) hole (src/physics/kerr.js, kerrMarch.js, kerrRay.js).
+// spin = a/M in (−1, 1), a = spin·M; the spin axis is +y; Boyer–Lindquist
+// (r, θ, φ), θ from +y, φ from +x towards −z.
+export function kerrHorizons(spin: number): { outer: number; inner: number };
+export function kerrIscoRadii(spin: number): { prograde: number; retrograde: number };
+/** The disk's inner edge: the ISCO of gas orbiting along +y. */
+export function kerrDiskIsco(spin: number): number;
+export function kerrPhotonOrbitRadii(spin: number): { prograde: number; retrograde: number };
+/** The ZAMO at (r, θ): ω, ϖ, α. */
+export function zamo(r: number, theta: number, spin: number): { omega: number; varpi: number; alpha: number };
+export function keplerOmega(r: number, spin: number): number;
+export function visiblePhotonShell(spin: number, thetaO: number): [number, number];
+/** Bardeen's critical curve (the shadow's edge) seen from infinity at inclination θo: screen points in rs. */
+export function criticalCurve(spin: number, thetaO: number, points?: number): { alpha: number; beta: number; r: number; psi: number }[];
+export function boyerLindquist(position: ReadonlyVec3, spin: number): { r: number; theta: number; phi: number };
+export function renderPoint(r: number, theta: number, phi: number, spin: number): Vec3;
+export interface KerrCamera {
+  spin: number;
+  a: number;
+  r: number;
+  theta: number;
+  phi: number;
+  omega: number;
+  varpi: number;
+  alpha: number;
+  axisFactor: number;
+  sqrtSigma: number;
+  sqrtSigmaDelta: number;
+  axes: { r: Vec3; theta: Vec3; phi: Vec3 };
+  uHorizon: number;
+  uCapture: number;
+}
+/** The ZAMO camera at a renderer position (the Kerr march's constants). */
+export function kerrCamera(spin: number, position: ReadonlyVec3): KerrCamera;
+export interface KerrMarch {
+  fate: 'escaped' | 'horizon' | 'undecided';
+  steps: number;
+  /** Unit direction at infinity (escaped rays). */
+  direction?: Vec3;
+  crossings: { r: number; phi: number; point: Vec3; direction: Vec3 }[];
+  xi: number;
+  eta: number;
+  Ecam: number;
+  sweep: number;
+}
+/** The renderer's Kerr march (the GLSL twin's JS side) for the pixel direction `local` of the ZAMO camera. */
+export function marchKerr(camera: KerrCamera, local: ReadonlyVec3, rule: ResolvedQuality, options?: { maxSteps?: number }): KerrMarch;
+/** g = ν_camera/ν_gas for the disk's gas at BL radius r, for the photon (ξ, E_cam). */
+export function kerrDiskRedshift(r: number, spin: number, xi: number, Ecam: number, parts?: { gravitational?: boolean; doppler?: boolean }): number;
+/** The double-precision reference: adaptive Dormand–Prince in Mino time, from a ZAMO camera at (r0, θ0) along the tetrad direction n. */
+export function traceKerrRay(spin: number, r0: number, theta0: number, n: ReadonlyVec3, options?: { tolerance?: number; maxSteps?: number }): {
+  fate: 'escape' | 'capture' | 'undecided';
+  thetaInf: number | null;
+  phiInf: number | null;
+  crossings: { r: number; phi: number; g: number }[];
+  xi: number;
+  eta: number;
+  Ecam: number;
+  steps: number;
+};

@@ -5,7 +5,7 @@
 // attribute and what it accepts.
 
 import { DISK_DEFAULTS } from '../physics/constants.js';
-import { CAMERA_DEFAULTS } from '../physics/camera.js';
+import { CAMERA_DEFAULTS, CAMERA_MODELS } from '../physics/camera.js';
 import { ORBIT_DEFAULTS } from '../physics/orbit.js';
 import { PRESET_NAMES } from '../physics/presets.js';
 import { CAMERA_MOTIONS } from '../physics/motion.js';
@@ -30,7 +30,8 @@ export const ATTRIBUTE_TABLE = Object.freeze([
   { attribute: 'quality', property: 'quality', type: 'string', default: DEFAULT_OPTIONS.quality, values: PRESET_NAMES, description: 'Quality preset.' },
   { attribute: 'motion', property: 'motion', type: 'string', default: 'static', values: CAMERA_MOTIONS, description: 'How the camera moves: hovering (static), on a circular orbit either way, or falling in; play() runs it along its path.' },
   { attribute: 'time-scale', property: 'timeScale', type: 'number', default: 1, description: 'How fast play() runs the camera along its path, relative to the disk’s own clock.' },
-  { attribute: 'camera-model', property: 'cameraModel', type: 'string', default: null, values: ['static', 'coordinate'], description: 'Camera model; unset: the preset’s own (static, except for seed).' },
+  { attribute: 'camera-model', property: 'cameraModel', type: 'string', default: null, values: CAMERA_MODELS, description: 'Camera model; unset: the preset’s own (static, except for seed), and the ZAMO with a spin.' },
+  { attribute: 'spin', property: 'spin', type: 'number', default: DEFAULT_OPTIONS.spin, description: 'The hole’s spin a/M in (−1, 1); negative: it turns against the disk. 0 is a hole at rest (and compiles none of the Kerr code).' },
   { attribute: 'effects', property: 'effects', type: 'string', default: '', description: `Changes to the default effects: "-doppler -beaming", "none stars"; names: ${EFFECT_NAMES.join(', ')}.` },
   { attribute: 'exposure', property: 'exposure', type: 'number', default: DEFAULT_OPTIONS.exposure, description: 'Exposure before the tonemap.' },
   { attribute: 'time', property: 'time', type: 'number', default: null, description: 'Seconds: freezes the disk’s animation at that time; unset: the disk turns (still if the reader prefers reduced motion).' },
@@ -113,6 +114,7 @@ export function parseAttributes(element) {
       velocity: undefined,
     },
     quality: has('quality') ? get('quality') : DEFAULT_OPTIONS.quality,
+    spin: has('spin') ? number('spin', get('spin')) : DEFAULT_OPTIONS.spin,
     output: has('output') ? get('output') : DEFAULT_OPTIONS.output,
     exposure: has('exposure') ? number('exposure', get('exposure')) : DEFAULT_OPTIONS.exposure,
     time: has('time') ? number('time', get('time')) : null,

@@ -277,11 +277,11 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       f.quality.textContent = stats.quality;
       f.frame.textContent = `${stats.frameMs.toFixed(1)} ms`;
       f.gpu.textContent = stats.gpuMs === null ? 'no timer query' : `${stats.gpuMs.toFixed(2)} ms`;
-      const key = JSON.stringify([options.camera, options.quality, options.effects.disk]);
+      const key = JSON.stringify([options.camera, options.quality, options.effects.disk, options.spin]);
       if (key !== this.stepsKey && !this.moving) {
         this.stepsKey = key;
         const camera = { ...options.camera, model: stats.cameraModel };
-        const { mean, max } = estimateSteps(camera, options.quality, options.effects.disk ? options.disk : null);
+        const { mean, max } = estimateSteps(camera, options.quality, options.effects.disk ? options.disk : null, 16, 9, options.spin);
         f.steps.textContent = `${mean.toFixed(0)} mean, ${max} max`;
       }
     }

@@ -3,15 +3,18 @@
 
 import { cameraRay } from './camera.js';
 import { traceRay } from './integrator.js';
+import { kerrCamera, marchKerr } from './kerrMarch.js';
+import { resolveQuality } from './presets.js';
 
-/** { mean, max } steps per ray over a cols×rows grid of the camera's view. */
-export function estimateSteps(camera, quality, disk, cols = 16, rows = 9) {
+/** { mean, max } steps per ray over a cols×rows grid of the camera's view; with a spin, the Kerr march's (the ZAMO camera's). */
+export function estimateSteps(camera, quality, disk, cols = 16, rows = 9, spin = 0) {
   let sum = 0;
   let max = 0;
+  const kerr = spin === 0 ? null : { camera: kerrCamera(spin, camera.position), rule: resolveQuality(quality) };
   for (let y = 0; y < rows; y++) {
     for (let x = 0; x < cols; x++) {
-      const { origin, direction } = cameraRay(camera, cols, rows, x + 0.5, y + 0.5);
-      const { steps } = traceRay(origin, direction, { quality, disk });
+      const { origin, direction } = cameraRay(kerr ? { ...camera, model: 'zamo' } : camera, cols, rows, x + 0.5, y + 0.5);
+      const { steps } = kerr ? marchKerr(kerr.camera, direction, kerr.rule) : traceRay(origin, direction, { quality, disk });
       sum += steps;
       max = Math.max(max, steps);
     }

@@ -104,7 +104,8 @@ function marchRadial(p, v, record) {
 
 function resolveDisk(disk) {
   if (disk === null || disk === false) return null;
-  return { ...DISK_DEFAULTS, ...(disk || {}) };
+  const resolved = { ...DISK_DEFAULTS, ...(disk || {}) };
+  return { ...resolved, inner: resolved.inner ?? DISK_DEFAULTS.inner }; // null: the ISCO (of a hole at rest: this twin's)
 }
 
 /** The crossing of y = 0 between p and pn (linear in the step), or null. */
