@@ -31,7 +31,12 @@ const mounted = [];
 function setState(change) {
   Object.assign(state, change);
   writeState(state);
-  document.getElementById('hero-view').setAttribute('quality', state.quality);
+  const hero = document.getElementById('hero-view');
+  hero.setAttribute('quality', state.quality);
+  // 'seed' is Schwarzschild-only: with it the hero's hole is at rest, and the spin slider says so by being off.
+  hero.setAttribute('spin', state.quality === 'seed' ? 0 : state.spin);
+  const spin = document.querySelector('#controls input[name="spin"]');
+  if (spin) spin.disabled = state.quality === 'seed';
   // The shift section's renderer compiles only the shifts that are on.
   const off = ['doppler', 'beaming', 'gravitationalRedshift'].filter((name) => !state[name]);
   document.getElementById('shift-view').setAttribute('effects', off.map((name) => `-${name}`).join(' '));
