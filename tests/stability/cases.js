@@ -26,3 +26,21 @@ export const MOVING_CAMERAS = {
   'falling at r0 = 1.05, looking out': { camera: { position: [0, 0, 1.05], target: [0, 0.5, 5], motion: 'fall', fov: 120 } },
   'orbiting at r0 = 1.6, just outside the photon sphere': { camera: { position: orbitPosition(1.6, 89), motion: 'orbit', fov: 120 } },
 };
+
+/**
+ * A spinning hole's hard cases (issue 13): the near-extremal spin 0.998 and
+ * its frame dragging, cameras inside the ergosphere (r < 2M = 1 at the
+ * equator) and on or near the spin axis, rays grazing the prograde and
+ * retrograde photon orbits (the critical curve's ends edge-on: α = −1.055
+ * and 3.498 at r0 = ∞, looked at from r0 = 20 through 3°), inclinations 0° and 90°.
+ */
+export const KERR_CAMERAS = {
+  'spin 0.998, classic view': { spin: 0.998, camera: { position: orbitPosition(20, 85), fov: 60 } },
+  'spin 0.998, in the ergosphere (r = 0.69), looking at the hole': { spin: 0.998, camera: { position: orbitPosition(0.85, 88), fov: 120 } },
+  'spin 0.998, in the ergosphere, looking out along the dragging': { spin: 0.998, camera: { position: orbitPosition(0.85, 88), target: [-5, 0.3, 0], fov: 120 } },
+  'spin 0.9, on the axis, looking down it (0°)': { spin: 0.9, camera: { position: [0, 20, 0], up: [0, 0, -1], fov: 50 } },
+  'spin −0.998, 0.5° from the axis': { spin: -0.998, camera: { position: orbitPosition(15, 0.5, 30), fov: 60 } },
+  'spin 0.998, edge-on (90°)': { spin: 0.998, camera: { position: orbitPosition(20, 90), fov: 40 } },
+  'spin 0.998, grazing the prograde photon orbit': { spin: 0.998, camera: { position: orbitPosition(20, 90), target: [-1.055, 0, 0], fov: 3 } },
+  'spin 0.998, grazing the retrograde photon orbit': { spin: 0.998, camera: { position: orbitPosition(20, 90), target: [3.498, 0, 0], fov: 3 } },
+};

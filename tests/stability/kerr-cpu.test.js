@@ -1,0 +1,39 @@
+// The spinning hole's hard cases (tests/stability/cases.js, KERR_CAMERAS) on
+// the CPU: over a grid of each camera's pixels the Kerr march (the shader's
+// JS twin, 'default') stays finite, and its fate is the independent
+// reference's (traceKerrRay, adaptive Dormand–Prince) or undecided: a march
+// that runs out of steps says so instead of drawing a guess.
+
+import { describe, expect, it } from 'vitest';
+import { cameraRay } from '../../src/physics/camera.js';
+import { kerrCamera, marchKerr } from '../../src/physics/kerrMarch.js';
+import { traceKerrRay } from '../../src/physics/kerrRay.js';
+import { resolveScene } from '../../src/physics/scene.js';
+import { KERR_CAMERAS } from './cases.js';
+
+const [COLS, ROWS] = [16, 9];
+const FATES = { escaped: 'escape', horizon: 'capture', undecided: 'undecided' };
+const dot = (p, q) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+
+describe('Kerr hard cases: finite, and right or undecided', () => {
+  it.each(Object.keys(KERR_CAMERAS))('%s', (name) => {
+    const scene = resolveScene(KERR_CAMERAS[name]);
+    const camera = kerrCamera(scene.spin, scene.camera.position);
+    let wrong = 0;
+    let undecided = 0;
+    for (let y = 0; y < ROWS; y++) {
+      for (let x = 0; x < COLS; x++) {
+        const { direction } = cameraRay(scene.camera, COLS, ROWS, x + 0.5, y + 0.5);
+        const m = marchKerr(camera, direction, scene.quality);
+        if (m.fate === 'escaped') expect(m.direction.every(Number.isFinite), `${x},${y}`).toBe(true);
+        for (const c of m.crossings) expect(Number.isFinite(c.r) && c.direction.every(Number.isFinite), `${x},${y}`).toBe(true);
+        const n = [dot(direction, camera.axes.r), dot(direction, camera.axes.theta), dot(direction, camera.axes.phi)];
+        const exact = traceKerrRay(scene.spin, camera.r, camera.theta, n, { tolerance: 1e-10 });
+        if (FATES[m.fate] === 'undecided') undecided++;
+        else if (exact.fate !== 'undecided' && FATES[m.fate] !== exact.fate) wrong++;
+      }
+    }
+    expect(wrong).toBe(0);
+    expect(undecided).toBeLessThanOrEqual(2); // measured: none
+  });
+});
