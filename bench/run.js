@@ -17,7 +17,8 @@ import { startServer } from '../tests/browser/server.js';
 import { PRESET_NAMES } from '../src/physics/presets.js';
 import { EFFECT_NAMES } from '../src/physics/scene.js';
 import { measureAccuracy } from './accuracy.js';
-import { BENCH_SCENES, BENCH_SIZE, FRAME_COST_SIZE, FRAME_COST_VARIANTS, MOVING_VARIANTS } from './scenes.js';
+import { measureKerrAccuracy } from './kerr.js';
+import { BENCH_SCENES, BENCH_SIZE, FRAME_COST_SIZE, FRAME_COST_VARIANTS, KERR_PRESETS, KERR_SPINS, MOVING_VARIANTS } from './scenes.js';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 7);
 const GRID = { width: 64, height: 36 };
@@ -88,6 +89,32 @@ for (const [name, times] of Object.entries(movingTimes)) {
   process.stderr.write(`  full scene, camera ${name}: ${results.moving[name].frameMs.toFixed(1)} ms\n`);
 }
 for (const m of Object.values(results.moving)) m.ratio = m.frameMs / results.moving['at rest'].frameMs;
+
+// A spinning hole: the full scene at each plane preset with spins 0, 0.9 and
+// 0.998, one frame of each in turn (median of 2·FRAMES + 1), its time against
+// the same preset at spin 0 from the same rounds; and the Kerr march's errors
+// against the reference (bench/kerr.js) on the CPU grid.
+results.kerr = { frames: {}, accuracy: {} };
+const kerrVariants = KERR_PRESETS.flatMap((quality) => KERR_SPINS.map((spin) => ({ quality, spin, name: `${quality}, spin ${spin}` })));
+const kerrTimes = Object.fromEntries(kerrVariants.map((v) => [v.name, []]));
+for (let round = 0; round < 2 * FRAMES + 1; round++) {
+  for (const v of kerrVariants) {
+    const one = await page.evaluate((w, h, o) => window.timeScene(w, h, o, 1), BENCH_SIZE.width, BENCH_SIZE.height, { ...fullScene, quality: v.quality, spin: v.spin });
+    kerrTimes[v.name].push(one.median);
+  }
+}
+for (const v of kerrVariants) {
+  const sorted = [...kerrTimes[v.name]].sort((a, b) => a - b);
+  results.kerr.frames[v.name] = { quality: v.quality, spin: v.spin, frameMs: sorted[Math.floor(sorted.length / 2)], frameTimes: kerrTimes[v.name] };
+}
+for (const v of kerrVariants) {
+  const entry = results.kerr.frames[v.name];
+  entry.ratio = entry.frameMs / results.kerr.frames[`${v.quality}, spin 0`].frameMs;
+  process.stderr.write(`  full scene, ${v.name}: ${entry.frameMs.toFixed(1)} ms (× ${entry.ratio.toFixed(2)})\n`);
+}
+for (const spin of KERR_SPINS.filter((s) => s !== 0)) {
+  results.kerr.accuracy[spin] = measureKerrAccuracy(BENCH_SCENES['full disk, r0 = 20'], spin, [...KERR_PRESETS, 'reference'], { width: 32, height: 18 });
+}
 
 // What a frame costs, drawn each way the renderer can, at 960×540: one frame
 // of each variant per round, so that the machine's noise hits them alike.
@@ -165,6 +192,19 @@ lines.push(
     const passes = m.geometryPasses === undefined ? '' : `${(m.geometryPasses / rounds).toFixed(2)} / ${(m.shadingPasses / rounds).toFixed(2)}`;
     return `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(3)} | ${m.floorRatio.toFixed(1)} | ${passes} |`;
   }),
+);
+lines.push(
+  '',
+  `A spinning hole, the full scene (one frame of each in turn, median of ${2 * FRAMES + 1}; × spin 0: against the same preset at spin 0 in the same rounds). Errors: the Kerr march on a 32×18 grid against the double-precision reference, median / 99th percentile:`,
+  '',
+  '| preset | spin | ms/frame | × spin 0 | steps mean / max | sky error (rad) | 1st crossing r (rel.) |',
+  '| --- | ---: | ---: | ---: | ---: | ---: | ---: |',
+  ...[...KERR_PRESETS, 'reference'].flatMap((quality) => KERR_SPINS.filter((s) => s !== 0).map((spin) => {
+    const frame = results.kerr.frames[`${quality}, spin ${spin}`];
+    const a = results.kerr.accuracy[spin][quality];
+    const time = frame ? `${frame.frameMs.toFixed(1)} | ${frame.ratio.toFixed(2)}` : '– | –';
+    return `| ${quality} | ${spin} | ${time} | ${a.steps.mean.toFixed(0)} / ${a.steps.max} | ${e(a.sky.median)} / ${e(a.sky.p99)} | ${e(a.crossing.median)} / ${e(a.crossing.p99)} |`;
+  })),
 );
 const table = lines.join('\n');
 console.log(table);

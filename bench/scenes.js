@@ -41,3 +41,7 @@ export const FRAME_COST_VARIANTS = {
   'split, camera at rest, antialiased': { patch: { antialias: true }, mode: 'still' },
   'cost floor (a pass reading the same targets)': { floor: true },
 };
+
+/** The Kerr rows: each plane preset fast enough to time, at spin 0 (the reference frame), 0.9 and 0.998. */
+export const KERR_PRESETS = ['draft', 'default', 'high'];
+export const KERR_SPINS = [0, 0.9, 0.998];

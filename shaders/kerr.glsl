@@ -2,6 +2,7 @@
 // src/physics/kerrMarch.js, which argues the formulation and is tested
 // against the exact reference. In Mino time λ: u = 1/r with the polynomial
 // u″ = R̃′(u)/2, the point n̂ on the unit sphere with n̂″ = −|n̂′|² n̂ + a² n_y (ŷ − n_y n̂)
+// (|n̂′|² = η + ξ² + a² n_y², from the constants)
 // (no pole), and the frame dragging as a quadrature φ_d about ŷ. A step
 // lands on each crossing of the disk plane (n_y = 0) and on u = 0 (infinity).
 
@@ -11,10 +12,10 @@ vec2 kerrRadialRate(vec2 q) {
   return vec2(q.y, u * (2.0 * gKerr.c - gKerr.k + u * (3.0 * MASS * gKerr.k + 2.0 * u * (gKerr.c * gKerr.c - a * a * gKerr.k))));
 }
 
-// ds/dλ (twin: kerrRates).
+// ds/dλ (twin: kerrRates); |n̂′|² from the photon's constants, η + ξ² + a² n_y².
 KerrRay kerrRates(KerrRay s) {
   float pull = uKerrA * uKerrA * s.n.y;
-  vec3 accel = -dot(s.v, s.v) * s.n + pull * (vec3(0.0, 1.0, 0.0) - s.n.y * s.n);
+  vec3 accel = -(gKerr.eta + gKerr.xi * gKerr.xi + pull * s.n.y) * s.n + pull * (vec3(0.0, 1.0, 0.0) - s.n.y * s.n);
   return KerrRay(kerrRadialRate(s.radial), s.v, accel);
 }
 

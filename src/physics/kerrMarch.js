@@ -13,7 +13,11 @@
 // The polar motion, θ″ = Θ′(θ)/2 with dφ/dλ = ξ/sin²θ + dragging, is that of
 // a point n̂ on the unit sphere in the potential a² sin²θ/2:
 //   n̂″ = −|n̂′|² n̂ + a² n_y (ŷ − n_y n̂),
-// integrated in Cartesian components: no pole (in θ, a ray passing near the
+// with |n̂′|² = Θ + ξ²/sin²θ = η + ξ² + a² n_y² taken from the constants, not
+// from the state (so that at spin 0 it is the linear oscillator n̂″ = −b² n̂:
+// with the state's own |n̂′|² RK4's errors feed back into the frequency, and
+// the sky came out 25× less accurate at 'default', measured on the bench's
+// grid), integrated in Cartesian components: no pole (in θ, a ray passing near the
 // axis meets θ″ ∝ ξ²/sin³θ, and the first version of this march, in θ, lost
 // such rays: 2 rad off in the sky at 'high'), the disk plane is n_y = 0, no
 // sine or cosine is taken per step, and at spin 0 it is the plane march's great
@@ -85,9 +89,9 @@ export function kerrConstants(camera, photon) {
 }
 
 /** ds/dλ = (w, u″, n̂′, n̂″) (twin: kerrRates). */
-export function kerrRates([u, w, nx, ny, nz, vx, vy, vz], { a, c, K }) {
+export function kerrRates([u, w, nx, ny, nz, vx, vy, vz], { a, xi, eta, c, K }) {
   const accelU = u * (2 * c - K + u * (3 * M * K + 2 * u * (c * c - a * a * K)));
-  const speed2 = vx * vx + vy * vy + vz * vz;
+  const speed2 = eta + xi * xi + a * a * ny * ny; // |n̂′|² = Θ + ξ²/sin²θ, by the constants: not the state's own
   const pull = a * a * ny;
   return [w, accelU, vx, vy, vz, -speed2 * nx - pull * ny * nx, -speed2 * ny + pull * (1 - ny * ny), -speed2 * nz - pull * ny * nz];
 }

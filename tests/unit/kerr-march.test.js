@@ -35,10 +35,10 @@ function march(ray, rule) {
 
 /** Measured worst (×δ over all rays; and over rays with δ ≥ 0.01) of sky angle, relative crossing radius, g. */
 const BOUNDS = {
-  draft: { dirWeighted: 2.5e-3, rWeighted: 2.5e-3, gWeighted: 5e-5, dir: 5e-3, r: 1.1e-2, g: 4e-4 }, // measured 9.9e-4, 9e-4, 1.9e-5; 2e-3, 4.3e-3, 1.6e-4
-  default: { dirWeighted: 1.8e-4, rWeighted: 2.5e-3, gWeighted: 4e-6, dir: 3.3e-4, r: 2.5e-3, g: 3.3e-5 }, // 7.1e-5, 1e-3, 1.5e-6; 1.3e-4, 1e-3, 1.3e-5
-  high: { dirWeighted: 1.5e-5, rWeighted: 2.2e-4, gWeighted: 3.5e-7, dir: 2.5e-5, r: 3.3e-4, g: 3e-6 }, // 6.1e-6, 8.8e-5, 1.4e-7; 1e-5, 1.3e-4, 1.2e-6
-  reference: { dirWeighted: 5e-8, rWeighted: 5.5e-8, gWeighted: 1e-10, dir: 6.5e-8, r: 8e-8, g: 1e-9 }, // 2.1e-8, 2.2e-8, 3.6e-11; 2.6e-8, 3.3e-8, 3e-10
+  draft: { dirWeighted: 1e-4, rWeighted: 1.2e-3, gWeighted: 4.5e-6, dir: 3.3e-4, r: 2.5e-3, g: 5e-5 }, // measured 4.1e-5, 4.5e-4, 1.8e-6; 1.3e-4, 1e-3, 2e-5
+  default: { dirWeighted: 6.5e-6, rWeighted: 7e-5, gWeighted: 2.8e-7, dir: 2e-5, r: 1.7e-4, g: 3.3e-6 }, // 2.6e-6, 2.8e-5, 1.1e-7; 8.1e-6, 6.6e-5, 1.3e-6
+  high: { dirWeighted: 5.3e-7, rWeighted: 5.8e-6, gWeighted: 2.2e-8, dir: 1.6e-6, r: 1.4e-5, g: 2.8e-7 }, // 2.1e-7, 2.3e-6, 8.9e-9; 6.5e-7, 5.4e-6, 1.1e-7
+  reference: { dirWeighted: 5.3e-8, rWeighted: 1.4e-9, gWeighted: 5.3e-12, dir: 5.3e-8, r: 3.3e-9, g: 6.5e-11 }, // 2.1e-8, 5.5e-10, 2.1e-12; 2.1e-8, 1.3e-9, 2.6e-11
 };
 
 describe('the Kerr march against the exact rays', () => {
