@@ -1,7 +1,8 @@
 // Figure: what accuracy costs in steps. Log–log: mean steps per ray against
 // the worst error of the sky direction, for the seed's Verlet march and for
 // RK4 in the ray's plane over a sweep of step factors, with each preset
-// marked and the current one ringed. Numbers from figures/accuracyData.js.
+// marked and the current one ringed, and the Kerr march's sweep at spin
+// 0.998 (§8). Numbers from figures/accuracyData.js.
 
 import { accuracyCurves } from './accuracyData.js';
 import { logScale, pathData, svgEl } from './svg.js';
@@ -9,7 +10,7 @@ import { logScale, pathData, svgEl } from './svg.js';
 const W = 560;
 const H = 340;
 const M = { left: 64, right: 16, top: 16, bottom: 44 };
-const COLORS = { verlet: '#ff8a5c', plane: '#7cc7ff' };
+const COLORS = { verlet: '#ff8a5c', plane: '#7cc7ff', kerr: '#c9a3ff' };
 
 export function mount(element, state) {
   const data = accuracyCurves(); // ~30 ms, once: the physics does not change with the state
@@ -34,8 +35,10 @@ export function mount(element, state) {
     'worst sky error (rad)';
   for (const [method, curve] of Object.entries(data.curves)) {
     svgEl('path', { d: pathData(curve.points.map((p) => [x(p.steps), y(p.error)])), class: 'curve', stroke: COLORS[method] }, svg);
-    const last = curve.points[0];
-    svgEl('text', { x: x(last.steps) + 6, y: y(last.error) - 6, fill: COLORS[method], class: 'curve-label' }, svg).textContent = curve.label;
+    // The Kerr curve runs just below the plane march's: its label goes under its middle point, clear of the other.
+    const at = method === 'kerr' ? curve.points[3] : curve.points[0];
+    const below = method === 'kerr';
+    svgEl('text', { x: x(at.steps) + 6, y: y(at.error) + (below ? 18 : -6), fill: COLORS[method], class: 'curve-label' }, svg).textContent = curve.label;
   }
   const markers = {};
   for (const [name, p] of Object.entries(data.presets)) {

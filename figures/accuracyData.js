@@ -6,7 +6,10 @@
 import { B_CRIT } from '../src/physics/constants.js';
 import { exactRay } from '../src/physics/exact.js';
 import { traceRay } from '../src/physics/integrator.js';
-import { QUALITY_PRESETS } from '../src/physics/presets.js';
+import { QUALITY_PRESETS, resolveQuality } from '../src/physics/presets.js';
+import { renderPoint, skyDirection, sphericalPhotonOrbit, kerrPhotonOrbitRadii, zamo } from '../src/physics/kerr.js';
+import { kerrCamera, marchKerr } from '../src/physics/kerrMarch.js';
+import { traceKerrRay } from '../src/physics/kerrRay.js';
 
 const R0 = 20;
 const B_OVER_BC = [1.05, 1.1, 1.3, 1.6, 2, 3, 5, 7];
@@ -38,12 +41,62 @@ export function measureRule(rule, rays = fan()) {
   return { steps: steps / rays.length, error: Math.max(error, 1e-16) };
 }
 
-/** Every sweep's curve and every preset's point. */
+/**
+ * The spinning hole's fan (section 8): from a ZAMO camera at r0 = 20 in the
+ * disk's plane, rays in that plane with ξ the same multiples of the critical
+ * ξ of each sense (with the spin and against it), where the camera can see
+ * them (|n_φ| < 1), each with its direction at infinity from the reference
+ * (kerrRay.js at 1e-13). From 1.6 times critical only: closer in, a ray by
+ * this hole winds so often that the reference itself is only good to 1e-4
+ * (its answers at 1e-12 and 1e-13 differ by that at 1.05).
+ */
+const KERR_RATIOS = B_OVER_BC.filter((ratio) => ratio >= 1.6);
+export const KERR_SPIN = 0.998;
+function kerrFan() {
+  const spin = KERR_SPIN;
+  const camera = kerrCamera(spin, renderPoint(R0, Math.PI / 2, 0, spin));
+  const { omega, varpi, alpha } = zamo(R0, Math.PI / 2, spin);
+  const radii = kerrPhotonOrbitRadii(spin);
+  const rays = [];
+  for (const r of [radii.prograde, radii.retrograde]) {
+    const critical = sphericalPhotonOrbit(r, spin).xi;
+    for (const ratio of KERR_RATIOS) {
+      const xi = ratio * critical;
+      const nphi = (-xi * alpha) / (varpi * (1 - omega * xi));
+      if (!(Math.abs(nphi) < 0.999)) continue;
+      const n = [-Math.sqrt(1 - nphi * nphi), 0, nphi];
+      const exact = traceKerrRay(spin, R0, Math.PI / 2, n, { tolerance: 1e-13 });
+      const local = [0, 1, 2].map((i) => n[0] * camera.axes.r[i] + n[2] * camera.axes.phi[i]);
+      rays.push({ local, sky: skyDirection(exact.thetaInf, exact.phiInf) });
+    }
+  }
+  return { camera, rays };
+}
+
+/** { steps, error } of the Kerr march with one step rule over the spinning fan. */
+export function measureKerrRule(rule, { camera, rays } = kerrFan()) {
+  let steps = 0;
+  let error = 0;
+  const resolved = resolveQuality(rule);
+  for (const ray of rays) {
+    const m = marchKerr(camera, ray.local, resolved);
+    steps += m.steps;
+    const d = m.direction;
+    const s = ray.sky;
+    const cross = Math.hypot(d[1] * s[2] - d[2] * s[1], d[2] * s[0] - d[0] * s[2], d[0] * s[1] - d[1] * s[0]);
+    error = Math.max(error, Math.atan2(cross, d[0] * s[0] + d[1] * s[1] + d[2] * s[2]));
+  }
+  return { steps: steps / rays.length, error: Math.max(error, 1e-16) };
+}
+
+/** Every sweep's curve (the two Schwarzschild marches, and the Kerr march at spin 0.998) and every preset's point. */
 export function accuracyCurves() {
   const rays = fan();
   const curves = Object.fromEntries(
     Object.entries(SWEEPS).map(([method, sweep]) => [method, { label: sweep.label, points: sweep.factors.map((k) => measureRule(sweep.rule(k), rays)) }]),
   );
+  const spinning = kerrFan();
+  curves.kerr = { label: `Kerr march, spin ${KERR_SPIN}`, points: SWEEPS.plane.factors.map((k) => measureKerrRule(SWEEPS.plane.rule(k), spinning)) };
   const presets = Object.fromEntries(Object.keys(QUALITY_PRESETS).map((name) => [name, { method: QUALITY_PRESETS[name].method, ...measureRule(name, rays) }]));
   return { curves, presets };
 }

@@ -259,6 +259,8 @@ export function kerrPhotonOrbitRadii(spin: number): { prograde: number; retrogra
 /** The ZAMO at (r, θ): ω, ϖ, α. */
 export function zamo(r: number, theta: number, spin: number): { omega: number; varpi: number; alpha: number };
 export function keplerOmega(r: number, spin: number): number;
+/** The circular orbit's speed through the ZAMO's frame at r, in c. */
+export function circularOrbitSpeed(r: number, spin: number): number;
 export function visiblePhotonShell(spin: number, thetaO: number): [number, number];
 /** Bardeen's critical curve (the shadow's edge) seen from infinity at inclination θo: screen points in rs. */
 export function criticalCurve(spin: number, thetaO: number, points?: number): { alpha: number; beta: number; r: number; psi: number }[];

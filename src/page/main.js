@@ -19,6 +19,8 @@ import * as shadowSizeFigure from '../../figures/shadowSize.js';
 import * as rayPlaneFigure from '../../figures/rayPlane.js';
 import * as diskShiftsFigure from '../../figures/diskShifts.js';
 import * as shadowMotionFigure from '../../figures/shadowMotion.js';
+import * as kerrShadowFigure from '../../figures/kerrShadow.js';
+import * as kerrOrbitsFigure from '../../figures/kerrOrbits.js';
 import { fillNumbers } from './numbers.js';
 import { keepSvgTextReadable, scaleSvgText } from './svgText.js';
 import { measurePresetCosts } from './measureCost.js';
@@ -104,6 +106,8 @@ mountWhenVisible(document.getElementById('figure-ray-plane-plot'), rayPlaneFigur
 mountWhenVisible(document.getElementById('figure-disk-shifts-plot'), diskShiftsFigure);
 mountWhenVisible(document.getElementById('figure-disk-map-plot'), diskMapFigure);
 mountWhenVisible(document.getElementById('figure-shadow-motion-plot'), shadowMotionFigure);
+mountWhenVisible(document.getElementById('figure-kerr-orbits-plot'), kerrOrbitsFigure);
+mountWhenVisible(document.getElementById('figure-kerr-shadow-plot'), kerrShadowFigure);
 mountWhenVisible(document.getElementById('figure-accuracy-plot'), accuracyFigure);
 const button = document.getElementById('measure-cost');
 button.addEventListener('click', () => measure(button));

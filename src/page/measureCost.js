@@ -11,11 +11,14 @@ import { orbitPosition } from '../physics/orbit.js';
 const nextFrame = () => new Promise((resolve) => requestAnimationFrame(resolve));
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
+/** The spinning rows: the default preset with these spins, after the presets (issue 13's cost). */
+export const COST_SPINS = [0.9, 0.998];
+
 /**
- * { preset: { ms (camera moving), stillMs (camera at rest), source: 'gpu timer' | 'frame time', path } }
- * for every preset, one at a time.
+ * { row: { ms (camera moving), stillMs (camera at rest), source: 'gpu timer' | 'frame time', path } }
+ * for every preset, then for 'default' at each of `spins` ('default, spin 0.9'), one at a time.
  */
-export async function measurePresetCosts({ width = 320, height = 180, frames = 5, presets = PRESET_NAMES, onResult } = {}) {
+export async function measurePresetCosts({ width = 320, height = 180, frames = 5, presets = PRESET_NAMES, spins = COST_SPINS, onResult } = {}) {
   const canvas = Object.assign(document.createElement('canvas'), { width, height });
   const position = orbitPosition(20, 85);
   const renderer = createBlackHole(canvas, { time: 4, camera: { position } });
@@ -30,9 +33,10 @@ export async function measurePresetCosts({ width = 320, height = 180, frames = 5
     renderer.render();
     return { cpu: renderer.stats.frameMs, gpu: renderer.stats.gpuMs };
   };
+  const rows = [...presets.map((quality) => ({ name: quality, quality, spin: 0 })), ...spins.map((spin) => ({ name: `default, spin ${spin}`, quality: 'default', spin }))];
   try {
-    for (const quality of presets) {
-      renderer.set({ quality });
+    for (const { name, quality, spin } of rows) {
+      renderer.set({ quality, spin });
       await renderer.ready;
       renderer.render(); // warms the programs up; not counted
       const sample = { moving: { cpu: [], gpu: [] }, still: { cpu: [], gpu: [] } };
@@ -45,8 +49,8 @@ export async function measurePresetCosts({ width = 320, height = 180, frames = 5
       }
       const gpu = sample.moving.gpu.length >= 2 && sample.still.gpu.length >= 2;
       const pick = (kind) => median(gpu ? sample[kind].gpu : sample[kind].cpu);
-      results[quality] = { ms: pick('moving'), stillMs: pick('still'), source: gpu ? 'gpu timer' : 'frame time', path: renderer.stats.path };
-      onResult?.(quality, results[quality]);
+      results[name] = { ms: pick('moving'), stillMs: pick('still'), source: gpu ? 'gpu timer' : 'frame time', path: renderer.stats.path };
+      onResult?.(name, results[name]);
     }
   } finally {
     renderer.dispose();

@@ -8,6 +8,8 @@ import { shadowAngularRadius } from '../physics/shadow.js';
 import { fallSpeed, movingShadowRadius } from '../physics/motion.js';
 import { coordinateExcess } from '../../figures/shadowSizeData.js';
 import { orbitalSpeed } from '../physics/redshift.js';
+import { circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii } from '../physics/kerr.js';
+import { shadowEdge } from '../../figures/kerrShadowData.js';
 
 const DEG = 180 / Math.PI;
 const HERO_R0 = 20;
@@ -31,6 +33,20 @@ export const NUMBERS = {
   'fall-shadow-12': () => (fallingShadow(1.2) * DEG).toFixed(0),
   'contrast-map': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination).toFixed(0),
   'contrast-map-bolometric': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination, 4).toFixed(0),
+  // A spinning hole (§8), at the spins the text names.
+  'kerr-horizon-0998': () => kerrHorizons(0.998).outer.toFixed(2),
+  'kerr-isco-09': () => kerrDiskIsco(0.9).toFixed(2),
+  'kerr-isco-0998': () => kerrDiskIsco(0.998).toFixed(2),
+  'kerr-isco-against-0998': () => kerrDiskIsco(-0.998).toFixed(2),
+  'kerr-photon-with-0998': () => kerrPhotonOrbitRadii(0.998).prograde.toFixed(2),
+  'kerr-photon-against-0998': () => kerrPhotonOrbitRadii(0.998).retrograde.toFixed(2),
+  'kerr-isco-speed-09': () => circularOrbitSpeed(kerrDiskIsco(0.9), 0.9).toFixed(2),
+  'kerr-isco-speed-0998': () => circularOrbitSpeed(kerrDiskIsco(0.998), 0.998).toFixed(2),
+  'kerr-shadow-left-0998': () => shadowEdge(0.998, 90).left.toFixed(2),
+  'kerr-shadow-right-0998': () => shadowEdge(0.998, 90).right.toFixed(2),
+  'kerr-shadow-shift-0998': () => shadowEdge(0.998, 90).shift.toFixed(2),
+  'kerr-shadow-radius-0': () => shadowEdge(0, 90).right.toFixed(2),
+  'kerr-spin': (state) => (state.spin ?? 0).toFixed(3),
 };
 
 /** Fills every [data-number] under `root`; an unknown name is an error, not a blank. */

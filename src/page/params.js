@@ -15,6 +15,7 @@ export const PARAMETERS = [
   { name: 'b', label: 'Impact parameter b/bc', type: 'range', default: 1.05, min: 0.2, max: 2.5, step: 0.01, fineStep: 0.0005, fineWithin: 0.05, unit: 'bc', group: 'impact-controls' },
   { name: 'height', label: 'Camera height above the disk', type: 'range', default: 1.2, min: 0.2, max: 4, step: 0.1, fineStep: 0.1, fineWithin: 0, unit: 'rs', group: 'side-controls' },
   { name: 'v', label: 'Source speed v/c', type: 'range', default: 0.5, min: 0, max: 0.95, step: 0.01, fineStep: 0.01, fineWithin: 0, unit: 'c', group: 'doppler-controls' },
+  { name: 'kerrInclination', label: 'Inclination of the view (90° is edge on)', type: 'range', default: 90, min: 5, max: 90, step: 1, fineStep: 1, fineWithin: 0, unit: '°', group: 'kerr-shadow-controls' },
   { name: 'inclination', label: 'Camera inclination from the disk’s axis (90° is edge on)', type: 'range', default: 70, min: 5, max: 89, step: 1, fineStep: 1, fineWithin: 0, unit: '°', group: 'disk-map-controls' },
   // The main renderer's camera, set by orbiting it (no control of its own): in the URL so a view can be shared.
   { name: 'distance', label: 'Camera distance', type: 'range', default: ORBIT_DEFAULTS.distance, ...ORBIT_LIMITS.distance, group: null },

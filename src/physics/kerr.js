@@ -196,3 +196,13 @@ export function zamoAxes(theta, phi) {
   const [st, ct, sp, cp] = [Math.sin(theta), Math.cos(theta), Math.sin(phi), Math.cos(phi)];
   return { r: [st * cp, ct, -st * sp], theta: [ct * cp, -st, -ct * sp], phi: [-sp, 0, -cp] };
 }
+
+/**
+ * The speed v (in c) of gas on the circular equatorial orbit at r (angular
+ * momentum along +y) through the ZAMO's frame there, ϖ(Ω − ω)/α; at spin 0
+ * the static observer's √(M/(r − 2M)).
+ */
+export function circularOrbitSpeed(r, spin) {
+  const { omega, varpi, alpha } = zamo(r, Math.PI / 2, spin);
+  return (varpi * (keplerOmega(r, spin) - omega)) / alpha;
+}

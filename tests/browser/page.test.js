@@ -32,12 +32,12 @@ describe('the article page', () => {
         current: el.querySelector('.preset.current')?.dataset.preset,
       }));
       expect(accuracy.svg).not.toMatch(/NaN|Infinity/);
-      expect(accuracy.curves).toBe(2);
+      expect(accuracy.curves).toBe(3); // Verlet, the plane march, the Kerr march
       expect(accuracy.presets).toEqual(['seed', 'draft', 'default', 'high', 'reference']);
       expect(accuracy.current).toBe('high');
 
       await page.evaluate(() => document.getElementById('figure-cost').scrollIntoView());
-      await page.waitForFunction(() => document.querySelectorAll('#figure-cost-plot .bar').length === 5, { timeout: 90000 });
+      await page.waitForFunction(() => document.querySelectorAll('#figure-cost-plot .bar').length === 7, { timeout: 90000 });
       const cost = await page.$eval('#figure-cost-plot', (el) => ({ svg: el.innerHTML, current: el.querySelector('.bar.current')?.dataset.preset }));
       expect(cost.svg).not.toMatch(/NaN|Infinity/);
       expect(cost.current).toBe('high');
