@@ -35,10 +35,10 @@ export function mount(element, state) {
     'worst sky error (rad)';
   for (const [method, curve] of Object.entries(data.curves)) {
     svgEl('path', { d: pathData(curve.points.map((p) => [x(p.steps), y(p.error)])), class: 'curve', stroke: COLORS[method] }, svg);
-    // The Kerr curve runs just below the plane march's: its label goes under its middle point, clear of the other.
-    const at = method === 'kerr' ? curve.points[3] : curve.points[0];
-    const below = method === 'kerr';
-    svgEl('text', { x: x(at.steps) + 6, y: y(at.error) + (below ? 18 : -6), fill: COLORS[method], class: 'curve-label' }, svg).textContent = curve.label;
+    // The Kerr curve runs just below the plane march's, so its label sits in the empty lower left, in its colour.
+    const last = curve.points[0];
+    const label = method === 'kerr' ? { x: M.left + 10, y: y(1e-8) } : { x: x(last.steps) + 6, y: y(last.error) - 6 };
+    svgEl('text', { ...label, fill: COLORS[method], class: 'curve-label' }, svg).textContent = curve.label;
   }
   const markers = {};
   for (const [name, p] of Object.entries(data.presets)) {

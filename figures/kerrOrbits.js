@@ -8,16 +8,18 @@ import { orbitCurves, orbitRadii } from './kerrOrbitsData.js';
 import { pathData, svgEl } from './svg.js';
 
 const W = 560;
-const H = 340;
-const M = { left: 48, right: 16, top: 16, bottom: 44 };
+const H = 380;
+// The legend goes under the axis (on a phone its letters are too large for any gap between the curves).
+const M = { left: 48, right: 16, top: 16, bottom: 84 };
 const R_MAX = 5;
 const CURVES = {
-  iscoWith: { label: 'ISCO, with the disk', color: '#ff8a5c', thick: true },
-  iscoAgainst: { label: 'ISCO, against', color: '#ff8a5c', thick: false },
-  photonWith: { label: 'photon orbit, with', color: '#ffd27a', thick: true },
-  photonAgainst: { label: 'photon orbit, against', color: '#ffd27a', thick: false },
-  horizon: { label: 'horizon', color: '#9aa7b8', thick: true },
+  iscoWith: { color: '#ff8a5c', thick: true },
+  iscoAgainst: { color: '#ff8a5c', thick: false },
+  photonWith: { color: '#ffd27a', thick: true },
+  photonAgainst: { color: '#ffd27a', thick: false },
+  horizon: { color: '#9aa7b8', thick: true },
 };
+const KEY = [['ISCO', '#ff8a5c'], ['photon orbit', '#ffd27a'], ['horizon', '#9aa7b8']];
 
 export function mount(element, state) {
   const curves = orbitCurves();
@@ -34,13 +36,16 @@ export function mount(element, state) {
     svgEl('line', { x1: x(s), x2: x(s), y1: M.top, y2: H - M.bottom, class: 'grid' }, axes);
     svgEl('text', { x: x(s), y: H - M.bottom + 16, 'text-anchor': 'middle' }, axes).textContent = s.toFixed(1);
   }
-  svgEl('text', { x: (M.left + W - M.right) / 2, y: H - 8, 'text-anchor': 'middle' }, axes).textContent = 'spin a/M (negative: the hole turns against the disk)';
+  svgEl('text', { x: (M.left + W - M.right) / 2, y: H - M.bottom + 34, 'text-anchor': 'middle' }, axes).textContent = 'spin a/M (negative: against the disk)';
   svgEl('text', { x: 14, y: (M.top + H - M.bottom) / 2, transform: `rotate(-90 14 ${(M.top + H - M.bottom) / 2})`, 'text-anchor': 'middle' }, axes).textContent = 'radius (rs)';
-  const legend = svgEl('text', { x: M.left + 8, y: M.top + 4, class: 'curve-label' }, svg);
   for (const [key, c] of Object.entries(CURVES)) {
     svgEl('path', { d: pathData(curves[key].map(([s, r]) => [x(s), y(r)])), class: `curve${c.thick ? '' : ' thin'}`, stroke: c.color, 'data-curve': key }, svg);
-    svgEl('tspan', { x: M.left + 8, dy: '1.3em', fill: c.color }, legend).textContent = c.label;
   }
+  const key = svgEl('text', { x: (M.left + W - M.right) / 2, y: H - 28, 'text-anchor': 'middle', class: 'curve-label' }, svg);
+  KEY.forEach(([label, color], i) => {
+    svgEl('tspan', { fill: color }, key).textContent = `${i ? ' · ' : ''}${label}`;
+  });
+  svgEl('text', { x: (M.left + W - M.right) / 2, y: H - 8, 'text-anchor': 'middle', class: 'curve-label' }, svg).textContent = 'solid: with the disk’s gas; dashed: against it';
   const marker = svgEl('line', { y1: M.top, y2: H - M.bottom, class: 'marker' }, svg);
   const dots = Object.fromEntries(Object.keys(CURVES).map((key) => [key, svgEl('circle', { r: 4, fill: CURVES[key].color, 'data-dot': key }, svg)]));
   element.replaceChildren(svg);

@@ -10,7 +10,8 @@ import { pathData, svgEl } from './svg.js';
 const W = 560;
 const H = 380;
 const M = { left: 48, right: 16, top: 16, bottom: 44 };
-const SPAN = { alpha: [-4.2, 4.2], beta: [-3, 3] }; // rs, on the sky of a far observer
+// rs, on the sky of a far observer; room on the left, where no edge reaches, for the legend.
+const SPAN = { alpha: [-5.4, 4.2], beta: [-3, 3] };
 const COLORS = { 0: '#9aa7b8', 0.5: '#7cc7ff', 0.9: '#ffd27a', 0.998: '#ff8a5c' };
 
 export function mount(element, state) {
@@ -18,12 +19,13 @@ export function mount(element, state) {
   const title = svgEl('title', { id: 'kerr-shadow-title' }, svg);
   // One scale for both axes, so a circle stays a circle.
   const scale = Math.min((W - M.left - M.right) / (SPAN.alpha[1] - SPAN.alpha[0]), (H - M.top - M.bottom) / (SPAN.beta[1] - SPAN.beta[0]));
-  const cx = (M.left + W - M.right) / 2;
+  const cx = M.left + -SPAN.alpha[0] * scale;
   const cy = (M.top + H - M.bottom) / 2;
   const x = (alpha) => cx + alpha * scale;
   const y = (beta) => cy - beta * scale;
   const axes = svgEl('g', { class: 'axes' }, svg);
   for (let a = -4; a <= 4; a += 2) {
+    if (a === -4) continue; // the legend's corner
     svgEl('line', { x1: x(a), x2: x(a), y1: M.top, y2: H - M.bottom, class: 'grid' }, axes);
     svgEl('text', { x: x(a), y: H - M.bottom + 16, 'text-anchor': 'middle' }, axes).textContent = String(a);
   }
@@ -31,11 +33,11 @@ export function mount(element, state) {
     svgEl('line', { x1: M.left, x2: W - M.right, y1: y(b), y2: y(b), class: 'grid' }, axes);
     svgEl('text', { x: M.left - 8, y: y(b) + 4, 'text-anchor': 'end' }, axes).textContent = String(b);
   }
-  svgEl('text', { x: cx, y: H - 8, 'text-anchor': 'middle' }, axes).textContent = 'across the sky, in rs seen from afar (the disk’s gas comes towards us on the left)';
+  svgEl('text', { x: (M.left + W - M.right) / 2, y: H - 8, 'text-anchor': 'middle' }, axes).textContent = 'rs across the sky; the gas comes at us on the left';
   const references = svgEl('g', { class: 'references' }, svg);
   const current = svgEl('path', { class: 'curve current-curve', 'data-curve': 'current' }, svg);
   const centre = svgEl('circle', { r: 3.5, class: 'centre' }, svg);
-  const legend = svgEl('text', { x: W - M.right - 6, y: M.top + 4, 'text-anchor': 'end', class: 'curve-label' }, svg);
+  const legend = svgEl('text', { x: M.left + 6, y: M.top + 4, class: 'curve-label' }, svg);
   element.replaceChildren(svg);
 
   let drawn = null;
@@ -49,9 +51,9 @@ export function mount(element, state) {
     legend.replaceChildren();
     for (const edge of data.references) {
       svgEl('path', { d: pathData(edge.points.map((p) => [x(p.alpha), y(p.beta)])), class: 'curve reference-curve', stroke: COLORS[edge.spin], 'data-spin': edge.spin }, references);
-      svgEl('tspan', { x: W - M.right - 6, dy: '1.3em', fill: COLORS[edge.spin] }, legend).textContent = `a/M = ${edge.spin}`;
+      svgEl('tspan', { x: M.left + 6, dy: '1.3em', fill: COLORS[edge.spin] }, legend).textContent = `a/M = ${edge.spin}`;
     }
-    svgEl('tspan', { x: W - M.right - 6, dy: '1.3em', class: 'current-label' }, legend).textContent = `page: ${spin.toFixed(3)}`;
+    svgEl('tspan', { x: M.left + 6, dy: '1.3em', class: 'current-label' }, legend).textContent = `page: ${spin.toFixed(3)}`;
     current.setAttribute('d', pathData(data.current.points.map((p) => [x(p.alpha), y(p.beta)])));
     centre.setAttribute('cx', x(data.current.shift));
     centre.setAttribute('cy', y(0));

@@ -34,8 +34,10 @@ function setState(change) {
   Object.assign(state, change);
   writeState(state);
   const hero = document.getElementById('hero-view');
-  hero.setAttribute('quality', state.quality);
   // 'seed' is Schwarzschild-only: with it the hero's hole is at rest, and the spin slider says so by being off.
+  // (The spin first: the hero never holds 'seed' with a spin, not even between the two attributes.)
+  if (state.quality === 'seed') hero.setAttribute('spin', 0);
+  hero.setAttribute('quality', state.quality);
   hero.setAttribute('spin', state.quality === 'seed' ? 0 : state.spin);
   const spin = document.querySelector('#controls input[name="spin"]');
   if (spin) spin.disabled = state.quality === 'seed';

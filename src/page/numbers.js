@@ -46,7 +46,6 @@ export const NUMBERS = {
   'kerr-shadow-right-0998': () => shadowEdge(0.998, 90).right.toFixed(2),
   'kerr-shadow-shift-0998': () => shadowEdge(0.998, 90).shift.toFixed(2),
   'kerr-shadow-radius-0': () => shadowEdge(0, 90).right.toFixed(2),
-  'kerr-spin': (state) => (state.spin ?? 0).toFixed(3),
 };
 
 /** Fills every [data-number] under `root`; an unknown name is an error, not a blank. */

@@ -14,10 +14,10 @@ import { ROOT } from './server.js';
 
 const PIXEL_THRESHOLD = 0.1;
 const MAX_MISMATCH_FRACTION = 0.005;
-const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion'];
+const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion', 'figure-kerr-orbits', 'figure-kerr-shadow'];
 const SIZES = [
   { name: 'desktop', viewport: { width: 720, height: 900, deviceScaleFactor: 1 }, ids: FIGURES, suffix: '' },
-  { name: 'phone', viewport: { width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true }, ids: ['figure-impact', 'figure-shadow-size', 'figure-disk-shifts', 'figure-disk-map'], suffix: '-phone' },
+  { name: 'phone', viewport: { width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true }, ids: ['figure-impact', 'figure-shadow-size', 'figure-disk-shifts', 'figure-disk-map', 'figure-kerr-orbits', 'figure-kerr-shadow'], suffix: '-phone' },
 ];
 const DIR = path.join(ROOT, 'tests/goldens/figures');
 const OUT = path.join(ROOT, 'tests/output/figures');

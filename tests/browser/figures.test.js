@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { connect } from './harness.js';
 
-const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion'];
+const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion', 'figure-kerr-orbits', 'figure-kerr-shadow'];
 
 describe('the page’s figures', () => {
   it('all mount, with finite geometry and a text alternative, and follow their controls', async () => {
@@ -45,6 +45,21 @@ describe('the page’s figures', () => {
       expect(await page.$eval('[data-number="map-inclination"]', (el) => el.textContent)).toBe('30');
       expect(await page.$eval('[data-number="contrast-map"]', (el) => el.textContent)).toBe((((1 + 0.5 * Math.sin(Math.PI / 6)) / (1 - 0.5 * Math.sin(Math.PI / 6))) ** 3).toFixed(0));
       expect(await page.evaluate(() => location.search)).toBe('?height=2.5&v=0.8&inclination=30');
+      // The hero's spin slider turns the hero's hole and redraws §8's figures; the shadow figure has its own inclination.
+      await set('spin', 0.9);
+      expect(await title('figure-kerr-orbits')).toMatch(/spin 0\.900: horizon 0\.718 rs/);
+      expect(await title('figure-kerr-shadow')).toMatch(/for spin 0\.900/);
+      expect(await page.$eval('#hero-view', (el) => el.getAttribute('spin'))).toBe('0.9');
+      await set('kerrInclination', 30);
+      expect(await title('figure-kerr-shadow')).toMatch(/at 30° inclination: for spin 0\.900/);
+      expect(await page.evaluate(() => location.search)).toBe('?spin=0.9&height=2.5&v=0.8&kerrInclination=30&inclination=30');
+      // 'seed' knows only a hole at rest: the slider goes off and the hero's spin to 0, the reader's choice kept in the URL.
+      await page.select('select[name="quality"]', 'seed');
+      expect(await page.$eval('input[name="spin"]', (el) => el.disabled)).toBe(true);
+      expect(await page.$eval('#hero-view', (el) => el.getAttribute('spin'))).toBe('0');
+      await page.select('select[name="quality"]', 'default');
+      expect(await page.$eval('#hero-view', (el) => [el.getAttribute('spin'), el.spin])).toEqual(['0.9', 0.9]);
+      await set('spin', 0);
       // The moving camera's buttons: a fall from r = 20 plays, and pauses.
       await page.evaluate(() => document.getElementById('figure-motion-view').scrollIntoView({ block: 'center' }));
       await page.waitForFunction(() => document.getElementById('motion-view').state === 'ready', { timeout: 60000 });
