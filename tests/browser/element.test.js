@@ -154,6 +154,43 @@ describe('<black-hole-view> interaction', () => {
     expect(Math.hypot(...result.reset.options.camera.position)).toBeCloseTo(30, 9);
   });
 
+  it('spins the hole by attribute or property, keeps the reader’s orbit, recompiles only to or from spin 0, and names what it refuses', async () => {
+    const result = await context.page.evaluate(async () => {
+      const view = document.getElementById('two');
+      const frames = () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+      const before = window.state('two');
+      const loaded = new Promise((resolve) => view.addEventListener('load', (e) => resolve(e.detail.programKey), { once: true }));
+      view.spin = 0.9;
+      const programKey = await loaded;
+      await frames();
+      const spun = { spin: view.spin, attribute: view.getAttribute('spin'), option: view.renderer.options.spin, programKey, position: window.state('two').position };
+      const loads = window.loads.two.length;
+      view.setAttribute('spin', '-0.5'); // the other way: a uniform, the same program
+      await frames();
+      const sameProgram = window.loads.two.length === loads && view.renderer.options.spin === -0.5;
+      const messages = [];
+      view.addEventListener('error', (e) => messages.push(e.message), { once: true });
+      view.setAttribute('spin', '1.5');
+      const refused = { state: view.state, message: messages[0] };
+      view.quality = 'seed';
+      view.setAttribute('spin', '0.5');
+      const seed = view.shadowRoot.querySelector('[part="message"]').textContent;
+      view.quality = 'draft';
+      view.removeAttribute('spin');
+      await frames();
+      return { before, spun, sameProgram, refused, seed, after: { spin: view.spin, option: view.renderer.options.spin, state: view.state, position: window.state('two').position } };
+    });
+    expect(result.spun).toMatchObject({ spin: 0.9, attribute: '0.9', option: 0.9 });
+    expect(result.spun.programKey).toMatch(/^draft\/zamo\//);
+    expect(result.spun.position).toEqual(result.before.position); // the reader's orbit stays
+    expect(result.sameProgram).toBe(true);
+    expect(result.refused.message).toMatch(/spin: must lie in \(-1, 1\), got 1.5/);
+    expect(result.refused.state).toBe('error');
+    expect(result.seed).toMatch(/the seed preset \(method 'verlet'\) is Schwarzschild-only/);
+    expect(result.after).toMatchObject({ spin: 0, option: 0, state: 'ready' });
+    expect(result.after.position).toEqual(result.before.position);
+  });
+
   it('controls="greedy" zooms on a plain wheel and takes touches; controls="none" listens to nothing', async () => {
     const { page } = context;
     const styles = await page.evaluate(() => Object.fromEntries(['one', 'greedy', 'still'].map((id) => {
