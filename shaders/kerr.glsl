@@ -53,15 +53,12 @@ float kerrStep(KerrRay s) {
   return STEP_FACTOR * inversesqrt(dot(s.v, s.v) + radial * radial + dragging * dragging);
 }
 
-// Newton from the step's start, each iterate an RK4 step (twin: kerrLand):
-// onto u = 0 (plane false) or onto n_y = 0 (plane true).
+// One Newton step from the step's start, its iterate an RK4 step (twin:
+// kerrLand, which says why one): onto u = 0 (plane false) or n_y = 0 (plane true).
 float kerrLand(KerrRay s, float h, bool plane) {
   float drag;
-  for (int i = 0; i < 2; i++) {
-    KerrRay e = kerrRk4(s, h, drag);
-    h -= plane ? e.n.y / e.v.y : e.radial.x / e.radial.y;
-  }
-  return h;
+  KerrRay e = kerrRk4(s, h, drag);
+  return h - (plane ? e.n.y / e.v.y : e.radial.x / e.radial.y);
 }
 
 // v turned by φ about ŷ, x̂ towards −ẑ (twin: turnAboutAxis).

@@ -133,8 +133,11 @@ export function kerrStep([u, w, , , , vx, vy, vz], k, rule) {
  * Newton on s[index] = 0 from the start of a step, each iterate one RK4 step
  * from s, s[rate] the derivative (twin: kerrLand): index 0 lands on u = 0
  * (infinity), 3 on n_y = 0 (the disk plane). Returns the landing step h.
+ * One iteration: the first guess (linear in the step) is already close, and
+ * a second changed no error the tests measure, at any preset, while it cost
+ * an RK4 step per crossing and per escape.
  */
-export function kerrLand(s, h, k, index, rate, iterations = 2) {
+export function kerrLand(s, h, k, index, rate, iterations = 1) {
   for (let i = 0; i < iterations; i++) {
     const e = kerrRk4(s, h, k).s;
     h -= e[index] / e[rate];

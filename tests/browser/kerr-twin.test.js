@@ -11,7 +11,7 @@ import { kerrDiskRedshift, marchKerr } from '../../src/physics/kerrMarch.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { resolveScene } from '../../src/physics/scene.js';
 import { cross, dot } from '../../src/physics/vec3.js';
-import { compareFates } from './fate.js';
+import { compareFates, expectedFateImage } from './fate.js';
 import { renderInPage, usePage } from './harness.js';
 
 const WIDTH = 80;
@@ -99,5 +99,26 @@ describe('GLSL twin of the Kerr march', () => {
     if (!name.includes('axis')) expect(differences.length).toBeGreaterThan(WIDTH * HEIGHT * 0.05);
     expect(percentile(differences, 0.5)).toBeLessThan(MAX_MEDIAN_SHIFT);
     expect(percentile(differences, 0.99)).toBeLessThan(MAX_P99_SHIFT);
+  });
+
+  it('at a spin of 1e-9 draws what the Schwarzschild march draws: the same fates, the same sky', async () => {
+    const scene = { camera: { position: orbitPosition(20, 80, 30), fov: 50 } };
+    const kerr = await renderInPage(context.page, WIDTH, HEIGHT, { ...scene, spin: 1e-9, output: 'fate' });
+    const expected = expectedFateImage(scene, WIDTH, HEIGHT); // the Schwarzschild CPU twin (traceRay)
+    const result = compareFates(kerr, expected);
+    expect(result.interior, `pixels off any boundary differ: ${JSON.stringify(result.interiorPixels)}`).toBe(0);
+    expect(result.boundary / result.total).toBeLessThanOrEqual(MAX_BOUNDARY_FRACTION);
+    const directions = await renderInPage(context.page, WIDTH, HEIGHT, { ...scene, spin: 1e-9, output: 'direction' });
+    const angles = [];
+    expected.traces.forEach((trace, i) => {
+      if (trace.fate !== 'escaped' || kerr.data[i * 4 + 2] !== 255) return;
+      const d = decodeDirection(...directions.data.subarray(i * 4, i * 4 + 4));
+      angles.push(Math.atan2(Math.hypot(...cross(d, trace.skyDirection)), dot(d, trace.skyDirection)));
+    });
+    angles.sort((a, b) => a - b);
+    expect(angles.length).toBeGreaterThan(WIDTH * HEIGHT * 0.3);
+    expect(percentile(angles, 0.5)).toBeLessThan(MAX_MEDIAN_ANGLE);
+    expect(percentile(angles, 0.99)).toBeLessThan(MAX_P99_ANGLE);
+    expect(context.errors).toEqual([]);
   });
 });

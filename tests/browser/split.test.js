@@ -16,6 +16,9 @@ const SCENES = {
   'falling camera at r0 = 3': { time: 2, camera: { position: orbitPosition(3, 80), fov: 90, motion: 'fall' } },
   'orbiting camera at r0 = 6, thin disk, no volume': { time: 3, effects: { diskVolume: false }, camera: { position: orbitPosition(6, 84), fov: 70, motion: 'orbit' } },
   'straight rays': { ...FULL, effects: { lensing: false } },
+  // A spinning hole: the shading pass takes each pixel's photon (ξ, E_cam) from the camera again, for g.
+  'spin 0.998, r0 = 20': { ...FULL, spin: 0.998 },
+  'spin −0.9, edge-on': { time: 1, spin: -0.9, camera: { position: orbitPosition(15, 90), fov: 50 } },
 };
 /** The bound for the split against the single pass, per colour channel, in 1/255. */
 const MAX = 2;

@@ -38,6 +38,11 @@ const path: 'split' | 'single' | '' = hole.stats.path;
 const pixels: Uint8Array = hole.readPixels().data;
 const refined: Promise<{ width: number; height: number; data: Uint8Array }> = hole.readPixels({ antialias: true });
 const refinedBlob: Promise<Blob> = hole.toBlob('image/png', undefined, { antialias: true });
+// A spinning hole: its spin, the ZAMO camera, the disk's inner edge at the spin's ISCO (null).
+hole.set({ spin: 0.9, camera: { model: 'zamo' }, disk: { inner: null } });
+const spinNow: number = hole.options.spin;
+// @ts-expect-error the spin is a number
+hole.set({ spin: '0.9' });
 const names: readonly EffectName[] = EFFECT_NAMES;
 const presets: readonly string[] = PRESET_NAMES;
 defineBlackHoleView('my-black-hole');
@@ -64,6 +69,7 @@ view.addEventListener('error', (event) => console.log(event.error, event.message
 const picture: Promise<Blob> = view.toBlob();
 view.frameBudget = 0;
 view.antialias = true;
+view.spin = -0.5;
 const found = document.querySelector('black-hole-view');
 if (found) found.exposure = 2;
 
@@ -90,4 +96,4 @@ view.distance = 'far';
 // @ts-expect-error a plane rule has no minStep
 hole.set({ quality: { method: 'plane', minStep: 0.1 } });
 
-export { blob, fps, names, presets, typed, azimuth, picture, lines };
+export { blob, fps, names, presets, typed, azimuth, picture, lines, spinNow };

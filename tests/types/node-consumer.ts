@@ -1,6 +1,6 @@
 // The type test of the physics entry, as Node code would use it.
 
-import { B_CRIT, deflectionFromInfinity, shadowAngularRadius, traceRay, cameraRay, type Trace } from 'interstellar-black-hole/physics';
+import { B_CRIT, deflectionFromInfinity, shadowAngularRadius, traceRay, cameraRay, type Trace, kerrCamera, marchKerr, kerrDiskIsco, criticalCurve, resolveQuality } from 'interstellar-black-hole/physics';
 
 const { origin, direction } = cameraRay({ position: [0, 0, 20] }, 64, 36, 32, 18);
 const trace: Trace = traceRay(origin, direction, { quality: 'reference', record: true });
@@ -13,4 +13,12 @@ shadowAngularRadius(20, 'pinhole');
 // @ts-expect-error an origin is three numbers
 traceRay([0, 20], direction);
 
-export { escaped, sky, alpha, psi };
+// A spinning hole's ray, its disk edge and its shadow's edge.
+const kerr = marchKerr(kerrCamera(0.9, [0, 1, 20]), [0, 0, -1], resolveQuality('default'));
+const captured: boolean = kerr.fate === 'horizon';
+const inner: number = kerrDiskIsco(0.9);
+const edge: number = criticalCurve(0.9, Math.PI / 2)[0].alpha;
+// @ts-expect-error a Kerr camera needs a spin
+kerrCamera([0, 1, 20]);
+
+export { escaped, sky, alpha, psi, captured, inner, edge };
