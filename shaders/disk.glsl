@@ -12,7 +12,11 @@ const float DISK_OPACITY = 2.5;
 // Noise along the orbit, evaluated with the gas moved back by the angle it has
 // orbited in `shearTime`: inner gas runs ahead, so blobs wind into spirals.
 float shearedStreaks(float rho, float phi, float shearTime, int seed) {
+#ifdef KERR
+  float omega = sqrt(MASS) / (rho * sqrt(rho) + uKerrA * sqrt(MASS));  // Kerr's Ω (keplerOmega in src/physics/kerr.js)
+#else
   float omega = sqrt(MASS / (rho * rho * rho));
+#endif
   return diskNoise((phi - omega * shearTime) / DISK_TWO_PI, log(rho), seed);
 }
 
