@@ -61,6 +61,21 @@ function expectedFates({ scene, traces }) {
 
 const percentile = (sorted, q) => sorted[Math.floor(sorted.length * q)] ?? 0;
 
+/**
+ * The sorted angles between the shader's directions (the 'direction' image)
+ * and `skyOf(trace)` for every pixel both the CPU trace and the fate image call escaped.
+ */
+function skyAngles(traces, fates, directions, skyOf) {
+  const angles = [];
+  traces.forEach((trace, i) => {
+    if (trace.fate !== 'escaped' || fates.data[i * 4 + 2] !== 255) return;
+    const d = decodeDirection(...directions.data.subarray(i * 4, i * 4 + 4));
+    const s = skyOf(trace);
+    angles.push(Math.atan2(Math.hypot(...cross(d, s)), dot(d, s)));
+  });
+  return angles.sort((a, b) => a - b);
+}
+
 describe('GLSL twin of the Kerr march', () => {
   const context = usePage();
 
@@ -76,13 +91,7 @@ describe('GLSL twin of the Kerr march', () => {
     for (let i = 0; i < WIDTH * HEIGHT; i++) expect(fates.data[i * 4] === 255 && fates.data[i * 4 + 2] === 255).toBe(false);
 
     const directions = await renderInPage(context.page, WIDTH, HEIGHT, { ...options, output: 'direction' });
-    const angles = [];
-    expected.traces.forEach((t, i) => {
-      if (t.fate !== 'escaped' || fates.data[i * 4 + 2] !== 255) return;
-      const d = decodeDirection(...directions.data.subarray(i * 4, i * 4 + 4));
-      angles.push(Math.atan2(Math.hypot(...cross(d, t.direction)), dot(d, t.direction)));
-    });
-    angles.sort((a, b) => a - b);
+    const angles = skyAngles(expected.traces, fates, directions, (t) => t.direction);
     expect(angles.length).toBeGreaterThan(WIDTH * HEIGHT * 0.2);
     expect(percentile(angles, 0.5)).toBeLessThan(MAX_MEDIAN_ANGLE);
     expect(percentile(angles, 0.99)).toBeLessThan(P99_ANGLE[name] ?? MAX_P99_ANGLE);
@@ -109,13 +118,7 @@ describe('GLSL twin of the Kerr march', () => {
     expect(result.interior, `pixels off any boundary differ: ${JSON.stringify(result.interiorPixels)}`).toBe(0);
     expect(result.boundary / result.total).toBeLessThanOrEqual(MAX_BOUNDARY_FRACTION);
     const directions = await renderInPage(context.page, WIDTH, HEIGHT, { ...scene, spin: 1e-9, output: 'direction' });
-    const angles = [];
-    expected.traces.forEach((trace, i) => {
-      if (trace.fate !== 'escaped' || kerr.data[i * 4 + 2] !== 255) return;
-      const d = decodeDirection(...directions.data.subarray(i * 4, i * 4 + 4));
-      angles.push(Math.atan2(Math.hypot(...cross(d, trace.skyDirection)), dot(d, trace.skyDirection)));
-    });
-    angles.sort((a, b) => a - b);
+    const angles = skyAngles(expected.traces, kerr, directions, (t) => t.skyDirection);
     expect(angles.length).toBeGreaterThan(WIDTH * HEIGHT * 0.3);
     expect(percentile(angles, 0.5)).toBeLessThan(MAX_MEDIAN_ANGLE);
     expect(percentile(angles, 0.99)).toBeLessThan(MAX_P99_ANGLE);
