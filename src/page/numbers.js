@@ -9,6 +9,7 @@ import { fallSpeed, movingShadowRadius } from '../physics/motion.js';
 import { coordinateExcess } from '../../figures/shadowSizeData.js';
 import { orbitalSpeed } from '../physics/redshift.js';
 import { circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii } from '../physics/kerr.js';
+import { kerrForwardShift } from '../physics/kerrMarch.js';
 import { shadowEdge } from '../../figures/kerrShadowData.js';
 
 const DEG = 180 / Math.PI;
@@ -42,6 +43,9 @@ export const NUMBERS = {
   'kerr-photon-against-0998': () => kerrPhotonOrbitRadii(0.998).retrograde.toFixed(2),
   'kerr-isco-speed-09': () => circularOrbitSpeed(kerrDiskIsco(0.9), 0.9).toFixed(2),
   'kerr-isco-speed-0998': () => circularOrbitSpeed(kerrDiskIsco(0.998), 0.998).toFixed(2),
+  'kerr-forward-g-0': () => kerrForwardShift(3, 0).toFixed(2),
+  'kerr-forward-g-09': () => kerrForwardShift(kerrDiskIsco(0.9), 0.9).toFixed(2),
+  'kerr-forward-g-0998': () => kerrForwardShift(kerrDiskIsco(0.998), 0.998).toFixed(2),
   'kerr-shadow-left-0998': () => shadowEdge(0.998, 90).left.toFixed(2),
   'kerr-shadow-right-0998': () => shadowEdge(0.998, 90).right.toFixed(2),
   'kerr-shadow-shift-0998': () => shadowEdge(0.998, 90).shift.toFixed(2),

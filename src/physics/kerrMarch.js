@@ -178,6 +178,19 @@ export function kerrDiskRedshift(r, spin, xi, Ecam, { gravitational = true, dopp
 }
 
 /**
+ * The largest g a far observer receives from gas on the circular orbit at r:
+ * that of the photon sent straight ahead along the orbit (η = 0, the turning
+ * point of R at r: (r² + a² − aξ)² = Δ(ξ − a)²). At spin 0 it is
+ * √(1 − 2M/r)·√((1 + β)/(1 − β)) with β = √(M/(r − 2M)).
+ */
+export function kerrForwardShift(r, spin) {
+  const a = spin * M;
+  const root = Math.sqrt(r * r - 2 * M * r + a * a);
+  const xi = (r * r + a * a + a * root) / (a + root);
+  return kerrDiskRedshift(r, spin, xi, 1);
+}
+
+/**
  * The backward ray's unit direction at a crossing, in the renderer's frame
  * about the gas's point: dr n̂ + r (n̂′ + φ_d′ ŷ × n̂), all turned by φ_d
  * (twin: kerrCrossingDirection), for the disk's volume samples along it.

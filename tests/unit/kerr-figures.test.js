@@ -12,7 +12,9 @@ import * as kerrOrbits from '../../figures/kerrOrbits.js';
 import * as kerrShadow from '../../figures/kerrShadow.js';
 import { measureKerrRule } from '../../figures/accuracyData.js';
 import { NUMBERS } from '../../src/page/numbers.js';
-import { circularOrbitSpeed } from '../../src/physics/kerr.js';
+import { circularOrbitSpeed, kerrDiskIsco } from '../../src/physics/kerr.js';
+import { kerrForwardShift } from '../../src/physics/kerrMarch.js';
+import { kerrPotentials } from '../../src/physics/kerrRay.js';
 import { orbitalSpeed } from '../../src/physics/redshift.js';
 import { B_CRIT } from '../../src/physics/constants.js';
 
@@ -71,6 +73,20 @@ describe('the spinning hole’s figures and numbers', () => {
     // The gas's speed through the local frame: at rest the static observer's; the ISCO values the text quotes.
     expect(circularOrbitSpeed(3, 0)).toBeCloseTo(orbitalSpeed(3), 14);
     expect(Number(NUMBERS['kerr-isco-speed-0998']())).toBeLessThan(Number(NUMBERS['kerr-isco-speed-09']()));
+    // The forward photon's g: at rest the closed form, and it grows with the spin, as the text says.
+    const beta = Math.sqrt(0.5 / (3 - 1));
+    expect(kerrForwardShift(3, 0)).toBeCloseTo(Math.sqrt(1 - 1 / 3) * Math.sqrt((1 + beta) / (1 - beta)), 13);
+    expect(NUMBERS['kerr-forward-g-0']()).toBe('1.41');
+    expect(Number(NUMBERS['kerr-forward-g-09']())).toBeGreaterThan(1.41);
+    expect(Number(NUMBERS['kerr-forward-g-0998']())).toBeGreaterThan(Number(NUMBERS['kerr-forward-g-09']()));
+    // It is a turning point of the photon's radial potential at the emitter (R = 0, R' ≠ 0): tangent to the orbit.
+    for (const spin of [0.5, 0.9, -0.9]) {
+      const r = kerrDiskIsco(spin);
+      const a = spin / 2;
+      const root = Math.sqrt(r * r - r + a * a);
+      const xi = (r * r + a * a + a * root) / (a + root);
+      expect(Math.abs(kerrPotentials(r, Math.PI / 2, spin, xi, 0).R) / r ** 4).toBeLessThan(1e-14);
+    }
   });
 
   it('Figure 8’s Kerr curve converges: error falls with the step, to the reference’s 1e-7', () => {
