@@ -36,6 +36,7 @@ export const KERR_SCENES = {
   'spin −0.9 (against the disk), draft': { spin: -0.9, quality: 'draft', camera: { position: orbitPosition(20, 80, -15) } },
   'spin 0.998, camera in the ergosphere r = 0.9': { spin: 0.998, camera: { position: orbitPosition(0.9, 88), fov: 100 } },
   'spin 0.9, near the axis (1°)': { spin: 0.9, camera: { position: orbitPosition(15, 1, 40), fov: 60 } },
+  'spin 0.999999, nearly extremal': { spin: 0.999999, camera: { position: orbitPosition(20, 86), fov: 40 } },
 };
 
 /** Every pixel's JS-twin march, with the scene's camera (the ZAMO's pixel directions). */

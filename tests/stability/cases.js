@@ -32,10 +32,12 @@ export const MOVING_CAMERAS = {
  * its frame dragging, cameras inside the ergosphere (r < 2M = 1 at the
  * equator) and on or near the spin axis, rays grazing the prograde and
  * retrograde photon orbits (the critical curve's ends edge-on: α = −1.055
- * and 3.498 at r0 = ∞, looked at from r0 = 20 through 3°), inclinations 0° and 90°.
+ * and 3.498 at r0 = ∞, looked at from r0 = 20 through 3°), inclinations 0°
+ * and 90°, and a spin 1e-6 short of the limit.
  */
 export const KERR_CAMERAS = {
   'spin 0.998, classic view': { spin: 0.998, camera: { position: orbitPosition(20, 85), fov: 60 } },
+  'spin 0.999999, nearly extremal (float32 meets Δ ≈ 0 at the capture radius)': { spin: 0.999999, camera: { position: orbitPosition(20, 86), fov: 40 } },
   'spin 0.998, in the ergosphere (r = 0.69), looking at the hole': { spin: 0.998, camera: { position: orbitPosition(0.85, 88), fov: 120 } },
   'spin 0.998, in the ergosphere, looking out along the dragging': { spin: 0.998, camera: { position: orbitPosition(0.85, 88), target: [-5, 0.3, 0], fov: 120 } },
   'spin 0.9, on the axis, looking down it (0°)': { spin: 0.9, camera: { position: [0, 20, 0], up: [0, 0, -1], fov: 50 } },
