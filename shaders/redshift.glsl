@@ -27,6 +27,7 @@ float diskRedshift(vec3 point, vec3 rayDirection) {
   g *= gKerr.ecam / ezamo;
 #endif
 #ifdef EFFECT_DOPPLER
+  g *= gObserverShift;  // a moving camera's own factor, against the ZAMO (1 at rest)
   float varpi = sqrt(bigA) / r;
   float v = varpi * (sqrt(MASS) / (r * sqrt(r) + a * sqrt(MASS)) - omega) / alpha;
   g *= sqrt(1.0 - v * v) / (1.0 - v * gKerr.xi / (varpi * ezamo));

@@ -4,13 +4,18 @@
 
 #if defined(EFFECT_SKY_SHIFT) && defined(CAMERA_MOVING)
 // The sky's light as a moving camera receives it: blueshifted on the way down
-// from infinity to the static observer (1/√(1 − 1/r0)) and shifted again by
+// from infinity to the static observer (1/√(1 − 1/r0); with a spin, to the
+// ZAMO: the pixel's photon's E_cam) and shifted again by
 // the camera's own motion (gObserverShift), each under its switch. A star is a
 // blackbody seen at g·T, brightness ∝ g³ with beaming, as the disk's gas is.
 float skyShift() {
   float g = 1.0;
 #ifdef EFFECT_GRAVITATIONAL_REDSHIFT
+#ifdef KERR
+  g *= gKerr.ecam;  // the photon's energy for the ZAMO here, E = 1 at infinity (kerrCamera.glsl)
+#else
   g *= uObserverFactorInv;
+#endif
 #endif
 #ifdef EFFECT_DOPPLER
   g *= gObserverShift;

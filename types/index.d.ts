@@ -21,7 +21,7 @@ export type Effects = Record<EffectName, boolean>;
 export type Output = 'color' | 'fate' | 'direction' | 'shift';
 
 export interface BlackHoleOptions {
-  /** rs = 1 units, hole at the origin, y up; `velocity` (β) or a named `motion` moves it. */
+  /** rs = 1 units, hole at the origin, y up; `velocity` (β; with a spin, measured by the ZAMO) or a named `motion` (a hole at rest only) moves it. */
   camera?: MovingCamera;
   quality?: Quality;
   /** Switches to change; the rest keep their defaults (or current values in set()). */

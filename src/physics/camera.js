@@ -92,7 +92,7 @@ export function cameraRay(camera, width, height, px, py) {
   const velocity = cameraVelocity(camera);
   let shift = 1;
   if (dot(velocity, velocity) > 0) {
-    if (model !== 'static') throw new RangeError("camera.velocity: a moving camera needs the 'static' camera model (its velocity is measured by the static observer)");
+    if (model !== 'static' && model !== 'zamo') throw new RangeError("camera.velocity: a moving camera needs the 'static' camera model (its velocity is measured by the static observer), or 'zamo' with a spin");
     local = aberrateToStatic(local, velocity);
     shift = observerShift(local, velocity);
   }

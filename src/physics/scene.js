@@ -191,10 +191,10 @@ export function validateOptions(options) {
   const velocity = cameraVelocity(camera); // checks |β| < 1 and where each named motion exists
   const cameraModel = model;
   const moving = velocity.some((c) => c !== 0);
-  if (moving && spin !== 0) {
-    throw new RangeError(`camera.${camera.motion !== undefined ? 'motion' : 'velocity'}: a moving camera is drawn around a hole at rest only (its motions are Schwarzschild geodesics); set spin: 0`);
+  if (spin !== 0 && camera.motion !== undefined && camera.motion !== 'static') {
+    throw new RangeError(`camera.motion: the named motions are Schwarzschild geodesics, drawn around a hole at rest only; with a spin give camera.velocity (β as the ZAMO there measures it), or set spin: 0`);
   }
-  if (moving && cameraModel !== 'static') {
+  if (moving && cameraModel !== 'static' && cameraModel !== 'zamo') {
     throw new RangeError(`camera.velocity: a moving camera needs the 'static' camera model (the ${quality.name} preset implies '${cameraModel}'); set camera.model: 'static'`);
   }
   return { quality, cameraModel, basis, r0, velocity, moving, disk };

@@ -1,8 +1,8 @@
 // The Kerr march's GLSL twin (shaders/kerr.glsl, float32 on SwiftShader)
 // against its JS twin (src/physics/kerrMarch.js, float64) over every pixel:
 // the fate classes, the direction at infinity of every escaped ray and g at
-// the first crossing of the disk, for spins up to 0.998 and against the disk
-// (−0.9), cameras inside the ergosphere and near the axis included.
+// the first crossing of the disk, for spins up to 0.999999 and against the disk
+// (−0.9), cameras inside the ergosphere, near the axis and moving included.
 
 import { describe, expect, it } from 'vitest';
 import { cameraRay } from '../../src/physics/camera.js';
@@ -37,6 +37,7 @@ export const KERR_SCENES = {
   'spin 0.998, camera in the ergosphere r = 0.9': { spin: 0.998, camera: { position: orbitPosition(0.9, 88), fov: 100 } },
   'spin 0.9, near the axis (1°)': { spin: 0.9, camera: { position: orbitPosition(15, 1, 40), fov: 60 } },
   'spin 0.999999, nearly extremal': { spin: 0.999999, camera: { position: orbitPosition(20, 86), fov: 40 } },
+  'spin 0.9, the camera moving at 0.6 c against the ZAMO': { spin: 0.9, camera: { position: orbitPosition(8, 84, 20), velocity: [0.35, -0.1, -0.47], fov: 70 } },
 };
 
 /** Every pixel's JS-twin march, with the scene's camera (the ZAMO's pixel directions). */
@@ -45,8 +46,8 @@ function traceKerrScene(options) {
   const traces = [];
   for (let y = 0; y < HEIGHT; y++) {
     for (let x = 0; x < WIDTH; x++) {
-      const { direction } = cameraRay(scene.camera, WIDTH, HEIGHT, x + 0.5, y + 0.5);
-      traces.push(marchKerr(scene.kerr, direction, scene.quality));
+      const { direction, shift } = cameraRay(scene.camera, WIDTH, HEIGHT, x + 0.5, y + 0.5);
+      traces.push({ ...marchKerr(scene.kerr, direction, scene.quality), shift });
     }
   }
   return { scene, traces };
@@ -103,7 +104,7 @@ describe('GLSL twin of the Kerr march', () => {
       const hit = t.crossings.find(inAnnulus(expected.scene.disk));
       const shader = decodeShift(shifts.data[i * 4], shifts.data[i * 4 + 1], shifts.data[i * 4 + 2]);
       if (!hit || !shader.crossed) return;
-      differences.push(Math.abs(shader.g - kerrDiskRedshift(hit.r, options.spin, t.xi, t.Ecam)));
+      differences.push(Math.abs(shader.g - kerrDiskRedshift(hit.r, options.spin, t.xi, t.Ecam) * t.shift)); // the moving camera's own factor
     });
     differences.sort((a, b) => a - b);
     if (!name.includes('axis')) expect(differences.length).toBeGreaterThan(WIDTH * HEIGHT * 0.05);

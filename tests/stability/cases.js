@@ -45,4 +45,5 @@ export const KERR_CAMERAS = {
   'spin 0.998, edge-on (90°)': { spin: 0.998, camera: { position: orbitPosition(20, 90), fov: 40 } },
   'spin 0.998, grazing the prograde photon orbit': { spin: 0.998, camera: { position: orbitPosition(20, 90), target: [-1.055, 0, 0], fov: 3 } },
   'spin 0.998, grazing the retrograde photon orbit': { spin: 0.998, camera: { position: orbitPosition(20, 90), target: [3.498, 0, 0], fov: 3 } },
+  'spin 0.998, in the ergosphere, moving at 0.9 c against the dragging': { spin: 0.998, camera: { position: orbitPosition(0.85, 88), velocity: [-0.9, 0, 0], fov: 120 } },
 };

@@ -19,8 +19,9 @@ describe('the spin option', () => {
     [{ spin: 0.9, quality: { method: 'verlet' } }, RangeError, /Schwarzschild-only/],
     [{ spin: 0.9, camera: { model: 'coordinate' } }, RangeError, /camera.model: 'coordinate' is Schwarzschild-only.*'zamo'/],
     [{ spin: 0.5, camera: { model: 'static' } }, RangeError, /camera.model: 'static' is Schwarzschild-only/],
-    [{ spin: 0.9, camera: { motion: 'fall' } }, RangeError, /camera.motion: a moving camera is drawn around a hole at rest only.*spin: 0/],
-    [{ spin: 0.9, camera: { velocity: [0, 0, 0.2] } }, RangeError, /camera.velocity: a moving camera is drawn around a hole at rest only/],
+    [{ spin: 0.9, camera: { motion: 'fall' } }, RangeError, /camera.motion: the named motions are Schwarzschild geodesics.*camera.velocity.*spin: 0/],
+    [{ spin: 0.9, camera: { motion: 'orbit' } }, RangeError, /camera.motion: the named motions are Schwarzschild geodesics/],
+    [{ spin: 0.9, camera: { velocity: [0, 0, 1] } }, RangeError, /camera.velocity/],
     [{ spin: 0.9, camera: { position: [0.8, 0, 0] } }, RangeError, /camera.position: Boyer–Lindquist r = 0.66\d* is inside the horizon \(r\+ = 0.71794/],
     [{ spin: 0.9, disk: { inner: 0.75 } }, RangeError, /disk.inner: must lie in \(0.7789\d*, 40\), got 0.75/],
     [{ spin: -0.9, disk: { inner: 1.9 } }, RangeError, /disk.inner: must lie in \(1.9551\d*, 40\)/],
@@ -55,6 +56,15 @@ describe('the spin option', () => {
     expect(header).toMatch(/^#define KERR$/m);
     expect(sceneDefines(resolveScene({ spin: -0.998 })).header).toBe(header);
     expect(sceneDefines(resolveScene({ spin: 0.5 })).key).toMatch(/^default\/zamo\//);
+  });
+
+  it('moves the ZAMO camera at a velocity the ZAMO measures, in the Kerr program with the moving camera’s code', () => {
+    const scene = resolveScene({ spin: 0.9, camera: { velocity: [0, 0, -0.5] } });
+    expect(scene).toMatchObject({ moving: true, cameraModel: 'zamo', velocity: [0, 0, -0.5] });
+    const header = sceneDefines(scene).header;
+    expect(header).toMatch(/^#define KERR$/m);
+    expect(header).toMatch(/^#define CAMERA_MOVING$/m);
+    expect(resolveScene({ spin: 0.9, camera: { motion: 'static' } }).moving).toBe(false);
   });
 
   it('lets the camera into the ergosphere, outside the horizon', () => {
