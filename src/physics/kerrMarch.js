@@ -1,5 +1,5 @@
-// The renderer's Kerr march (issue 13); twin of shaders/kerr.glsl, the same
-// arithmetic in double precision. kerrRay.js is the independent reference it
+// The renderer's Kerr march (issue 13); twin of shaders/kerr.glsl (and of
+// shaders/kerrCamera.glsl for the camera's photon), the same arithmetic in double precision. kerrRay.js is the independent reference it
 // is held to (adaptive Dormand–Prince at 1e-12, in r and θ).
 //
 // Why this formulation. Kerr rays are not planar, so the plane march's trick

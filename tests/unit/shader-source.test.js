@@ -74,7 +74,8 @@ describe('define header', () => {
 
 describe('the GLSL twin', () => {
   // File for file and function for function: each GLSL file of the physics, its JS twin module, and
-  // the functions defined under the same name in both (9 pairs).
+  // the functions defined under the same name in both (11 pairs; the Kerr march's disk redshift is
+  // diskRedshift in redshift.glsl under KERR, kerrDiskRedshift in kerrMarch.js).
   const TWINS = {
     'integrator.glsl': ['integrator.js', ['accel', 'insideDiskSlab', 'stepSize', 'distanceToSphere', 'enterSphere', 'exactFate']],
     'verlet.glsl': ['integrator.js', ['marchVerlet']],
@@ -85,10 +86,12 @@ describe('the GLSL twin', () => {
     'color.glsl': ['color.js', ['planckChromaticity', 'acesTonemap', 'srgbEncode']],
     'encode.glsl': ['encode.js', ['encodeShift', 'encodeDirection']],
     'motion.glsl': ['motion.js', ['aberrateToStatic', 'observerShift']],
+    'kerr.glsl': ['kerrMarch.js', ['kerrRates', 'kerrDragRate', 'kerrRk4', 'kerrStep', 'kerrLand', 'turnAboutAxis', 'kerrCrossingDirection', 'marchKerr']],
+    'kerrCamera.glsl': ['kerrMarch.js', ['kerrPhoton']],
   };
   const JS = import.meta.glob('../../src/physics/*.js', { eager: true });
   const JS_TEXT = import.meta.glob('../../src/physics/*.js', { eager: true, query: '?raw', import: 'default' });
-  const RETURN_TYPES = '(?:float|int|bool|vec2|vec3|vec4|uvec3|ivec3|March|void)';
+  const RETURN_TYPES = '(?:float|int|bool|vec2|vec3|vec4|uvec3|ivec3|March|KerrRay|KerrPhoton|void)';
   const cases = Object.entries(TWINS).flatMap(([file, [js, names]]) => names.map((name) => [name, file, js]));
 
   it.each(cases)('%s is defined in %s and exported by src/physics/%s', (name, file, js) => {
@@ -105,7 +108,8 @@ describe('the GLSL twin', () => {
 
   it('every function of the physics’ GLSL files is a twin, or named here as the shader’s own', () => {
     // Functions with no CPU twin: the shader's own texture, sky, disk light and shading.
-    const SHADER_ONLY = new Set(['crossesAnnulus']);
+    // The Kerr march's vector helpers (its JS twin does the same on arrays inline).
+    const SHADER_ONLY = new Set(['crossesAnnulus', 'kerrRadialRate', 'kerrAdd']);
     for (const [file, [, names]] of Object.entries(TWINS)) {
       const defined = [...SHADER_FILES[file].matchAll(new RegExp(`^${RETURN_TYPES}\\s+(\\w+)\\s*\\(`, 'gm'))].map((m) => m[1]);
       for (const name of defined) expect(names.includes(name) || SHADER_ONLY.has(name), `${file}: ${name}`).toBe(true);
