@@ -6,16 +6,21 @@
 // (no pole), and the frame dragging as a quadrature φ_d about ŷ. A step
 // lands on each crossing of the disk plane (n_y = 0) and on u = 0 (infinity).
 
+// (u, w) → (w, u″), u″ = (2c − K)u + 3MK u² + 2(c² − a²K)u³.
 vec2 kerrRadialRate(vec2 q) {
-  float a = uKerrA;
   float u = q.x;
-  return vec2(q.y, u * (2.0 * gKerr.c - gKerr.k + u * (3.0 * MASS * gKerr.k + 2.0 * u * (gKerr.c * gKerr.c - a * a * gKerr.k))));
+  float c = gKerr.c;
+  float k = gKerr.k;
+  float cubic = 2.0 * (c * c - uKerrA * uKerrA * k);
+  return vec2(q.y, u * (2.0 * c - k + u * (3.0 * MASS * k + u * cubic)));
 }
 
 // ds/dλ (twin: kerrRates); |n̂′|² from the photon's constants, η + ξ² + a² n_y².
 KerrRay kerrRates(KerrRay s) {
   float pull = uKerrA * uKerrA * s.n.y;
-  vec3 accel = -(gKerr.eta + gKerr.xi * gKerr.xi + pull * s.n.y) * s.n + pull * (vec3(0.0, 1.0, 0.0) - s.n.y * s.n);
+  float speed2 = gKerr.eta + gKerr.xi * gKerr.xi + pull * s.n.y;
+  vec3 toAxis = vec3(0.0, 1.0, 0.0) - s.n.y * s.n;
+  vec3 accel = -speed2 * s.n + pull * toAxis;
   return KerrRay(kerrRadialRate(s.radial), s.v, accel);
 }
 
