@@ -13,7 +13,7 @@ const M = { left: 64, right: 16, top: 16, bottom: 44 };
 const COLORS = { verlet: '#ff8a5c', plane: '#7cc7ff', kerr: '#c9a3ff' };
 
 export function mount(element, state) {
-  const data = accuracyCurves(); // ~30 ms, once: the physics does not change with the state
+  const data = accuracyCurves(); // once (the physics does not change with the state): ~70 ms warm, ~180 cold, most of it the Kerr fan's reference rays
   const svg = svgEl('svg', { viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-labelledby': 'accuracy-figure-title', class: 'figure-svg' });
   svgEl('title', { id: 'accuracy-figure-title' }, svg).textContent =
     'Worst sky-direction error against steps per ray, for the Verlet march and for RK4 in the ray’s plane, with the presets marked';

@@ -67,14 +67,27 @@ const A = [
 const B5 = [35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0];
 const B4 = [5179 / 57600, 0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40];
 
+/** Σ_j weights[j]·k[j][i], in the order j = 0, 1, … (a plain loop: this is the reference's inner loop). */
+function weighted(weights, k, i) {
+  let sum = 0;
+  for (let j = 0; j < weights.length; j++) sum += weights[j] * k[j][i];
+  return sum;
+}
+
 function dopriStep(f, y, h) {
+  const n = y.length;
   const k = [];
   for (let s = 0; s < 7; s++) {
-    const ys = y.map((v, i) => v + h * A[s].reduce((sum, aij, j) => sum + aij * k[j][i], 0));
+    const ys = new Array(n);
+    for (let i = 0; i < n; i++) ys[i] = y[i] + h * weighted(A[s], k, i);
     k.push(f(ys));
   }
-  const y5 = y.map((v, i) => v + h * B5.reduce((sum, b, s) => sum + b * k[s][i], 0));
-  const y4 = y.map((v, i) => v + h * B4.reduce((sum, b, s) => sum + b * k[s][i], 0));
+  const y5 = new Array(n);
+  const y4 = new Array(n);
+  for (let i = 0; i < n; i++) {
+    y5[i] = y[i] + h * weighted(B5, k, i);
+    y4[i] = y[i] + h * weighted(B4, k, i);
+  }
   return { y5, y4 };
 }
 
