@@ -29,7 +29,7 @@
 // photon's constants (ξ, η) are those of the light arriving at the camera.
 
 import { MASS } from './constants.js';
-import { boyerLindquist, kerrHorizons, kerrMetricFunctions, kerrPhotonOrbitRadii, zamo, zamoAxes } from './kerr.js';
+import { boyerLindquist, keplerOmega, kerrHorizons, kerrMetricFunctions, kerrPhotonOrbitRadii, zamo, zamoAxes } from './kerr.js';
 
 const M = MASS;
 
@@ -52,7 +52,7 @@ export function kerrCamera(spin, position) {
     sqrtSigmaDelta: Math.sqrt(sigma * delta),
     axes: zamoAxes(theta, phi),
     uHorizon: 1 / kerrHorizons(spin).outer,
-    uCapture: 1 / Math.min(kerrPhotonOrbitRadii(spin).prograde, kerrPhotonOrbitRadii(spin).retrograde),
+    uCapture: 1 / kerrPhotonOrbitRadii(spin).prograde, // the innermost of them, whichever way the hole turns
   };
 }
 
@@ -159,18 +159,12 @@ export function turnAboutAxis([x, y, z], phi) {
  * their product is E_cam / (u^t (1 − Ωξ)) (Cunningham & Bardeen). Twin: kerrDiskRedshift.
  */
 export function kerrDiskRedshift(r, spin, xi, Ecam, { gravitational = true, doppler = true } = {}) {
-  const a = spin * M;
-  const delta = r * r - 2 * M * r + a * a;
-  const A = (r * r + a * a) ** 2 - a * a * delta;
-  const omega = (2 * M * a * r) / A;
-  const varpi = Math.sqrt(A) / r;
-  const alpha = (r * Math.sqrt(delta)) / Math.sqrt(A);
-  const Omega = Math.sqrt(M) / (r ** 1.5 + a * Math.sqrt(M));
+  const { omega, varpi, alpha } = zamo(r, Math.PI / 2, spin);
   const Ezamo = (1 - omega * xi) / alpha;
   let g = 1;
   if (gravitational) g *= Ecam / Ezamo;
   if (doppler) {
-    const v = (varpi * (Omega - omega)) / alpha;
+    const v = (varpi * (keplerOmega(r, spin) - omega)) / alpha; // circularOrbitSpeed, with this ZAMO
     const nphi = xi / (varpi * Ezamo);
     g /= (1 - v * nphi) / Math.sqrt(1 - v * v);
   }
@@ -184,10 +178,14 @@ export function kerrDiskRedshift(r, spin, xi, Ecam, { gravitational = true, dopp
  * √(1 − 2M/r)·√((1 + β)/(1 − β)) with β = √(M/(r − 2M)).
  */
 export function kerrForwardShift(r, spin) {
+  return kerrDiskRedshift(r, spin, kerrForwardXi(r, spin), 1);
+}
+
+/** ξ of that forward photon: the root of (r² + a² − aξ)² = Δ(ξ − a)² ahead of the gas. */
+export function kerrForwardXi(r, spin) {
   const a = spin * M;
   const root = Math.sqrt(r * r - 2 * M * r + a * a);
-  const xi = (r * r + a * a + a * root) / (a + root);
-  return kerrDiskRedshift(r, spin, xi, 1);
+  return (r * r + a * a + a * root) / (a + root);
 }
 
 /**

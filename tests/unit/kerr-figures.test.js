@@ -13,7 +13,7 @@ import * as kerrShadow from '../../figures/kerrShadow.js';
 import { measureKerrRule } from '../../figures/accuracyData.js';
 import { NUMBERS } from '../../src/page/numbers.js';
 import { circularOrbitSpeed, kerrDiskIsco } from '../../src/physics/kerr.js';
-import { kerrForwardShift } from '../../src/physics/kerrMarch.js';
+import { kerrForwardShift, kerrForwardXi } from '../../src/physics/kerrMarch.js';
 import { kerrPotentials } from '../../src/physics/kerrRay.js';
 import { orbitalSpeed } from '../../src/physics/redshift.js';
 import { B_CRIT } from '../../src/physics/constants.js';
@@ -82,10 +82,7 @@ describe('the spinning hole’s figures and numbers', () => {
     // It is a turning point of the photon's radial potential at the emitter (R = 0, R' ≠ 0): tangent to the orbit.
     for (const spin of [0.5, 0.9, -0.9]) {
       const r = kerrDiskIsco(spin);
-      const a = spin / 2;
-      const root = Math.sqrt(r * r - r + a * a);
-      const xi = (r * r + a * a + a * root) / (a + root);
-      expect(Math.abs(kerrPotentials(r, Math.PI / 2, spin, xi, 0).R) / r ** 4).toBeLessThan(1e-14);
+      expect(Math.abs(kerrPotentials(r, Math.PI / 2, spin, kerrForwardXi(r, spin), 0).R) / r ** 4).toBeLessThan(1e-14);
     }
   });
 
