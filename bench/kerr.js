@@ -10,11 +10,10 @@
 import { cameraRay } from '../src/physics/camera.js';
 import { kerrCamera, marchKerr } from '../src/physics/kerrMarch.js';
 import { traceKerrRay } from '../src/physics/kerrRay.js';
-import { skyDirection } from '../src/physics/kerr.js';
+import { skyDirection, toTetrad } from '../src/physics/kerr.js';
 import { resolveScene } from '../src/physics/scene.js';
+import { angleBetween } from '../src/physics/vec3.js';
 
-const dot = (p, q) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-const angle = (p, q) => Math.atan2(Math.hypot(p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]), dot(p, q));
 const percentile = (values, q) => [...values].sort((a, b) => a - b)[Math.min(values.length - 1, Math.floor(values.length * q))] ?? 0;
 
 /** { preset: { sky: { median, p99 }, crossing: { median, p99 }, steps: { mean, max } } } for one spin. */
@@ -26,7 +25,7 @@ export function measureKerrAccuracy(options, spin, presets, grid) {
   for (let y = 0; y < grid.height; y++) {
     for (let x = 0; x < grid.width; x++) {
       const { direction } = cameraRay(scene.camera, grid.width, grid.height, x + 0.5, y + 0.5);
-      const n = [dot(direction, camera.axes.r), dot(direction, camera.axes.theta), dot(direction, camera.axes.phi)];
+      const n = toTetrad(camera.axes, direction);
       const exact = traceKerrRay(spin, camera.r, camera.theta, n, { tolerance: 1e-11 });
       const sky = exact.fate === 'escape' ? skyDirection(exact.thetaInf, exact.phiInf + camera.phi) : null;
       pixels.push({ direction, exact, sky, crossing: exact.crossings.find(inside) });
@@ -43,7 +42,7 @@ export function measureKerrAccuracy(options, spin, presets, grid) {
       const m = marchKerr(camera, p.direction, rule);
       steps += m.steps;
       maxSteps = Math.max(maxSteps, m.steps);
-      if (p.sky && m.fate === 'escaped') sky.push(angle(m.direction, p.sky));
+      if (p.sky && m.fate === 'escaped') sky.push(angleBetween(m.direction, p.sky));
       const mine = m.crossings.find(inside);
       if (p.crossing && mine) crossing.push(Math.abs(mine.r / p.crossing.r - 1));
     }

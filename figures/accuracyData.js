@@ -7,9 +7,10 @@ import { B_CRIT } from '../src/physics/constants.js';
 import { exactRay } from '../src/physics/exact.js';
 import { traceRay } from '../src/physics/integrator.js';
 import { QUALITY_PRESETS, resolveQuality } from '../src/physics/presets.js';
-import { renderPoint, skyDirection, sphericalPhotonOrbit, kerrPhotonOrbitRadii, zamo } from '../src/physics/kerr.js';
+import { fromTetrad, renderPoint, skyDirection, sphericalPhotonOrbit, kerrPhotonOrbitRadii, zamo } from '../src/physics/kerr.js';
 import { kerrCamera, marchKerr } from '../src/physics/kerrMarch.js';
 import { traceKerrRay } from '../src/physics/kerrRay.js';
+import { angleBetween } from '../src/physics/vec3.js';
 
 const R0 = 20;
 const B_OVER_BC = [1.05, 1.1, 1.3, 1.6, 2, 3, 5, 7];
@@ -66,7 +67,7 @@ function kerrFan() {
       if (!(Math.abs(nphi) < 0.999)) continue;
       const n = [-Math.sqrt(1 - nphi * nphi), 0, nphi];
       const exact = traceKerrRay(spin, R0, Math.PI / 2, n, { tolerance: 1e-13 });
-      const local = [0, 1, 2].map((i) => n[0] * camera.axes.r[i] + n[2] * camera.axes.phi[i]);
+      const local = fromTetrad(camera.axes, n);
       rays.push({ local, sky: skyDirection(exact.thetaInf, exact.phiInf) });
     }
   }
@@ -81,10 +82,7 @@ export function measureKerrRule(rule, { camera, rays } = kerrFan()) {
   for (const ray of rays) {
     const m = marchKerr(camera, ray.local, resolved);
     steps += m.steps;
-    const d = m.direction;
-    const s = ray.sky;
-    const cross = Math.hypot(d[1] * s[2] - d[2] * s[1], d[2] * s[0] - d[0] * s[2], d[0] * s[1] - d[1] * s[0]);
-    error = Math.max(error, Math.atan2(cross, d[0] * s[0] + d[1] * s[1] + d[2] * s[2]));
+    error = Math.max(error, angleBetween(m.direction, ray.sky));
   }
   return { steps: steps / rays.length, error: Math.max(error, 1e-16) };
 }

@@ -197,6 +197,12 @@ export function zamoAxes(theta, phi) {
   return { r: [st * cp, ct, -st * sp], theta: [ct * cp, -st, -ct * sp], phi: [-sp, 0, -cp] };
 }
 
+/** A direction in the renderer's frame → its ZAMO tetrad components (n·ê_r, n·ê_θ, n·ê_φ), `axes` from zamoAxes. */
+export const toTetrad = (axes, d) => [axes.r, axes.theta, axes.phi].map((e) => e[0] * d[0] + e[1] * d[1] + e[2] * d[2]);
+
+/** Tetrad components (n_r, n_θ, n_φ) → the direction in the renderer's frame. */
+export const fromTetrad = (axes, [nr, nt, np]) => [0, 1, 2].map((i) => nr * axes.r[i] + nt * axes.theta[i] + np * axes.phi[i]);
+
 /**
  * The speed v (in c) of gas on the circular equatorial orbit at r (angular
  * momentum along +y) through the ZAMO's frame there, ϖ(Ω − ω)/α; at spin 0

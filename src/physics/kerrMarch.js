@@ -29,7 +29,7 @@
 // photon's constants (ξ, η) are those of the light arriving at the camera.
 
 import { MASS } from './constants.js';
-import { boyerLindquist, keplerOmega, kerrHorizons, kerrMetricFunctions, kerrPhotonOrbitRadii, zamo, zamoAxes } from './kerr.js';
+import { boyerLindquist, keplerOmega, kerrHorizons, kerrMetricFunctions, kerrPhotonOrbitRadii, toTetrad, zamo, zamoAxes } from './kerr.js';
 
 const M = MASS;
 
@@ -56,7 +56,6 @@ export function kerrCamera(spin, position) {
   };
 }
 
-const dot = (p, q) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
 const combine = (p, q, f) => p.map((x, i) => x + f * q[i]);
 
 /**
@@ -67,9 +66,7 @@ const combine = (p, q, f) => p.map((x, i) => x + f * q[i]);
  */
 export function kerrPhoton(camera, local) {
   const { a, omega, varpi, alpha, axisFactor, sqrtSigma, sqrtSigmaDelta, r, theta, axes } = camera;
-  const nr = dot(local, axes.r);
-  const nt = dot(local, axes.theta);
-  const np = dot(local, axes.phi);
+  const [nr, nt, np] = toTetrad(axes, local);
   const Ecam = 1 / (alpha - omega * varpi * np);
   const xi = -varpi * Ecam * np;
   const vtheta = sqrtSigma * Ecam * nt;

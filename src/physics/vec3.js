@@ -13,6 +13,8 @@ export const cross = (a, b) => [
   a[0] * b[1] - a[1] * b[0],
 ];
 export const length = (a) => Math.hypot(a[0], a[1], a[2]);
+/** The angle between two directions, accurate near 0 (where acos of the dot product is not). */
+export const angleBetween = (a, b) => Math.atan2(length(cross(a, b)), dot(a, b));
 export const mix = (a, b, t) => [
   a[0] + (b[0] - a[0]) * t,
   a[1] + (b[1] - a[1]) * t,

@@ -11,7 +11,7 @@
 import { describe, expect, it } from 'vitest';
 import oracle from '../fixtures/kerr-oracle.json';
 import { cameraBasis } from '../../src/physics/camera.js';
-import { kerrMetricFunctions, renderPoint, zamo, zamoAxes } from '../../src/physics/kerr.js';
+import { fromTetrad, kerrMetricFunctions, renderPoint, zamo, zamoAxes } from '../../src/physics/kerr.js';
 import { kerrPotentials } from '../../src/physics/kerrRay.js';
 import { renderInPage, usePage } from './harness.js';
 
@@ -37,7 +37,7 @@ function exactEdge(spin, degrees) {
     const { R, Theta } = kerrPotentials(R0, theta0, spin, xi, eta);
     const up = curve.alpha_beta[i][1] >= 0 ? 1 : -1;
     const n = [-Math.sqrt(Math.max(0, R)) / (Math.sqrt(sigma * delta) * E), (-up * Math.sqrt(Math.max(0, Theta))) / (Math.sqrt(sigma) * E), -xi / (varpi * E)];
-    const local = [0, 1, 2].map((k) => n[0] * axes.r[k] + n[1] * axes.theta[k] + n[2] * axes.phi[k]);
+    const local = fromTetrad(axes, n);
     const sx = dot(local, basis.right) / dot(local, basis.forward);
     const sy = dot(local, basis.up) / dot(local, basis.forward);
     return [(SIZE / 2) * (1 + sx / tanHalf), (SIZE / 2) * (1 - sy / tanHalf)];

@@ -10,7 +10,7 @@ import { decodeDirection, decodeShift } from '../../src/physics/encode.js';
 import { kerrDiskRedshift, marchKerr } from '../../src/physics/kerrMarch.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { resolveScene } from '../../src/physics/scene.js';
-import { cross, dot } from '../../src/physics/vec3.js';
+import { angleBetween } from '../../src/physics/vec3.js';
 import { compareFates, expectedFateImage } from './fate.js';
 import { renderInPage, usePage } from './harness.js';
 
@@ -73,7 +73,7 @@ function skyAngles(traces, fates, directions, skyOf) {
     if (trace.fate !== 'escaped' || fates.data[i * 4 + 2] !== 255) return;
     const d = decodeDirection(...directions.data.subarray(i * 4, i * 4 + 4));
     const s = skyOf(trace);
-    angles.push(Math.atan2(Math.hypot(...cross(d, s)), dot(d, s)));
+    angles.push(angleBetween(d, s));
   });
   return angles.sort((a, b) => a - b);
 }

@@ -6,6 +6,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { cameraRay } from '../../src/physics/camera.js';
+import { toTetrad } from '../../src/physics/kerr.js';
 import { kerrCamera, marchKerr } from '../../src/physics/kerrMarch.js';
 import { traceKerrRay } from '../../src/physics/kerrRay.js';
 import { resolveScene } from '../../src/physics/scene.js';
@@ -13,7 +14,6 @@ import { KERR_CAMERAS } from './cases.js';
 
 const [COLS, ROWS] = [16, 9];
 const FATES = { escaped: 'escape', horizon: 'capture', undecided: 'undecided' };
-const dot = (p, q) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
 
 describe('Kerr hard cases: finite, and right or undecided', () => {
   it.each(Object.keys(KERR_CAMERAS))('%s', (name) => {
@@ -27,7 +27,7 @@ describe('Kerr hard cases: finite, and right or undecided', () => {
         const m = marchKerr(camera, direction, scene.quality);
         if (m.fate === 'escaped') expect(m.direction.every(Number.isFinite), `${x},${y}`).toBe(true);
         for (const c of m.crossings) expect(Number.isFinite(c.r) && c.direction.every(Number.isFinite), `${x},${y}`).toBe(true);
-        const n = [dot(direction, camera.axes.r), dot(direction, camera.axes.theta), dot(direction, camera.axes.phi)];
+        const n = toTetrad(camera.axes, direction);
         const exact = traceKerrRay(scene.spin, camera.r, camera.theta, n, { tolerance: 1e-10 });
         if (FATES[m.fate] === 'undecided') undecided++;
         else if (exact.fate !== 'undecided' && FATES[m.fate] !== exact.fate) wrong++;

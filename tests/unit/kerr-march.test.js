@@ -11,22 +11,20 @@
 
 import { describe, expect, it } from 'vitest';
 import oracle from '../fixtures/kerr-oracle.json';
-import { boyerLindquist, renderPoint, skyDirection } from '../../src/physics/kerr.js';
+import { boyerLindquist, fromTetrad, renderPoint, skyDirection } from '../../src/physics/kerr.js';
 import { kerrCamera, kerrDiskRedshift, kerrPhoton, marchKerr, turnAboutAxis } from '../../src/physics/kerrMarch.js';
 import { kerrDiskShift } from '../../src/physics/kerrRay.js';
 import { marchPlane } from '../../src/physics/plane.js';
 import { QUALITY_PRESETS } from '../../src/physics/presets.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { ESCAPE_RADIUS } from '../../src/physics/constants.js';
+import { angleBetween } from '../../src/physics/vec3.js';
 
 const rays = oracle.spins.flatMap((s) => s.rays.map((ray) => ({ ...ray, spin: s.a_star })));
-const angle = (p, q) => Math.atan2(Math.hypot(p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]), p[0] * q[0] + p[1] * q[1] + p[2] * q[2]);
+const angle = angleBetween;
 const FATES = { escaped: 'escape', horizon: 'capture', undecided: 'undecided' };
 
-function localOf(camera, [nr, nt, np]) {
-  const { axes } = camera;
-  return [0, 1, 2].map((i) => nr * axes.r[i] + nt * axes.theta[i] + np * axes.phi[i]);
-}
+const localOf = (camera, n) => fromTetrad(camera.axes, n);
 
 function march(ray, rule) {
   const camera = kerrCamera(ray.spin, renderPoint(ray.r0, ray.theta0, 0, ray.spin));
