@@ -86,7 +86,6 @@ March marchKerr(vec3 local) {
   March m = March(FATE_UNDECIDED, false, vec3(0.0), 1.0, local, 0.0);
   KerrRay s = gKerr.start;
   float phiDrag = 0.0;
-  float sweep = 0.0;
   for (int i = 0; i < MAX_STEPS; i++) {
     float h = kerrStep(s);
     float drag;
@@ -111,16 +110,16 @@ March marchKerr(vec3 local) {
       m.direction = normalize(turnAboutAxis(end.n, phiDrag + drag));
       return m;
     }
-    sweep += h * length(s.v);
 #ifdef PASS_GEOMETRY
-    gSweep = sweep;
+    gSweep += h * length(s.v);  // the angle turned, for antialiasing's edges (gbuffer.glsl)
 #endif
     s = next;
     phiDrag += drag;
 #ifdef EFFECT_DISK
-    float r = 1.0 / s.radial.x;
-    if (landing && r >= uDiskInner && r <= uDiskOuter) {
+    // inner ≤ r ≤ outer, tested as u·inner ≤ 1 ≤ u·outer: no division in the loop.
+    if (landing && s.radial.x * uDiskInner <= 1.0 && s.radial.x * uDiskOuter >= 1.0) {
       m.crossedDisk = true;
+      float r = 1.0 / s.radial.x;
 #if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
       vec3 place = turnAboutAxis(s.n, phiDrag);
       vec3 point = r * normalize(vec3(place.x, 0.0, place.z));  // the gas's place, at BL radius r
