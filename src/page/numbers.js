@@ -17,6 +17,15 @@ const HERO_R0 = 20;
 /** The shadow's radius seen falling past r0 from rest at infinity. */
 const fallingShadow = (r0) => movingShadowRadius(shadowAngularRadius(r0), fallSpeed(r0));
 
+/** A value computed on first use and kept (numbers that no parameter changes, refilled at every slider step). */
+const once = (compute) => {
+  let value;
+  return () => (value ??= compute());
+};
+// Bardeen's curve edge-on: 160 points, ~2 ms each, that no slider changes.
+const EDGE_0998 = once(() => shadowEdge(0.998, 90));
+const EDGE_0 = once(() => shadowEdge(0, 90));
+
 /** name → (state) → the text shown. */
 export const NUMBERS = {
   'bc-over-horizon': () => (B_CRIT / R_HORIZON).toFixed(1),
@@ -43,13 +52,13 @@ export const NUMBERS = {
   'kerr-photon-against-0998': () => kerrPhotonOrbitRadii(0.998).retrograde.toFixed(2),
   'kerr-isco-speed-09': () => circularOrbitSpeed(kerrDiskIsco(0.9), 0.9).toFixed(2),
   'kerr-isco-speed-0998': () => circularOrbitSpeed(kerrDiskIsco(0.998), 0.998).toFixed(2),
-  'kerr-forward-g-0': () => kerrForwardShift(3, 0).toFixed(2),
+  'kerr-forward-g-0': () => kerrForwardShift(DISK_DEFAULTS.inner, 0).toFixed(2),
   'kerr-forward-g-09': () => kerrForwardShift(kerrDiskIsco(0.9), 0.9).toFixed(2),
   'kerr-forward-g-0998': () => kerrForwardShift(kerrDiskIsco(0.998), 0.998).toFixed(2),
-  'kerr-shadow-left-0998': () => shadowEdge(0.998, 90).left.toFixed(2),
-  'kerr-shadow-right-0998': () => shadowEdge(0.998, 90).right.toFixed(2),
-  'kerr-shadow-shift-0998': () => shadowEdge(0.998, 90).shift.toFixed(2),
-  'kerr-shadow-radius-0': () => shadowEdge(0, 90).right.toFixed(2),
+  'kerr-shadow-left-0998': () => EDGE_0998().left.toFixed(2),
+  'kerr-shadow-right-0998': () => EDGE_0998().right.toFixed(2),
+  'kerr-shadow-shift-0998': () => EDGE_0998().shift.toFixed(2),
+  'kerr-shadow-radius-0': () => EDGE_0().right.toFixed(2),
 };
 
 /** Fills every [data-number] under `root`; an unknown name is an error, not a blank. */
