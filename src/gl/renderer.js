@@ -10,6 +10,12 @@
 import { createProgramInfoFromProgram } from 'twgl.js';
 import { sceneDefines } from './defines.js';
 import { resolveScene } from '../physics/scene.js';
+import { PROGRAM_CACHE_SIZE, createProgramCache, startProgram } from './program.js';
+import { fragmentSource, raysVertexSource, vertexSource } from './shaderSource.js';
+import { shearClocks } from './shear.js';
+import { createGpuTimer } from './gpuTimer.js';
+import { singlePassReason, splitDefines } from './split.js';
+import { createFrameDrawer } from './frame.js';
 
 /** The Kerr camera's uniforms (shaders/uniforms.glsl) from the scene's kerrCamera constants. */
 const kerrUniforms = (k) => ({
@@ -19,12 +25,6 @@ const kerrUniforms = (k) => ({
   uKerrMetric: [k.sqrtSigma, k.sqrtSigmaDelta, Math.cos(k.theta), 1 / k.r],
   uKerrLimits: [k.uHorizon, k.uCapture],
 });
-import { PROGRAM_CACHE_SIZE, createProgramCache, startProgram } from './program.js';
-import { fragmentSource, raysVertexSource, vertexSource } from './shaderSource.js';
-import { shearClocks } from './shear.js';
-import { createGpuTimer } from './gpuTimer.js';
-import { singlePassReason, splitDefines } from './split.js';
-import { createFrameDrawer } from './frame.js';
 
 /** Thrown when the browser offers no WebGL2 context. */
 export class WebGLUnavailableError extends Error {

@@ -35,10 +35,11 @@ function setState(change) {
   writeState(state);
   const hero = document.getElementById('hero-view');
   // 'seed' is Schwarzschild-only: with it the hero's hole is at rest, and the spin slider says so by being off.
-  // (The spin first: the hero never holds 'seed' with a spin, not even between the two attributes.)
-  if (state.quality === 'seed') hero.setAttribute('spin', 0);
+  // A spin going to 0 goes first, so that the hero never holds 'seed' with a spin, not even between the two attributes.
+  const heroSpin = state.quality === 'seed' ? 0 : state.spin;
+  if (heroSpin === 0) hero.setAttribute('spin', 0);
   hero.setAttribute('quality', state.quality);
-  hero.setAttribute('spin', state.quality === 'seed' ? 0 : state.spin);
+  hero.setAttribute('spin', heroSpin);
   const spin = document.querySelector('#controls input[name="spin"]');
   if (spin) spin.disabled = state.quality === 'seed';
   // The shift section's renderer compiles only the shifts that are on.

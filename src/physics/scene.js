@@ -147,7 +147,7 @@ export function validateOptions(options) {
   checkNumber(options.spin, 'spin', { min: -1, max: 1, open: true });
   const spin = options.spin;
   const camera = options.camera;
-  const model = resolveCameraModel(camera, quality, spin);
+  const cameraModel = resolveCameraModel(camera, quality, spin);
   const basis = cameraBasis(camera);
   const r0 = length(camera.position);
   if (spin !== 0) {
@@ -188,12 +188,11 @@ export function validateOptions(options) {
   if (options.output === 'shift' && quality.method === 'verlet' && options.effects.lensing) {
     throw new RangeError("output: 'shift' is written by the plane march and straight rays; the Verlet presets ('seed', method 'verlet') do not record it");
   }
-  const velocity = cameraVelocity(camera); // checks |β| < 1 and where each named motion exists
-  const cameraModel = model;
-  const moving = velocity.some((c) => c !== 0);
   if (spin !== 0 && camera.motion !== undefined && camera.motion !== 'static') {
     throw new RangeError(`camera.motion: the named motions are Schwarzschild geodesics, drawn around a hole at rest only; with a spin give camera.velocity (β as the ZAMO there measures it), or set spin: 0`);
   }
+  const velocity = cameraVelocity(camera); // checks |β| < 1 and where each named motion exists
+  const moving = velocity.some((c) => c !== 0);
   if (moving && cameraModel !== 'static' && cameraModel !== 'zamo') {
     throw new RangeError(`camera.velocity: a moving camera needs the 'static' camera model (the ${quality.name} preset implies '${cameraModel}'); set camera.model: 'static'`);
   }

@@ -30,7 +30,7 @@ const P99_ANGLE = { 'spin 0.998, camera in the ergosphere r = 0.9': 2e-3 };
 const MAX_MEDIAN_SHIFT = 2e-4;
 const MAX_P99_SHIFT = 3e-3;
 
-export const KERR_SCENES = {
+const KERR_SCENES = {
   'spin 0.9, classic view': { spin: 0.9, camera: { position: orbitPosition(20, 85) } },
   'spin 0.998, tilted, high': { spin: 0.998, quality: 'high', camera: { position: orbitPosition(16, 70, 25), fov: 50 } },
   'spin −0.9 (against the disk), draft': { spin: -0.9, quality: 'draft', camera: { position: orbitPosition(20, 80, -15) } },
