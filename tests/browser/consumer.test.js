@@ -28,6 +28,7 @@ const PAGE = `<!doctype html>
     <style>black-hole-view { width: 320px; height: 180px; }</style></head>
   <body>
     <black-hole-view id="view" quality="draft" time="3" pixel-ratio="1"></black-hole-view>
+    <black-hole-view id="spinning" quality="draft" time="3" pixel-ratio="1" spin="0.9"></black-hole-view>
     <canvas id="canvas" width="160" height="90" style="width: 160px; height: 90px"></canvas>
     <script type="module" src="./main.js"></script>
   </body>
@@ -48,19 +49,23 @@ window.run = async () => {
   await hole.ready;
   hole.render();
   const direct = summary(hole.readPixels());
-  const view = document.getElementById('view');
-  if (view.state !== 'ready') await new Promise((resolve) => view.addEventListener('load', resolve, { once: true }));
-  // The element draws in animation frames, a costly frame in several slices: wait until one is shown.
-  await new Promise((resolve) => { const shown = () => (view.renderer.stats.frames > 0 ? resolve() : requestAnimationFrame(shown)); shown(); });
-  const element = { ...summary(view.renderer.readPixels()), state: view.state, distance: view.distance };
-  return { direct, element, presets: PRESET_NAMES, fragmentLines: shaderSources({ quality: 'draft' }).fragment.split('\\n').length };
+  const drawn = async (view) => {
+    if (view.state !== 'ready') await new Promise((resolve) => view.addEventListener('load', resolve, { once: true }));
+    // The element draws in animation frames, a costly frame in several slices: wait until one is shown.
+    await new Promise((resolve) => { const shown = () => (view.renderer.stats.frames > 0 ? resolve() : requestAnimationFrame(shown)); shown(); });
+    return { ...summary(view.renderer.readPixels()), state: view.state, distance: view.distance, cameraModel: view.renderer.stats.cameraModel };
+  };
+  const element = await drawn(document.getElementById('view'));
+  const spinning = await drawn(document.getElementById('spinning'));
+  return { direct, element, spinning, presets: PRESET_NAMES, fragmentLines: shaderSources({ quality: 'draft' }).fragment.split('\\n').length };
 };
 window.harnessReady = true;
 `;
-const NODE_SCRIPT = `import { B_CRIT, shadowAngularRadius, traceRay, deflectionFromInfinity } from '${pkg.name}/physics';
+const NODE_SCRIPT = `import { B_CRIT, shadowAngularRadius, traceRay, deflectionFromInfinity, kerrCamera, marchKerr, resolveQuality } from '${pkg.name}/physics';
 const trace = traceRay([0, 0, 20], [0, 0, -1], { quality: 'reference' });
+const kerr = marchKerr(kerrCamera(0.9, [0, 1, 20]), [0, 0, -1], resolveQuality('default'));
 const far = traceRay([0, 0, 1e4], [Math.sin(1e-3), 0, -Math.cos(1e-3)], { quality: 'reference' });
-console.log(JSON.stringify({ bc: B_CRIT, psi: shadowAngularRadius(20), fate: trace.fate, farFate: far.fate, alpha: deflectionFromInfinity(100), hasDocument: typeof document !== 'undefined' }));
+console.log(JSON.stringify({ bc: B_CRIT, psi: shadowAngularRadius(20), fate: trace.fate, farFate: far.fate, kerrFate: kerr.fate, alpha: deflectionFromInfinity(100), hasDocument: typeof document !== 'undefined' }));
 `;
 
 describe(`the packed package, installed as ${pkg.name}`, () => {
@@ -106,12 +111,13 @@ describe(`the packed package, installed as ${pkg.name}`, () => {
       await page.goto(`${url}/index.html`);
       await page.waitForFunction('window.harnessReady === true');
       const result = await page.evaluate(() => window.run());
-      for (const image of [result.direct, result.element]) {
+      for (const image of [result.direct, result.element, result.spinning]) {
         expect(image.shadow).toBeLessThan(20);
         expect(image.litFraction).toBeGreaterThan(0.03);
       }
       expect(result.direct).toMatchObject({ width: 160, height: 90 });
       expect(result.element).toMatchObject({ width: 320, height: 180, state: 'ready', distance: 20 });
+      expect(result.spinning).toMatchObject({ width: 320, height: 180, state: 'ready', cameraModel: 'zamo' }); // the Kerr march ships too
       expect(result.presets).toEqual(['seed', 'draft', 'default', 'high', 'reference']);
       expect(result.fragmentLines).toBeGreaterThan(200);
       expect(problems).toEqual([]);
@@ -130,6 +136,7 @@ describe(`the packed package, installed as ${pkg.name}`, () => {
     expect(out.psi).toBeCloseTo(Math.asin((B_CRIT * Math.sqrt(1 - 1 / 20)) / 20), 14);
     expect(out.fate).toBe('horizon');
     expect(out.farFate).toBe('escaped'); // b ≈ 10 ≫ bc
+    expect(out.kerrFate).toBe('horizon'); // straight at a spinning hole
     expect(out.alpha).toBe(deflectionFromInfinity(100)); // the same exact reference as the sources'
   });
 
