@@ -6,6 +6,7 @@
 //   vite build --mode lib-shaders  → dist/lib/shaders.js: the GLSL sources, for porters
 // `npm run build:lib` runs the three library builds; each file stands alone.
 import { defineConfig } from 'vite';
+import { pageFonts } from './scripts/page-fonts.mjs';
 
 const LIBRARIES = {
   lib: { entry: 'src/index.js', fileName: 'black-hole.js', empty: true },
@@ -28,6 +29,8 @@ export default defineConfig(({ mode }) => {
   }
   return {
     base: './',
+    // The article's own fonts, subset to its characters (scripts/page-fonts.mjs).
+    plugins: [pageFonts()],
     build: { outDir: 'dist', emptyOutDir: true },
     test: {
       testTimeout: 120000,

@@ -3,6 +3,7 @@
 // scrolled into view and update from one state object. Math is typeset and
 // shader excerpts are filled in once, at load.
 
+import 'virtual:page-fonts.css';
 import '../index.js';
 import { fillExcerpts } from './excerpts.js';
 import { typesetMath } from './math.js';
@@ -45,8 +46,31 @@ function setState(change) {
   // The shift section's renderer compiles only the shifts that are on.
   const off = ['doppler', 'beaming', 'gravitationalRedshift'].filter((name) => !state[name]);
   document.getElementById('shift-view').setAttribute('effects', off.map((name) => `-${name}`).join(' '));
-  for (const figure of mounted) figure.update(state);
+  for (const { element, figure } of mounted) {
+    figure.update(state);
+    announceDrawn(element);
+  }
   fillNumbers(state);
+}
+
+/**
+ * Tells a figure's watchers (the golden tests, a page that screenshots it)
+ * that it has drawn the current state in its own fonts: once the fonts its
+ * text needs are loaded, `data-drawn` counts its draws and a `drawn` event
+ * carries { draws, state }. Laying it out first makes the browser ask for
+ * those fonts, so that `document.fonts.ready` waits for them.
+ */
+const drawCounts = new WeakMap();
+function announceDrawn(element) {
+  const draws = (drawCounts.get(element) ?? 0) + 1;
+  drawCounts.set(element, draws);
+  const snapshot = JSON.parse(JSON.stringify(state));
+  element.getBoundingClientRect();
+  document.fonts.ready.then(() => {
+    if (Number(element.dataset.drawn ?? 0) >= draws) return;
+    element.dataset.drawn = String(draws);
+    element.dispatchEvent(new CustomEvent('drawn', { detail: { draws, state: snapshot } }));
+  });
 }
 
 /** Mount `module` into `element` the first time it scrolls into view. */
@@ -55,8 +79,9 @@ function mountWhenVisible(element, module, then) {
     if (!entry.isIntersecting) return;
     observer.disconnect();
     const figure = module.mount(element, state);
-    mounted.push(figure);
+    mounted.push({ element, figure });
     scaleSvgText(element);
+    announceDrawn(element);
     then?.(figure);
   });
   observer.observe(element);

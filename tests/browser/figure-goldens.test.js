@@ -31,12 +31,12 @@ describe('figure goldens', () => {
       await page.setViewport(viewport);
       await page.goto(`${inject('serverUrl')}/dist/index.html`);
       await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
-      // Mount every figure first and let the fonts settle, so nothing moves while the shots are taken.
+      // Mount every figure first and wait until each says it has drawn the page's state in its
+      // own fonts (data-drawn, src/page/main.js), so nothing moves while the shots are taken.
       for (const id of ids) {
         await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
-        await page.waitForSelector(`#${id} .figure-body svg`, { timeout: 30000 });
+        await page.waitForSelector(`#${id} .figure-body[data-drawn]`, { timeout: 30000 });
       }
-      await page.evaluate(() => document.fonts.ready);
       for (const id of ids) {
         // A clip of whole pixels: the size then depends on the figure alone, not on where a
         // fractional layout above happens to put its top edge.

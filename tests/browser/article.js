@@ -1,0 +1,28 @@
+// The article as the browser tests read it: opened once at a given screen,
+// its asides open and every figure mounted and drawn (each figure's
+// `data-drawn`, set once its fonts are in: src/page/main.js).
+
+import { inject } from 'vitest';
+
+export const DESKTOP = { width: 720, height: 900, deviceScaleFactor: 1 };
+export const PHONE = { width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true };
+
+/** Every figure with a body, but the live cost figure (its numbers are timings). */
+export async function figureIds(page) {
+  return page.evaluate(() => [...document.querySelectorAll('figure .figure-body')].map((b) => b.closest('figure').id).filter((id) => id !== 'figure-cost'));
+}
+
+/** Scrolls each of `ids` into view (they mount when seen) and waits until each has drawn. */
+export async function drawFigures(page, ids, timeout = 30000) {
+  for (const id of ids) {
+    await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
+    await page.waitForSelector(`#${id} .figure-body[data-drawn]`, { timeout });
+  }
+}
+
+/** Opens the article (`query` appended to its address) at `viewport` with its asides open. */
+export async function openArticle(page, viewport, query = '') {
+  await page.setViewport(viewport);
+  await page.goto(`${inject('serverUrl')}/dist/index.html${query}`);
+  await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
+}
