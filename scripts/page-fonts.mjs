@@ -136,12 +136,14 @@ export async function buildPageFonts(outDir = CACHE) {
   return { css, coverage };
 }
 
-/** The Vite plugin: builds the subsets once when the build or the dev server starts. */
+let built = null; // one build a process, however many Vite configs (vitest's projects) load the plugin
+
+/** The Vite plugin: builds the subsets once when the build or the dev server starts (not under vitest: its tests read dist/). */
 export function pageFonts() {
-  let built = null;
   return {
     name: 'page-fonts',
     async buildStart() {
+      if (process.env.VITEST) return;
       built ??= buildPageFonts();
       await built;
     },
