@@ -27,7 +27,8 @@ describe('golden images', () => {
   const context = usePage();
 
   it.each(Object.keys(GOLDEN_SCENES))('%s', async (name) => {
-    const image = await renderInPage(context.page, GOLDEN_SIZE.width, GOLDEN_SIZE.height, GOLDEN_SCENES[name]);
+    // A new renderer for each: the picture a page that embeds it sees first.
+    const image = await renderInPage(context.page, GOLDEN_SIZE.width, GOLDEN_SIZE.height, GOLDEN_SCENES[name], { fresh: true });
     expect(context.errors).toEqual([]);
     const file = path.join(GOLDEN_DIR, `${name}.png`);
     if (UPDATE) {

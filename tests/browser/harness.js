@@ -53,9 +53,12 @@ export function usePage(pagePath) {
   return context;
 }
 
-/** Renders `options` at width×height in the page; returns { width, height, data: Uint8Array (RGBA, top row first), stats }. */
-export async function renderInPage(page, width, height, options) {
-  const result = await page.evaluate((w, h, o) => window.renderFrame(w, h, o), width, height, options);
+/**
+ * Renders `options` at width×height in the page; returns { width, height, data: Uint8Array (RGBA, top row first), stats }.
+ * The page's one renderer is set to the scene (its compiled programs kept); `{ fresh: true }` uses a new one.
+ */
+export async function renderInPage(page, width, height, options, how = {}) {
+  const result = await page.evaluate((w, h, o, f) => window.renderFrame(w, h, o, f), width, height, options, how);
   return { ...result, data: new Uint8Array(Buffer.from(result.base64, 'base64')) };
 }
 
