@@ -19,12 +19,21 @@ export { orbitalSpeed }; // defined with the other circular-orbit facts in orbit
 export const observerFactor = (observerRadius) =>
   observerRadius === Infinity ? 1 : Math.sqrt(1 - R_HORIZON / observerRadius);
 
-export function diskRedshift(point, rayDirection, observerRadius = Infinity) {
+/**
+ * g's two parts for gas at `point` sending light back along the traced ray
+ * `rayDirection` to a static camera at r_obs: { gravitational: √(1 − 1/r)/√(1 − 1/r_obs),
+ * doppler: 1/[γ(1 − β·n̂)] } (twin: the two #ifdef parts of diskRedshift in redshift.glsl).
+ */
+export function diskRedshiftParts(point, rayDirection, observerRadius = Infinity) {
   const r = length(point);
   const n = scale(coordinateToLocal(point, normalize(rayDirection)), -1);
   const beta = orbitalSpeed(r);
   const gamma = 1 / Math.sqrt(1 - beta * beta);
   const phiHat = normalize(cross(DISK_AXIS, point)); // gas velocity direction: angular momentum along +y
-  const g = Math.sqrt(1 - R_HORIZON / r) / (gamma * (1 - beta * dot(phiHat, n)));
-  return g / observerFactor(observerRadius);
+  return { gravitational: Math.sqrt(1 - R_HORIZON / r) / observerFactor(observerRadius), doppler: 1 / (gamma * (1 - beta * dot(phiHat, n))) };
+}
+
+export function diskRedshift(point, rayDirection, observerRadius = Infinity) {
+  const { gravitational, doppler } = diskRedshiftParts(point, rayDirection, observerRadius);
+  return gravitational * doppler;
 }

@@ -1,37 +1,17 @@
-// The fate image the CPU twin predicts for a scene: the same camera, preset,
-// disk and step budget as the shader, traced in double precision.
+// The fate image the CPU twin predicts for a scene (src/physics/trace.js: the
+// same camera, march, disk and step budget as the shader, in double precision),
+// and how two fate images are compared.
 
-import { crossesDiskAnnulus, traceRay } from '../../src/physics/integrator.js';
-import { cameraRay } from '../../src/physics/camera.js';
 import { resolveScene } from '../../src/physics/scene.js';
+import { fateBytes, traceImage } from '../../src/physics/trace.js';
 
-/** Classes of the fate output: R = undecided, G = crossed the disk annulus, B = escaped. */
-export const fateBytes = (trace, disk) => [
-  trace.fate === 'undecided' ? 255 : 0,
-  disk && crossesDiskAnnulus(trace, disk) ? 255 : 0,
-  trace.fate === 'escaped' ? 255 : 0,
-  255,
-];
-
-/** Every pixel's CPU trace for a scene, with the disk the scene uses. */
-export function traceScene(options, width, height) {
-  const scene = resolveScene(options);
-  const { camera, disk } = scene;
-  const traces = [];
-  for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      const { origin, direction } = cameraRay(camera, width, height, x + 0.5, y + 0.5);
-      traces.push(traceRay(origin, direction, { quality: scene.quality, disk, lensing: scene.options.effects.lensing }));
-    }
-  }
-  return { traces, disk };
-}
-
+/** The fate image of a scene's options by the CPU twin (trace.js), with every pixel's trace and the scene. */
 export function expectedFateImage(options, width, height) {
-  const { traces, disk } = traceScene(options, width, height);
+  const scene = resolveScene(options);
+  const traces = traceImage(scene, width, height);
   const data = new Uint8Array(width * height * 4);
-  traces.forEach((trace, i) => data.set(fateBytes(trace, disk), i * 4));
-  return { width, height, data, traces };
+  traces.forEach((trace, i) => data.set(fateBytes(trace), i * 4));
+  return { width, height, data, traces, scene };
 }
 
 /**

@@ -1,15 +1,13 @@
 // The Kerr march's GLSL twin (shaders/kerr.glsl, float32 on SwiftShader)
-// against its JS twin (src/physics/kerrMarch.js, float64) over every pixel:
+// against its JS twin (src/physics/trace.js, which takes a spin to
+// src/physics/kerrMarch.js; float64) over every pixel:
 // the fate classes, the direction at infinity of every escaped ray and g at
 // the first crossing of the disk, for spins up to 0.999999 and against the disk
 // (−0.9), cameras inside the ergosphere, near the axis and moving included.
 
 import { describe, expect, it } from 'vitest';
-import { cameraRay } from '../../src/physics/camera.js';
 import { decodeDirection, decodeShift } from '../../src/physics/encode.js';
-import { kerrDiskRedshift, marchKerr } from '../../src/physics/kerrMarch.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
-import { resolveScene } from '../../src/physics/scene.js';
 import { angleBetween } from '../../src/physics/vec3.js';
 import { compareFates, expectedFateImage } from './fate.js';
 import { renderInPage, usePage } from './harness.js';
@@ -40,27 +38,6 @@ const KERR_SCENES = {
   'spin 0.9, the camera moving at 0.6 c against the ZAMO': { spin: 0.9, camera: { position: orbitPosition(8, 84, 20), velocity: [0.35, -0.1, -0.47], fov: 70 } },
 };
 
-/** Every pixel's JS-twin march, with the scene's camera (the ZAMO's pixel directions). */
-function traceKerrScene(options) {
-  const scene = resolveScene(options);
-  const traces = [];
-  for (let y = 0; y < HEIGHT; y++) {
-    for (let x = 0; x < WIDTH; x++) {
-      const { direction, shift } = cameraRay(scene.camera, WIDTH, HEIGHT, x + 0.5, y + 0.5);
-      traces.push({ ...marchKerr(scene.kerr, direction, scene.quality), shift });
-    }
-  }
-  return { scene, traces };
-}
-
-const inAnnulus = (disk) => (c) => c.r >= disk.inner && c.r <= disk.outer;
-
-function expectedFates({ scene, traces }) {
-  const data = new Uint8Array(WIDTH * HEIGHT * 4);
-  traces.forEach((t, i) => data.set([t.fate === 'undecided' ? 255 : 0, t.crossings.some(inAnnulus(scene.disk)) ? 255 : 0, t.fate === 'escaped' ? 255 : 0, 255], i * 4));
-  return { width: WIDTH, height: HEIGHT, data };
-}
-
 const percentile = (sorted, q) => sorted[Math.floor(sorted.length * q)] ?? 0;
 
 /**
@@ -83,10 +60,10 @@ describe('GLSL twin of the Kerr march', () => {
 
   it.each(Object.keys(KERR_SCENES))('%s', async (name) => {
     const options = KERR_SCENES[name];
-    const expected = traceKerrScene(options);
+    const expected = expectedFateImage(options, WIDTH, HEIGHT); // the JS twin: trace.js, the Kerr march for a spin
     const fates = await renderInPage(context.page, WIDTH, HEIGHT, { ...options, output: 'fate' });
     expect(context.errors).toEqual([]);
-    const result = compareFates(fates, expectedFates(expected));
+    const result = compareFates(fates, expected);
     expect(result.interior, `pixels off any boundary differ: ${JSON.stringify(result.interiorPixels)}`).toBe(0);
     expect(result.boundary / result.total).toBeLessThanOrEqual(MAX_BOUNDARY_FRACTION);
     // No ray broken (white), none undecided where the JS twin decided.
@@ -101,10 +78,9 @@ describe('GLSL twin of the Kerr march', () => {
     const shifts = await renderInPage(context.page, WIDTH, HEIGHT, { ...options, output: 'shift' });
     const differences = [];
     expected.traces.forEach((t, i) => {
-      const hit = t.crossings.find(inAnnulus(expected.scene.disk));
       const shader = decodeShift(shifts.data[i * 4], shifts.data[i * 4 + 1], shifts.data[i * 4 + 2]);
-      if (!hit || !shader.crossed) return;
-      differences.push(Math.abs(shader.g - kerrDiskRedshift(hit.r, options.spin, t.xi, t.Ecam) * t.shift)); // the moving camera's own factor
+      if (t.g === null || !shader.crossed) return;
+      differences.push(Math.abs(shader.g - t.g)); // kerrDiskRedshift, the moving camera's own factor included
     });
     differences.sort((a, b) => a - b);
     if (!name.includes('axis')) expect(differences.length).toBeGreaterThan(WIDTH * HEIGHT * 0.05);
@@ -115,12 +91,12 @@ describe('GLSL twin of the Kerr march', () => {
   it('at a spin of 1e-9 draws what the Schwarzschild march draws: the same fates, the same sky', async () => {
     const scene = { camera: { position: orbitPosition(20, 80, 30), fov: 50 } };
     const kerr = await renderInPage(context.page, WIDTH, HEIGHT, { ...scene, spin: 1e-9, output: 'fate' });
-    const expected = expectedFateImage(scene, WIDTH, HEIGHT); // the Schwarzschild CPU twin (traceRay)
+    const expected = expectedFateImage(scene, WIDTH, HEIGHT); // the CPU twin at spin 0: the Schwarzschild march
     const result = compareFates(kerr, expected);
     expect(result.interior, `pixels off any boundary differ: ${JSON.stringify(result.interiorPixels)}`).toBe(0);
     expect(result.boundary / result.total).toBeLessThanOrEqual(MAX_BOUNDARY_FRACTION);
     const directions = await renderInPage(context.page, WIDTH, HEIGHT, { ...scene, spin: 1e-9, output: 'direction' });
-    const angles = skyAngles(expected.traces, kerr, directions, (t) => t.skyDirection);
+    const angles = skyAngles(expected.traces, kerr, directions, (t) => t.direction);
     expect(angles.length).toBeGreaterThan(WIDTH * HEIGHT * 0.3);
     expect(percentile(angles, 0.5)).toBeLessThan(MAX_MEDIAN_ANGLE);
     expect(percentile(angles, 0.99)).toBeLessThan(MAX_P99_ANGLE);

@@ -1,17 +1,14 @@
 // The twin test: the shader's fate output (through createBlackHole, float32 on
-// SwiftShader) against traceRay (float64) over every pixel, and the
-// 'direction' output against traceRay's skyDirection. Fates must agree except
+// SwiftShader) against its CPU twin, tracePixel in src/physics/trace.js
+// (float64), over every pixel, the 'direction' output against its sky
+// direction and the 'shift' output against its g. Fates must agree except
 // on pixels that straddle a boundary between classes; directions to the
 // bounds below. The day the GLSL and the JS drift apart, this fails.
 
 import { describe, expect, it } from 'vitest';
 import { orbitPosition } from '../../src/physics/camera.js';
 import { decodeDirection, decodeShift } from '../../src/physics/encode.js';
-import { diskRedshift } from '../../src/physics/redshift.js';
-import { cameraRay } from '../../src/physics/camera.js';
-import { resolveScene } from '../../src/physics/scene.js';
-import { traceRay } from '../../src/physics/integrator.js';
-import { cross, dot, length } from '../../src/physics/vec3.js';
+import { cross, dot } from '../../src/physics/vec3.js';
 import { compareFates, expectedFateImage } from './fate.js';
 import { usePage, renderInPage } from './harness.js';
 
@@ -64,7 +61,7 @@ describe('GLSL twin of the physics core', () => {
     expected.traces.forEach((trace, i) => {
       if (trace.fate !== 'escaped' || actual.data[i * 4 + 2] !== 255) return;
       const d = decodeDirection(...directions.data.subarray(i * 4, i * 4 + 4));
-      const s = trace.skyDirection;
+      const s = trace.direction;
       angles.push(Math.atan2(Math.hypot(...cross(d, s)), dot(d, s)));
     });
     angles.sort((a, b) => a - b);
@@ -93,22 +90,16 @@ describe('GLSL twin of the disk’s g, the camera’s motion included', () => {
     const options = { ...SHIFT_SCENES[name], output: 'shift' };
     const image = await renderInPage(context.page, WIDTH, HEIGHT, options);
     expect(context.errors).toEqual([]);
-    const scene = resolveScene(options);
-    const r0 = length(scene.camera.position);
+    const { traces } = expectedFateImage(options, WIDTH, HEIGHT);
     const differences = [];
     let crossedBoth = 0;
-    for (let y = 0; y < HEIGHT; y++) {
-      for (let x = 0; x < WIDTH; x++) {
-        const { origin, direction, shift } = cameraRay(scene.camera, WIDTH, HEIGHT, x + 0.5, y + 0.5);
-        const trace = traceRay(origin, direction, { quality: scene.quality, disk: scene.disk });
-        const hit = trace.diskCrossings.find((c) => c.r >= scene.disk.inner && c.r <= scene.disk.outer);
-        const i = (y * WIDTH + x) * 4;
-        const shader = decodeShift(image.data[i], image.data[i + 1], image.data[i + 2]);
-        if (!hit || !shader.crossed) continue;
-        crossedBoth++;
-        differences.push(Math.abs(shader.g - diskRedshift(hit.point, hit.direction, r0) * shift));
-      }
-    }
+    traces.forEach((trace, index) => {
+      const i = index * 4;
+      const shader = decodeShift(image.data[i], image.data[i + 1], image.data[i + 2]);
+      if (trace.g === null || !shader.crossed) return;
+      crossedBoth++;
+      differences.push(Math.abs(shader.g - trace.g));
+    });
     differences.sort((a, b) => a - b);
     expect(crossedBoth).toBeGreaterThan(WIDTH * HEIGHT * 0.1);
     expect(differences[Math.floor(differences.length / 2)]).toBeLessThan(MAX_MEDIAN_SHIFT);

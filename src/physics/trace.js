@@ -1,0 +1,91 @@
+// One pixel's ray, from the camera to its fate: the CPU twin of
+// shaders/trace.glsl (tracePixel), for every camera model, motion and spin.
+//
+//   in:  a resolved scene (resolveScene in scene.js), the image's size, a
+//        pixel position (px, py from the top-left, centres at +0.5)
+//   out: { fate, steps, direction, crossings, crossedDisk, shift, g, march }
+//   twin: tracePixel in shaders/trace.glsl (and the outputs of main.frag)
+//
+// The march is chosen as the shader's preprocessor chooses it: straight rays
+// without lensing, else the spin's (the Kerr march for a spinning hole, the
+// preset's Schwarzschild march at rest: plane or Verlet, with the fate guard
+// where the preset asks for it, in traceRay). Every CPU caller that takes a
+// pixel to its ray (the step estimate, the bench, the figures, the twin tests)
+// goes through here, so that none of them makes choices of its own.
+
+import { cameraRay } from './camera.js';
+import { traceRay } from './integrator.js';
+import { kerrDiskRedshift, kerrPhoton, marchKerr } from './kerrMarch.js';
+import { diskRedshiftParts } from './redshift.js';
+
+/** True when a crossing lies on the annulus of `disk` (the fate output's green bit). */
+const onAnnulus = (disk) => (c) => c.r >= disk.inner && c.r <= disk.outer;
+
+/**
+ * g at a crossing as the 'shift' output writes it (twin: diskRedshift in
+ * redshift.glsl), each part only where its effect is on: the gravitational
+ * part, and the Doppler part with the camera's own factor `shift`.
+ */
+export function crossingShift(scene, crossing, shift, photon) {
+  const { gravitationalRedshift, doppler } = scene.options.effects;
+  if (scene.spin !== 0) {
+    return kerrDiskRedshift(crossing.r, scene.spin, photon.xi, photon.Ecam, { gravitational: gravitationalRedshift, doppler }) * (doppler ? shift : 1);
+  }
+  const parts = diskRedshiftParts(crossing.point, crossing.direction, scene.r0);
+  return (gravitationalRedshift ? parts.gravitational : 1) * (doppler ? parts.doppler * shift : 1);
+}
+
+/**
+ * The ray of pixel (px, py) of a width×height image of `scene` (twin:
+ * tracePixel). Returns { fate: 'escaped' | 'horizon' | 'undecided', steps,
+ * direction (unit, at infinity; null unless escaped), crossings (every
+ * crossing of the plane y = 0, [{ r, point, direction }]), crossedDisk (one
+ * lies on the annulus of a disk that is on), shift (the camera's factor
+ * ν_camera/ν_observer for this pixel), g (at the first crossing on the
+ * annulus, the camera's motion included; null where none), march (what the
+ * march itself returned) }.
+ */
+export function tracePixel(scene, width, height, px, py) {
+  const { origin, direction: local, shift } = cameraRay(scene.camera, width, height, px, py);
+  const lensing = scene.options.effects.lensing;
+  let march;
+  let fate;
+  let sky;
+  let crossings;
+  let photon = null;
+  if (scene.spin !== 0 && lensing) {
+    march = marchKerr(scene.kerr, local, scene.quality);
+    ({ fate, crossings } = march);
+    sky = fate === 'escaped' ? march.direction : null;
+    photon = march;
+  } else {
+    march = traceRay(origin, local, { quality: scene.quality, disk: scene.disk, lensing });
+    fate = march.fate;
+    sky = march.skyDirection;
+    crossings = march.diskCrossings;
+    if (scene.spin !== 0) photon = kerrPhoton(scene.kerr, local); // straight rays by a spinning hole: g needs the photon's ξ and E_cam
+  }
+  const hit = scene.disk ? crossings.find(onAnnulus(scene.disk)) : undefined;
+  return {
+    fate,
+    steps: march.steps,
+    direction: sky,
+    crossings,
+    crossedDisk: hit !== undefined,
+    shift,
+    g: hit ? crossingShift(scene, hit, shift, photon) : null,
+    march,
+  };
+}
+
+/** Every pixel of a width×height image of `scene`, row by row from the top: tracePixel's results. */
+export function traceImage(scene, width, height) {
+  const pixels = [];
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) pixels.push(tracePixel(scene, width, height, x + 0.5, y + 0.5));
+  }
+  return pixels;
+}
+
+/** The fate output's bytes for one traced pixel (twin: main.frag's OUTPUT_FATE): R undecided, G crossed the annulus, B escaped. */
+export const fateBytes = (trace) => [trace.fate === 'undecided' ? 255 : 0, trace.crossedDisk ? 255 : 0, trace.fate === 'escaped' ? 255 : 0, 255];
