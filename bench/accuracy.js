@@ -21,6 +21,7 @@ import { B_CRIT } from '../src/physics/constants.js';
 import { cameraRay } from '../src/physics/camera.js';
 import { exactRay } from '../src/physics/exact.js';
 import { impactParameter, traceRay } from '../src/physics/integrator.js';
+import { tracePixel } from '../src/physics/trace.js';
 import { resolveQuality } from '../src/physics/presets.js';
 import { planeOf } from '../src/physics/plane.js';
 import { addScaled, cross, dot, length, normalize, scale, sub } from '../src/physics/vec3.js';
@@ -99,7 +100,9 @@ const percentile = (values, q) => {
 
 /** Errors and step counts of `quality` on a width×height grid of the scene. */
 export function measureAccuracy(sceneOptions, quality, { width = 48, height = 27 } = {}) {
-  const scene = resolveScene({ ...sceneOptions, quality });
+  // The rays alone, as the renderer marches them (trace.js), without the disk's light (and so
+  // without the Verlet march's finer steps in the disk's slab): the errors are the march's.
+  const scene = resolveScene({ ...sceneOptions, quality, effects: { ...sceneOptions.effects, disk: false } });
   const { camera } = scene;
   const pixelAngle = (2 * Math.tan((camera.fov * Math.PI) / 360)) / height;
   const sky = [];
@@ -110,16 +113,16 @@ export function measureAccuracy(sceneOptions, quality, { width = 48, height = 27
       const px = x + 0.5;
       const py = y + 0.5;
       const { origin, direction } = cameraRay(camera, width, height, px, py);
-      const trace = traceRay(origin, direction, { quality: scene.quality, disk: null });
+      const trace = tracePixel(scene, width, height, px, py);
       steps.push(trace.steps);
       const exact = exactPicture(origin, direction);
       if (Math.abs(exact.b / B_CRIT - 1) < NEAR_CRITICAL) continue;
       if (exact.sky && trace.fate === 'escaped') {
-        const e = screenError(camera, width, height, px, py, exact.sky, trace.skyDirection, pixelAngle);
+        const e = screenError(camera, width, height, px, py, exact.sky, trace.direction, pixelAngle);
         if (e !== null) sky.push(e);
       }
       for (let k = 0; k < 2; k++) {
-        const found = trace.diskCrossings[k];
+        const found = trace.crossings[k];
         const rExact = exact.ray.radiusAtPhi(crossingPhi(exact.plane, k));
         if (!found || rExact === null || rExact > CROSSING_MAX_R) continue;
         crossing[k].push(Math.abs(found.r - rExact) / rExact);

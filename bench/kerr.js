@@ -8,10 +8,10 @@
 // last percent); and the steps per pixel.
 
 import { cameraRay } from '../src/physics/camera.js';
-import { kerrCamera, marchKerr } from '../src/physics/kerrMarch.js';
 import { traceKerrRay } from '../src/physics/kerrRay.js';
 import { skyDirection, toTetrad } from '../src/physics/kerr.js';
 import { resolveScene } from '../src/physics/scene.js';
+import { tracePixel } from '../src/physics/trace.js';
 import { angleBetween } from '../src/physics/vec3.js';
 
 const percentile = (values, q) => [...values].sort((a, b) => a - b)[Math.min(values.length - 1, Math.floor(values.length * q))] ?? 0;
@@ -19,7 +19,7 @@ const percentile = (values, q) => [...values].sort((a, b) => a - b)[Math.min(val
 /** { preset: { sky: { median, p99 }, crossing: { median, p99 }, steps: { mean, max } } } for one spin. */
 export function measureKerrAccuracy(options, spin, presets, grid) {
   const scene = resolveScene({ ...options, spin });
-  const camera = kerrCamera(spin, scene.camera.position);
+  const camera = scene.kerr;
   const inside = (c) => c.r <= 40 && c.r > 1 / camera.uCapture;
   const pixels = [];
   for (let y = 0; y < grid.height; y++) {
@@ -28,18 +28,18 @@ export function measureKerrAccuracy(options, spin, presets, grid) {
       const n = toTetrad(camera.axes, direction);
       const exact = traceKerrRay(spin, camera.r, camera.theta, n, { tolerance: 1e-11 });
       const sky = exact.fate === 'escape' ? skyDirection(exact.thetaInf, exact.phiInf + camera.phi) : null;
-      pixels.push({ direction, exact, sky, crossing: exact.crossings.find(inside) });
+      pixels.push({ x: x + 0.5, y: y + 0.5, exact, sky, crossing: exact.crossings.find(inside) });
     }
   }
   const out = {};
   for (const preset of presets) {
-    const rule = resolveScene({ ...options, spin, quality: preset }).quality;
+    const presetScene = resolveScene({ ...options, spin, quality: preset });
     const sky = [];
     const crossing = [];
     let steps = 0;
     let maxSteps = 0;
     for (const p of pixels) {
-      const m = marchKerr(camera, p.direction, rule);
+      const m = tracePixel(presetScene, grid.width, grid.height, p.x, p.y);
       steps += m.steps;
       maxSteps = Math.max(maxSteps, m.steps);
       if (p.sky && m.fate === 'escaped') sky.push(angleBetween(m.direction, p.sky));

@@ -5,11 +5,11 @@
 
 import { B_CRIT } from '../src/physics/constants.js';
 import { exactRay } from '../src/physics/exact.js';
-import { traceRay } from '../src/physics/integrator.js';
-import { QUALITY_PRESETS, resolveQuality } from '../src/physics/presets.js';
+import { QUALITY_PRESETS } from '../src/physics/presets.js';
 import { fromTetrad, renderPoint, skyDirection, sphericalPhotonOrbit, kerrPhotonOrbitRadii, zamo } from '../src/physics/kerr.js';
-import { kerrCamera, marchKerr } from '../src/physics/kerrMarch.js';
 import { traceKerrRay } from '../src/physics/kerrRay.js';
+import { resolveScene } from '../src/physics/scene.js';
+import { traceDirection } from '../src/physics/trace.js';
 import { angleBetween } from '../src/physics/vec3.js';
 
 const R0 = 20;
@@ -29,12 +29,19 @@ function fan() {
   });
 }
 
+/**
+ * The fan's camera with a step rule: at r0 = 20 on +x, its directions taken as
+ * they are (the coordinate model), no disk, as the renderer would march them (trace.js).
+ */
+const fanScene = (rule) => resolveScene({ camera: { position: [R0, 0, 0], model: 'coordinate' }, quality: rule, effects: { disk: false } });
+
 /** { steps, error } of one step rule over the fan. */
 export function measureRule(rule, rays = fan()) {
   let steps = 0;
   let error = 0;
+  const scene = fanScene(rule);
   for (const ray of rays) {
-    const t = traceRay(ray.origin, ray.direction, { quality: rule, disk: null });
+    const t = traceDirection(scene, ray.direction);
     steps += t.steps;
     const angle = Math.atan2(t.direction[2], t.direction[0]) - ray.phiInf;
     error = Math.max(error, Math.abs(Math.atan2(Math.sin(angle), Math.cos(angle))));
@@ -55,7 +62,8 @@ const KERR_RATIOS = B_OVER_BC.filter((ratio) => ratio >= 1.6);
 export const KERR_SPIN = 0.998;
 function kerrFan() {
   const spin = KERR_SPIN;
-  const camera = kerrCamera(spin, renderPoint(R0, Math.PI / 2, 0, spin));
+  const position = renderPoint(R0, Math.PI / 2, 0, spin);
+  const { camera } = kerrFanScene(position, 'default');
   const { omega, varpi, alpha } = zamo(R0, Math.PI / 2, spin);
   const radii = kerrPhotonOrbitRadii(spin);
   const rays = [];
@@ -71,16 +79,22 @@ function kerrFan() {
       rays.push({ local, sky: skyDirection(exact.thetaInf, exact.phiInf) });
     }
   }
-  return { camera, rays };
+  return { position, rays };
+}
+
+/** The spinning fan's ZAMO camera with a step rule: { scene, camera (its kerrCamera) }. */
+function kerrFanScene(position, rule) {
+  const scene = resolveScene({ spin: KERR_SPIN, camera: { position }, quality: rule, effects: { disk: false } });
+  return { scene, camera: scene.kerr };
 }
 
 /** { steps, error } of the Kerr march with one step rule over the spinning fan. */
-export function measureKerrRule(rule, { camera, rays } = kerrFan()) {
+export function measureKerrRule(rule, { position, rays } = kerrFan()) {
   let steps = 0;
   let error = 0;
-  const resolved = resolveQuality(rule);
+  const { scene } = kerrFanScene(position, rule);
   for (const ray of rays) {
-    const m = marchKerr(camera, ray.local, resolved);
+    const m = traceDirection(scene, ray.local);
     steps += m.steps;
     error = Math.max(error, angleBetween(m.direction, ray.sky));
   }

@@ -12,7 +12,8 @@ import { motionPath } from '../physics/motion.js';
 import { DISK_TIME_SCALE } from '../physics/constants.js';
 import { ATTRIBUTE_TABLE, ORBIT_ATTRIBUTES, VIEW_ATTRIBUTES, parseAttributes, parseControls } from './attributes.js';
 import { createBlackHole } from './renderer.js';
-import { estimateSteps } from '../physics/estimate.js';
+import { estimateSceneSteps } from '../physics/estimate.js';
+import { resolveScene } from '../physics/scene.js';
 import { ELEMENT_STYLE } from './elementStyle.js';
 import { isMac, listenForGestures } from './gestures.js';
 
@@ -277,11 +278,10 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       f.quality.textContent = stats.quality;
       f.frame.textContent = `${stats.frameMs.toFixed(1)} ms`;
       f.gpu.textContent = stats.gpuMs === null ? 'no timer query' : `${stats.gpuMs.toFixed(2)} ms`;
-      const key = JSON.stringify([options.camera, options.quality, options.effects.disk, options.spin]);
+      const key = JSON.stringify([options.camera, options.quality, options.effects, options.disk, options.spin]);
       if (key !== this.stepsKey && !this.moving) {
         this.stepsKey = key;
-        const camera = { ...options.camera, model: stats.cameraModel };
-        const { mean, max } = estimateSteps(camera, options.quality, options.effects.disk ? options.disk : null, 16, 9, options.spin);
+        const { mean, max } = estimateSceneSteps(resolveScene(options));
         f.steps.textContent = `${mean.toFixed(0)} mean, ${max} max`;
       }
     }

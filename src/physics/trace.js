@@ -36,17 +36,17 @@ export function crossingShift(scene, crossing, shift, photon) {
 }
 
 /**
- * The ray of pixel (px, py) of a width×height image of `scene` (twin:
- * tracePixel). Returns { fate: 'escaped' | 'horizon' | 'undecided', steps,
+ * The ray the camera of `scene` receives from the direction `local` (in its
+ * own frame, after any aberration: cameraRay's `direction`), with the camera's
+ * factor `shift`. Returns { fate: 'escaped' | 'horizon' | 'undecided', steps,
  * direction (unit, at infinity; null unless escaped), crossings (every
  * crossing of the plane y = 0, [{ r, point, direction }]), crossedDisk (one
- * lies on the annulus of a disk that is on), shift (the camera's factor
- * ν_camera/ν_observer for this pixel), g (at the first crossing on the
- * annulus, the camera's motion included; null where none), march (what the
- * march itself returned) }.
+ * lies on the annulus of a disk that is on), shift, g (at the first crossing
+ * on the annulus, the camera's motion included; null where none), march (what
+ * the march itself returned) }. For a fan of rays that are not pixels (the
+ * accuracy figure's); tracePixel is the pixel's.
  */
-export function tracePixel(scene, width, height, px, py) {
-  const { origin, direction: local, shift } = cameraRay(scene.camera, width, height, px, py);
+export function traceDirection(scene, local, shift = 1) {
   const lensing = scene.options.effects.lensing;
   let march;
   let fate;
@@ -59,7 +59,7 @@ export function tracePixel(scene, width, height, px, py) {
     sky = fate === 'escaped' ? march.direction : null;
     photon = march;
   } else {
-    march = traceRay(origin, local, { quality: scene.quality, disk: scene.disk, lensing });
+    march = traceRay(scene.camera.position, local, { quality: scene.quality, disk: scene.disk, lensing });
     fate = march.fate;
     sky = march.skyDirection;
     crossings = march.diskCrossings;
@@ -76,6 +76,16 @@ export function tracePixel(scene, width, height, px, py) {
     g: hit ? crossingShift(scene, hit, shift, photon) : null,
     march,
   };
+}
+
+/**
+ * The ray of pixel (px, py) of a width×height image of `scene` (twin:
+ * tracePixel): the camera's ray through the pixel (cameraRay, for the
+ * scene's camera model and motion), marched by traceDirection.
+ */
+export function tracePixel(scene, width, height, px, py) {
+  const { direction, shift } = cameraRay(scene.camera, width, height, px, py);
+  return traceDirection(scene, direction, shift);
 }
 
 /** Every pixel of a width×height image of `scene`, row by row from the top: tracePixel's results. */
