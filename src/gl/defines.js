@@ -44,7 +44,7 @@ export const ANTIALIAS_GENERATOR = 8;
  * textures baked once (src/gl/diskTexture.js, galaxyTexture.js); the geometry
  * pass reads the band's (galaxyBaked) but not the disk's.
  */
-export function buildDefines({ quality, cameraModel, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked' }) {
+export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked' }) {
   const lines = ['#version 300 es', 'precision highp float;', 'precision highp int;', constantDefines().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -58,7 +58,7 @@ export function buildDefines({ quality, cameraModel, effects, output, moving = f
   }
   if (quality.fateGuard) lines.push('#define FATE_GUARD');
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
-  if (cameraModel === 'zamo') lines.push('#define KERR'); // a spinning hole (the ZAMO camera exists only with a spin): shaders/kerr.glsl
+  if (kerr) lines.push('#define KERR'); // the Kerr march, shaders/kerr.glsl: a spinning hole's (the scene's kerr constants)
   if (moving) lines.push('#define CAMERA_MOVING');
   if (output !== 'color') lines.push(`#define OUTPUT_${output.toUpperCase()}`);
   // The sky's shift exists only for a moving camera: at rest nothing of it is compiled, and the key says so.
@@ -77,4 +77,4 @@ export function buildDefines({ quality, cameraModel, effects, output, moving = f
 
 /** The defines of a resolved scene (resolveScene in src/physics/scene.js). */
 export const sceneDefines = (scene) =>
-  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures });
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures });

@@ -212,7 +212,7 @@ export function createBlackHole(canvas, options = {}) {
     const { width, height } = canvas;
     const { camera } = opts;
     const disk = scene.diskShape;
-    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.position, scene.basis, camera.fov, scene.velocity, disk.inner, disk.outer, scene.spin]);
+    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.position, scene.basis, camera.fov, scene.velocity, disk.inner, disk.outer, scene.spin, scene.kerr !== null]);
     frameStats(frame);
     return frame;
   }

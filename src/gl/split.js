@@ -38,7 +38,7 @@ export function singlePassReason(scene, capabilities) {
 
 /** The defines of the split's three programs: { geometry, shade, rays }, each { header, key }. */
 export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
-  const base = { quality: scene.quality, cameraModel: scene.cameraModel, output: 'color', moving: scene.moving };
+  const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving };
   const effects = scene.options.effects;
   const inGeometry = (name) => GEOMETRY_EFFECTS.includes(name) || (scene.moving && MOVING_SKY_EFFECTS.includes(name));
   const geometryEffects = Object.fromEntries(Object.keys(effects).map((name) => [name, inGeometry(name) && effects[name]]));

@@ -200,18 +200,30 @@ export function validateOptions(options) {
 }
 
 /**
+ * Test-only: an options object holding this key set to true draws a hole at
+ * rest with the Kerr march (its ZAMO camera is then the static observer). No
+ * option reaches it (it is no string key, so mergeOptions' checks never see it,
+ * and no declaration names it); it exists so that a test can hold the Kerr
+ * march at spin 0 to the Schwarzschild frame it must equal.
+ */
+export const KERR_MARCH_AT_REST = Symbol.for('interstellar-black-hole: the Kerr march at spin 0');
+
+/**
  * Options (partial, over the defaults) → the scene as both twins draw it:
  * { options (merged), quality (resolved step rule), cameraModel, camera (with
  * its model and velocity), velocity (β, [0, 0, 0] when static), moving, basis,
  * r0, spin, kerr (null at spin 0, else the ZAMO camera's constants: kerrCamera
- * in kerrMarch.js), diskShape (the disk's geometry, its inner edge resolved),
+ * in kerrMarch.js; non-null exactly when the Kerr march draws the scene), diskShape (the disk's geometry, its inner edge resolved),
  * disk (diskShape, or null when the disk is off), observerFactorInv
  * (1/√(1 − 1/r0), the static camera's share of every g) }. Throws like
  * validateOptions.
  */
 export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
   const options = mergeOptions(base, partial);
-  const { quality, cameraModel, basis, r0, velocity, moving, disk } = validateOptions(options);
+  const { quality, cameraModel: model, basis, r0, velocity, moving, disk } = validateOptions(options);
+  const kerrAtRest = options.spin === 0 && options[KERR_MARCH_AT_REST] === true;
+  if (kerrAtRest && quality.method !== 'plane') throw new RangeError(`the Kerr march takes the presets ${PLANE_PRESETS}, not ${quality.name}`);
+  const cameraModel = kerrAtRest ? 'zamo' : model;
   return {
     options,
     quality,
@@ -222,7 +234,7 @@ export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
     basis,
     r0,
     spin: options.spin,
-    kerr: options.spin === 0 ? null : kerrCamera(options.spin, options.camera.position),
+    kerr: options.spin === 0 && !kerrAtRest ? null : kerrCamera(options.spin, options.camera.position),
     diskShape: disk,
     disk: options.effects.disk ? disk : null,
     observerFactorInv: 1 / observerFactor(r0),

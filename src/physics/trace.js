@@ -28,7 +28,7 @@ const onAnnulus = (disk) => (c) => c.r >= disk.inner && c.r <= disk.outer;
  */
 export function crossingShift(scene, crossing, shift, photon) {
   const { gravitationalRedshift, doppler } = scene.options.effects;
-  if (scene.spin !== 0) {
+  if (scene.kerr) {
     return kerrDiskRedshift(crossing.r, scene.spin, photon.xi, photon.Ecam, { gravitational: gravitationalRedshift, doppler }) * (doppler ? shift : 1);
   }
   const parts = diskRedshiftParts(crossing.point, crossing.direction, scene.r0);
@@ -53,7 +53,7 @@ export function traceDirection(scene, local, shift = 1) {
   let sky;
   let crossings;
   let photon = null;
-  if (scene.spin !== 0 && lensing) {
+  if (scene.kerr && lensing) {
     march = marchKerr(scene.kerr, local, scene.quality);
     ({ fate, crossings } = march);
     sky = fate === 'escaped' ? march.direction : null;
@@ -63,7 +63,7 @@ export function traceDirection(scene, local, shift = 1) {
     fate = march.fate;
     sky = march.skyDirection;
     crossings = march.diskCrossings;
-    if (scene.spin !== 0) photon = kerrPhoton(scene.kerr, local); // straight rays by a spinning hole: g needs the photon's ξ and E_cam
+    if (scene.kerr) photon = kerrPhoton(scene.kerr, local); // straight rays by a spinning hole: g needs the photon's ξ and E_cam
   }
   const hit = scene.disk ? crossings.find(onAnnulus(scene.disk)) : undefined;
   return {

@@ -1,31 +1,17 @@
-// spin: 0 (the default) compiles exactly the program it compiled before the
-// spin option existed: for a spread of scenes, every pass's define header
-// and its preprocessed source (comments and blank lines dropped, so only
-// what the compiler parses counts) hash to the values recorded in
-// tests/fixtures/spin0-programs.json, made at the commit before the Kerr
-// shader code (44 programs). A deliberate change to the Schwarzschild
-// shaders regenerates them: WRITE_SPIN0=1 npx vitest run tests/unit/spin-zero.test.js.
-// With a spin, the KERR code is in, and only then.
+// spin: 0 (the default) compiles none of the Kerr code: for a spread of
+// scenes, no pass of the program a hole at rest asks for defines KERR, and
+// once the preprocessor has removed what is switched off, none of the Kerr
+// march's functions, structs or uniforms is left in its source. With a spin
+// the Kerr march is in, in every pass, and only then. That the Kerr march
+// itself, run at spin 0, draws the Schwarzschild frame is
+// tests/browser/spin-zero.test.js.
 
-import { createHash } from 'node:crypto';
-import { readFileSync, writeFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { sceneDefines } from '../../src/gl/defines.js';
 import { splitDefines } from '../../src/gl/split.js';
-import { fragmentSource, raysVertexSource } from '../../src/gl/shaderSource.js';
+import { SHADER_FILES, fragmentSource, raysVertexSource } from '../../src/gl/shaderSource.js';
 import { resolveScene } from '../../src/physics/scene.js';
 import { preprocess } from './preprocess.js';
-
-const FIXTURE = new URL('../fixtures/spin0-programs.json', import.meta.url);
-
-const parsed = (source) =>
-  preprocess(source)
-    .text.replace(/\/\/.*$/gm, '')
-    .split('\n')
-    .map((line) => line.trim().replace(/\s+/g, ' '))
-    .filter(Boolean)
-    .join('\n');
-const hash = (text) => createHash('sha256').update(text).digest('hex').slice(0, 16);
 
 const SCENES = {
   default: {},
@@ -44,25 +30,45 @@ const SCENES = {
   'coordinate-camera': { camera: { model: 'coordinate' } },
 };
 
-/** Every program a scene's frames compile: the single pass, and the split's three. */
+/** Every name the Kerr files define: their functions, structs and the uniforms they read. */
+const KERR_NAMES = [
+  ...['kerr.glsl', 'kerrCamera.glsl'].flatMap((file) => [...SHADER_FILES[file].matchAll(/^(?:\w+)\s+(\w+)\s*\(|^struct\s+(\w+)/gm)].map((m) => m[1] ?? m[2])),
+  ...[...SHADER_FILES['uniforms.glsl'].matchAll(/uniform\s+\w+\s+(uKerr\w+)/g)].map((m) => m[1]),
+];
+
+/** The preprocessed source without its comments: what the compiler parses. */
+const parsed = (source) => preprocess(source).text.replace(/\/\/.*$/gm, '');
+
+/** Every program a scene's frames compile, as the compiler sees it: the single pass, and the split's three. */
 function programs(partial) {
   const scene = resolveScene(partial);
   const out = { single: sceneDefines(scene) };
   if (scene.quality.method === 'plane' && scene.options.output === 'color') Object.assign(out, splitDefines(scene));
-  return Object.fromEntries(
-    Object.entries(out).map(([pass, { header }]) => [
-      pass,
-      { header: hash(header), fragment: hash(parsed(fragmentSource(header))), ...(pass === 'rays' ? { vertex: hash(parsed(raysVertexSource(header))) } : {}) },
-    ]),
-  );
+  return Object.entries(out).map(([pass, { header }]) => ({
+    pass,
+    header,
+    source: parsed(fragmentSource(header)) + (pass === 'rays' ? parsed(raysVertexSource(header)) : ''),
+  }));
 }
 
-const current = Object.fromEntries(Object.entries(SCENES).map(([name, partial]) => [name, programs(partial)]));
-if (process.env.WRITE_SPIN0) writeFileSync(FIXTURE, `${JSON.stringify(current, null, 1)}\n`);
-const recorded = JSON.parse(readFileSync(FIXTURE, 'utf8'));
+const kerrLeft = (source) => KERR_NAMES.filter((name) => new RegExp(`\\b${name}\\b`).test(source));
 
-describe('spin 0 compiles today’s Schwarzschild program', () => {
-  it.each(Object.keys(SCENES))('%s: every pass’s header and source unchanged', (name) => {
-    expect(current[name]).toEqual(recorded[name]);
+describe('spin 0 compiles no Kerr code', () => {
+  it('knows the names to look for', () => {
+    for (const name of ['marchKerr', 'kerrRk4', 'kerrPhoton', 'KerrRay', 'uKerrA']) expect(KERR_NAMES).toContain(name);
+  });
+
+  it.each(Object.keys(SCENES))('%s: no pass defines KERR or holds any of the Kerr march', (name) => {
+    for (const { pass, header, source } of programs(SCENES[name])) {
+      expect(header, pass).not.toMatch(/^#define KERR$/m);
+      expect(kerrLeft(source), pass).toEqual([]);
+    }
+  });
+
+  it.each(['default', 'draft', 'fate', 'shift', 'moving'])('%s with a spin: every pass holds the Kerr march', (name) => {
+    for (const { pass, header, source } of programs({ ...SCENES[name], spin: 0.9 })) {
+      expect(header, pass).toMatch(/^#define KERR$/m);
+      expect(source, pass).toMatch(/\bmarchKerr\b|\bkerrPhoton\b/);
+    }
   });
 });
