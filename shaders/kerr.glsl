@@ -124,15 +124,7 @@ March marchKerr(vec3 local) {
       vec3 place = turnAboutAxis(s.n, phiDrag);
       vec3 point = r * normalize(vec3(place.x, 0.0, place.z));  // the gas's place, at BL radius r
       vec3 n = kerrCrossingDirection(s, phiDrag);
-#if defined(PASS_GEOMETRY)
-      recordCrossing(point, n);  // its light is the shading pass's (gbuffer.glsl)
-      if (crossingsFull()) break;
-#else
-#ifdef OUTPUT_SHIFT
-      if (m.diskShift == 0.0) m.diskShift = diskRedshift(point, n);
-#endif
-      diskCrossingLight(point, n, m.radiance, m.transmittance);
-#endif
+      if (diskCrossing(point, n, m)) break;  // crossing.glsl
 #endif
     }
 #endif

@@ -41,6 +41,7 @@ struct March {
 #include "sky.glsl"
 #include "encode.glsl"
 #include "gbuffer.glsl"
+#include "crossing.glsl"
 #if !defined(EFFECT_LENSING)
 #include "straight.glsl"
 #elif defined(KERR)

@@ -88,15 +88,7 @@ March marchPlane(vec3 origin, vec3 d) {
 #if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
         vec3 point = vec3(er.x * r, 0.0, er.z * r);
         vec3 n = normalize(-state.y * er + state.x * ephi);
-#if defined(PASS_GEOMETRY)
-        recordCrossing(point, n);  // its light is the shading pass's (gbuffer.glsl)
-        if (crossingsFull()) break;
-#else
-#ifdef OUTPUT_SHIFT
-        if (m.diskShift == 0.0) m.diskShift = diskRedshift(point, n);
-#endif
-        diskCrossingLight(point, n, m.radiance, m.transmittance);
-#endif
+        if (diskCrossing(point, n, m)) break;  // crossing.glsl
 #endif
       }
 #endif

@@ -18,14 +18,7 @@ March marchStraight(vec3 origin, vec3 d) {
     if (s < sHit && r >= uDiskInner && r <= uDiskOuter) {
       m.crossedDisk = true;
 #if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION)
-#if defined(PASS_GEOMETRY)
-      recordCrossing(point, d);
-#else
-#ifdef OUTPUT_SHIFT
-      m.diskShift = diskRedshift(point, d);
-#endif
-      diskCrossingLight(point, d, m.radiance, m.transmittance);
-#endif
+      diskCrossing(point, d, m);  // crossing.glsl: the one crossing, so never a full target
 #endif
     }
   }
