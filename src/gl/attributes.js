@@ -96,37 +96,46 @@ export function parseEffects(text) {
   return effects;
 }
 
-/** Reads every attribute the element knows; returns { view, options } or throws. */
+/** Attributes read by a parser of their own; the rest by their table type. */
+const PARSERS = { effects: parseEffects, 'frame-budget': frameBudget, controls: parseControls };
+const ROWS = new Map(ATTRIBUTE_TABLE.map((row) => [row.attribute, row]));
+
+/**
+ * One attribute's value: parsed from the element's attribute, or the table's
+ * default where it is absent (a text default, the effects' '', parsed as the
+ * attribute would be), so that removing an attribute restores its default.
+ */
+export function readAttribute(element, attribute) {
+  const row = ROWS.get(attribute);
+  if (!row) throw new RangeError(`readAttribute: <black-hole-view> has no attribute "${attribute}"`);
+  const present = element.hasAttribute(attribute);
+  if (row.type === 'boolean') return present;
+  const parse = PARSERS[attribute] ?? (row.type === 'number' ? (text) => number(attribute, text) : (text) => text);
+  if (present) return parse(element.getAttribute(attribute));
+  return typeof row.default === 'string' ? parse(row.default) : row.default;
+}
+
+/** Reads every attribute the element knows; returns { view, options, timeScale } or throws. */
 export function parseAttributes(element) {
-  const get = (name) => element.getAttribute(name);
-  const has = (name) => element.hasAttribute(name);
-  const view = {
-    distance: has('distance') ? number('distance', get('distance')) : ORBIT_DEFAULTS.distance,
-    inclination: has('inclination') ? number('inclination', get('inclination')) : ORBIT_DEFAULTS.inclination,
-    azimuth: has('azimuth') ? number('azimuth', get('azimuth')) : ORBIT_DEFAULTS.azimuth,
-  };
+  const value = (attribute) => readAttribute(element, attribute);
+  const view = { distance: value('distance'), inclination: value('inclination'), azimuth: value('azimuth') };
   // Every option is given, defaults included, so that removing an attribute restores its default.
   const options = {
-    camera: {
-      fov: has('fov') ? number('fov', get('fov')) : CAMERA_DEFAULTS.fov,
-      model: has('camera-model') ? get('camera-model') : undefined,
-      motion: has('motion') ? get('motion') : undefined,
-      velocity: undefined,
-    },
-    quality: has('quality') ? get('quality') : DEFAULT_OPTIONS.quality,
-    spin: has('spin') ? number('spin', get('spin')) : DEFAULT_OPTIONS.spin,
-    output: has('output') ? get('output') : DEFAULT_OPTIONS.output,
-    exposure: has('exposure') ? number('exposure', get('exposure')) : DEFAULT_OPTIONS.exposure,
-    time: has('time') ? number('time', get('time')) : null,
-    disk: { outer: has('disk-outer') ? number('disk-outer', get('disk-outer')) : DISK_DEFAULTS.outer },
-    effects: has('effects') ? parseEffects(get('effects')) : { ...EFFECT_DEFAULTS },
-    pixelRatio: has('pixel-ratio') ? number('pixel-ratio', get('pixel-ratio')) : null,
-    frameBudget: has('frame-budget') ? frameBudget(get('frame-budget')) : DEFAULT_FRAME_BUDGET_MS,
-    antialias: has('antialias'),
+    camera: { fov: value('fov'), model: value('camera-model'), motion: value('motion'), velocity: undefined },
+    quality: value('quality'),
+    spin: value('spin'),
+    output: value('output'),
+    exposure: value('exposure'),
+    time: value('time'),
+    disk: { outer: value('disk-outer') },
+    effects: value('effects'),
+    pixelRatio: value('pixel-ratio'),
+    frameBudget: value('frame-budget'),
+    antialias: value('antialias'),
   };
-  parseControls(get('controls'));
-  const timeScale = has('time-scale') ? number('time-scale', get('time-scale')) : 1;
-  if (!(timeScale >= 0)) throw new RangeError(`<black-hole-view time-scale="${get('time-scale')}">: expected a number ≥ 0`);
+  value('controls');
+  const timeScale = value('time-scale');
+  if (!(timeScale >= 0)) throw new RangeError(`<black-hole-view time-scale="${element.getAttribute('time-scale')}">: expected a number ≥ 0`);
   return { view, options, timeScale };
 }
 

@@ -27,6 +27,7 @@ import { keepSvgTextReadable, scaleSvgText } from './svgText.js';
 import { measurePresetCosts } from './measureCost.js';
 import { WebGLUnavailableError } from '../gl/renderer.js';
 import { PARAMETERS, control, readState, writeState } from './params.js';
+import { takesSpin } from '../physics/scene.js';
 
 const state = { ...readState(), costs: {} };
 const mounted = [];
@@ -35,14 +36,15 @@ function setState(change) {
   Object.assign(state, change);
   writeState(state);
   const hero = document.getElementById('hero-view');
-  // 'seed' is Schwarzschild-only: with it the hero's hole is at rest, and the spin slider says so by being off.
-  // A spin going to 0 goes first, so that the hero never holds 'seed' with a spin, not even between the two attributes.
-  const heroSpin = state.quality === 'seed' ? 0 : state.spin;
+  // A preset that cannot draw a spin (takesSpin, the scene's rule) shows the hole at rest, and the spin slider says so by being off.
+  // A spin going to 0 goes first, so that the hero never holds such a preset with a spin, not even between the two attributes.
+  const spinnable = takesSpin(state.quality);
+  const heroSpin = spinnable ? state.spin : 0;
   if (heroSpin === 0) hero.setAttribute('spin', 0);
   hero.setAttribute('quality', state.quality);
   hero.setAttribute('spin', heroSpin);
   const spin = document.querySelector('#controls input[name="spin"]');
-  if (spin) spin.disabled = state.quality === 'seed';
+  if (spin) spin.disabled = !spinnable;
   // The shift section's renderer compiles only the shifts that are on.
   const off = ['doppler', 'beaming', 'gravitationalRedshift'].filter((name) => !state[name]);
   document.getElementById('shift-view').setAttribute('effects', off.map((name) => `-${name}`).join(' '));

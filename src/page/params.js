@@ -6,7 +6,7 @@ import { ORBIT_DEFAULTS, ORBIT_LIMITS } from '../physics/orbit.js';
 
 export const PARAMETERS = [
   { name: 'quality', label: 'Quality preset', type: 'select', default: 'default', options: PRESET_NAMES, group: 'controls' },
-  // 0.998: Thorne's limit for a hole spun up by its own disk (the hero's spin is 0 with 'seed', which is Schwarzschild-only).
+  // 0.998: Thorne's limit for a hole spun up by its own disk (the hero's spin is 0 with a preset that cannot draw one: takesSpin in src/physics/scene.js).
   { name: 'spin', label: 'Spin a/M', type: 'range', default: 0, min: -0.998, max: 0.998, step: 0.01, fineStep: 0.001, fineWithin: 0, unit: '', group: 'controls' },
   { name: 'doppler', label: 'Doppler shift', type: 'toggle', default: true, group: 'shift-controls' },
   { name: 'beaming', label: 'Beaming (g³)', type: 'toggle', default: true, group: 'shift-controls' },

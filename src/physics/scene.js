@@ -117,17 +117,26 @@ export function mergeOptions(current, partial = {}) {
   return merged;
 }
 
+/**
+ * Whether a preset (a name or a step rule) can draw a spinning hole: the Kerr
+ * march takes the plane presets' step rule, and the Verlet ones ('seed') are
+ * Schwarzschild-only. The one statement of that rule: validation refuses a
+ * spin with any other, and the page's spin slider asks here.
+ */
+export const takesSpin = (quality) => resolveQuality(quality).method === 'plane';
+
 /** The camera model a scene draws with; with a spin only the ZAMO, the one observer that exists down to the horizon. */
 function resolveCameraModel(camera, quality, spin) {
-  if (camera.model !== undefined && !CAMERA_MODELS.includes(camera.model)) {
-    throw new RangeError(`camera.model: unknown model "${camera.model}"; expected one of ${list(CAMERA_MODELS)}`);
+  const model = camera.model ?? undefined; // null, like undefined: the preset's own
+  if (model !== undefined && !CAMERA_MODELS.includes(model)) {
+    throw new RangeError(`camera.model: unknown model "${model}"; expected one of ${list(CAMERA_MODELS)}`);
   }
-  if (spin === 0) return camera.model === 'zamo' ? 'static' : (camera.model ?? quality.cameraModel); // the ZAMO of a hole at rest is the static observer
-  if (quality.method !== 'plane') {
+  if (spin === 0) return model === 'zamo' ? 'static' : (model ?? quality.cameraModel); // the ZAMO of a hole at rest is the static observer
+  if (!takesSpin(quality)) {
     throw new RangeError(`spin: a spinning hole is traced by the Kerr march of the presets ${PLANE_PRESETS}; the ${quality.name} preset (method '${quality.method}') is Schwarzschild-only`);
   }
-  if (camera.model !== undefined && camera.model !== 'zamo') {
-    throw new RangeError(`camera.model: '${camera.model}' is Schwarzschild-only (inside a spinning hole's ergosphere no observer can stay static); with a spin the camera is the ZAMO: leave camera.model unset or give 'zamo'`);
+  if (model !== undefined && model !== 'zamo') {
+    throw new RangeError(`camera.model: '${model}' is Schwarzschild-only (inside a spinning hole's ergosphere no observer can stay static); with a spin the camera is the ZAMO: leave camera.model unset or give 'zamo'`);
   }
   return 'zamo';
 }
@@ -222,7 +231,7 @@ export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
   const options = mergeOptions(base, partial);
   const { quality, cameraModel: model, basis, r0, velocity, moving, disk } = validateOptions(options);
   const kerrAtRest = options.spin === 0 && options[KERR_MARCH_AT_REST] === true;
-  if (kerrAtRest && quality.method !== 'plane') throw new RangeError(`the Kerr march takes the presets ${PLANE_PRESETS}, not ${quality.name}`);
+  if (kerrAtRest && !takesSpin(quality)) throw new RangeError(`the Kerr march takes the presets ${PLANE_PRESETS}, not ${quality.name}`);
   const cameraModel = kerrAtRest ? 'zamo' : model;
   return {
     options,

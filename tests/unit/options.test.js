@@ -2,7 +2,7 @@
 // what it accepts. (The browser tests check the same through createBlackHole.)
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_OPTIONS, mergeOptions, resolveScene, validateOptions } from '../../src/physics/scene.js';
-import { parseAttributes, parseEffects } from '../../src/gl/attributes.js';
+import { ATTRIBUTE_TABLE, parseAttributes, parseEffects, readAttribute } from '../../src/gl/attributes.js';
 
 const check = (partial) => validateOptions(mergeOptions(DEFAULT_OPTIONS, partial));
 
@@ -84,6 +84,18 @@ describe('<black-hole-view> attributes', () => {
     expect(parseAttributes(element({ distance: '12', fov: '30' }))).toMatchObject({ view: { distance: 12 }, options: { camera: { fov: 30 } } });
     expect(() => parseAttributes(element({ distance: 'far' }))).toThrow(/<black-hole-view distance="far">: expected a number/);
     expect(() => parseAttributes(element({ exposure: '' }))).toThrow(/exposure=""/);
+  });
+
+  it('take every absent attribute\'s value from the table, and those are valid options (with a spin too)', () => {
+    for (const row of ATTRIBUTE_TABLE) {
+      const expected = row.type === 'boolean' ? false : row.attribute === 'effects' ? parseEffects('') : row.default;
+      expect(readAttribute(element({}), row.attribute), row.attribute).toEqual(expected);
+    }
+    const { options } = parseAttributes(element({}));
+    expect(options.camera.model).toBe(ATTRIBUTE_TABLE.find((r) => r.attribute === 'camera-model').default);
+    expect(() => check(options)).not.toThrow();
+    expect(() => check(parseAttributes(element({ spin: '0.9' })).options)).not.toThrow();
+    expect(() => readAttribute(element({}), 'colour')).toThrow(/no attribute "colour"/);
   });
 
   it('give the frame budget in ms, 30 unless told, 0 for whole frames, and antialias by presence', () => {
