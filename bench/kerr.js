@@ -1,4 +1,4 @@
-// The Kerr half of the benchmark's accuracy (issue 13): for a grid of pixels
+// The Kerr half of the benchmark's accuracy: for a grid of pixels
 // of the full scene with a spin, each preset's Kerr march (the shader's JS
 // twin) against the double-precision reference (src/physics/kerrRay.js,
 // Dormand–Prince at 1e-11): the angle between their directions at infinity

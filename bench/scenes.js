@@ -1,4 +1,4 @@
-// The benchmark's fixed scenes (the accuracy-and-cost issue): the full disk
+// The benchmark's fixed scenes: the full disk
 // scene at r0 = 20, a near camera at r0 = 6 and a far camera at r0 = 100.
 
 import { orbitPosition } from '../src/physics/camera.js';
@@ -23,7 +23,7 @@ export const MOVING_VARIANTS = {
   'falling, skyShift off': { camera: { motion: 'fall' }, effects: { skyShift: false } },
 };
 
-/** The frame-cost table's size: the issue's (and the peers' comparison's) 960×540. */
+/** The frame-cost table's size: 960×540, the size the peers' frame times are quoted at. */
 export const FRAME_COST_SIZE = { width: 960, height: 540 };
 
 /**

@@ -1,3 +1,7 @@
+// in:   a pixel (from the top-left, centres at +0.5) and the camera uniforms
+// out:  the ray's direction (coordinate, or the ZAMO's local one with KERR) and the camera's factor `shift`
+// twin: src/physics/camera.js
+//
 // Pixel → ray; twin of src/physics/camera.js. With CAMERA_STATIC the pixel
 // direction is measured in a static observer's frame and its radial part is
 // shrunk by √(1 − 1/r0) to give the flat-embedding direction

@@ -1,3 +1,7 @@
+// in:   a temperature, or linear colour
+// out:  chromaticity (linear sRGB), the ACES tonemap, the sRGB encoding
+// twin: src/physics/color.js
+//
 // Colour of the light (article §6–7); twin of src/physics/color.js.
 
 // Blackbody chromaticity as linear sRGB of unit luminance: the Planckian

@@ -1,3 +1,7 @@
+// in:   a direction at infinity, or g at the first crossing
+// out:  RGBA bytes of the 'direction' and 'shift' outputs
+// twin: src/physics/encode.js
+//
 // The 'direction' output: the escaped ray's direction at infinity packed into
 // RGBA bytes for tests and tools; twin of src/physics/encode.js. Octahedral
 // mapping (Meyer et al. 2010) to two 16-bit numbers, R·256 + G and B·256 + A,

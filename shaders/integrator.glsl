@@ -1,3 +1,7 @@
+// in:   a ray's position and h² (the Verlet march's state), the preset's step rule
+// out:  the force, the adaptive step, the slab test, the sphere entry and the exact fate
+// twin: src/physics/integrator.js
+//
 // The ray march of article §4; twin of src/physics/integrator.js.
 // A photon moves in the flat embedding under the exact equivalent force
 // a = −(3/2) h² x / r⁵ with h = |x × v| conserved, marched by velocity Verlet

@@ -1,4 +1,8 @@
-// The Kerr march (issue 13): a spinning hole's rays; twin of
+// in:   the pixel's photon (kerrCamera.glsl), the spin, the preset's step rule
+// out:  a March: fate, the disk's crossings landed on (crossing.glsl), the direction at infinity
+// twin: marchKerr in src/physics/kerrMarch.js
+//
+// The Kerr march: a spinning hole's rays; twin of
 // src/physics/kerrMarch.js, which argues the formulation and is tested
 // against the exact reference. In Mino time λ: u = 1/r with the polynomial
 // u″ = R̃′(u)/2, the point n̂ on the unit sphere with n̂″ = −|n̂′|² n̂ + a² n_y (ŷ − n_y n̂)

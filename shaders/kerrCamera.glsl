@@ -1,3 +1,7 @@
+// in:   a direction in the ZAMO camera's frame, the camera's Kerr uniforms
+// out:  the photon: ξ, η, E_cam and the backward ray's start
+// twin: kerrPhoton in src/physics/kerrMarch.js
+//
 // A spinning hole's camera: the photon the ZAMO at the camera sees arriving
 // from a pixel's direction, its constants and the backward ray's start; twin
 // of kerrPhoton in src/physics/kerrMarch.js. Set once per pixel by cameraRay

@@ -1,3 +1,7 @@
+// in:   a pixel's direction in the moving camera's frame, its velocity β
+// out:  the direction in the static (or ZAMO) frame, and the camera's factor γ(1 + β·n̂)
+// twin: src/physics/motion.js
+//
 // A camera that moves; twin of src/physics/motion.js. Its pixels measure
 // directions in its own frame: aberrateToStatic carries each into the static
 // observer's frame by relativistic velocity addition on the photon's direction

@@ -1,3 +1,7 @@
+// in:   the camera's position and a ray's coordinate direction
+// out:  a March: fate, the disk's crossings landed on (crossing.glsl), the direction at infinity
+// twin: src/physics/plane.js
+//
 // The ray in its own plane (article §4, "a better march"); twin of
 // src/physics/plane.js. Every ray stays in the plane of its start position e₁
 // and direction; there u = 1/r obeys u'' + u = (3/2)u² in the azimuth φ,

@@ -1,3 +1,7 @@
+// in:   a crossing's point and the ray's direction there (and with KERR the pixel's photon)
+// out:  g = ν_camera/ν_gas, each part under its effect switch
+// twin: src/physics/redshift.js (kerrDiskRedshift in src/physics/kerrMarch.js with KERR)
+//
 // The disk's frequency shift g = ν_obs / ν_emit (article §6); twin of
 // src/physics/redshift.js. In the static frame at the emitter the gas moves
 // at β = √(M/(r − 2M)) along φ̂ = ŷ × r̂ (angular momentum along +y) and

@@ -1,3 +1,7 @@
+// in:   the camera's position and a ray's direction
+// out:  a March: the ball of radius 1 or the sky, and the disk crossed once
+// twin: src/physics/straight.js
+//
 // Rays without gravity, for the lensing switch's side-by-side comparison;
 // twin of src/physics/straight.js. The horizon is a black ball of radius 1,
 // the disk a flat annulus crossed once.

@@ -1,3 +1,7 @@
+// in:   a pixel
+// out:  its March: fate, light, direction at infinity, g, by the march the defines choose
+// twin: tracePixel in src/physics/trace.js
+//
 // One pixel's ray, from the camera to its fate: the march the preset asks for,
 // then the exact capture criterion where the preset guards fates. Shared by
 // the single pass, the geometry pass and the shading pass's re-marches.

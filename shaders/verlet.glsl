@@ -1,3 +1,7 @@
+// in:   the camera's position and a ray's coordinate direction
+// out:  a March: fate, the disk's light gathered step by step, the final direction
+// twin: marchVerlet in src/physics/integrator.js
+//
 // The seed's march (article §4): velocity Verlet on a = −(3/2) h² x / r⁵ in 3-D
 // with the adaptive step of integrator.glsl, stopping at the horizon or past
 // ESCAPE_RADIUS; the disk is integrated volumetrically, step by step. Twin of

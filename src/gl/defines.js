@@ -20,16 +20,15 @@ export const effectDefine = (name) => `EFFECT_${name.replace(/[A-Z]/g, (c) => `_
 
 const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEAR_PERIOD, PLANCK_T_MIN, PLANCK_T_MAX, DISK_STREAK_CELLS, DISK_RING_CELLS };
 
-/**
- * { quality (resolved step rule), cameraModel, effects, output, moving } → { header, key }.
- * `key` is a short readable summary for stats; `header` identifies the program.
- */
 /** The #define lines of the constants of src/physics/ that GLSL reads (every program's, the bake's too). */
 export function constantDefines() {
   const lines = Object.entries(PHYSICS).map(([name, value]) => `#define ${name} ${glslFloat(value)}`);
   lines.push(`#define DISK_NOISE_OCTAVES ${DISK_NOISE_OCTAVES}`);
   return `${lines.join('\n')}\n`;
 }
+
+/** Every program's first lines, the one place they are written: version, precision, then the constants. */
+export const preamble = () => `#version 300 es\nprecision highp float;\nprecision highp int;\n${constantDefines()}`;
 
 /**
  * Rays per edge pixel with antialiasing, on the rank-1 lattice of a Fibonacci
@@ -44,8 +43,12 @@ export const ANTIALIAS_GENERATOR = 8;
  * textures baked once (src/gl/diskTexture.js, galaxyTexture.js); the geometry
  * pass reads the band's (galaxyBaked) but not the disk's.
  */
+/**
+ * { quality (resolved step rule), cameraModel, kerr, effects, output, moving, … } → { header, key }.
+ * `key` is a short readable summary for stats; `header` identifies the program.
+ */
 export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked' }) {
-  const lines = ['#version 300 es', 'precision highp float;', 'precision highp int;', constantDefines().trimEnd()];
+  const lines = [preamble().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
     lines.push('#define METHOD_PLANE', `#define U_FLOOR ${glslFloat(quality.uFloor)}`);

@@ -2,7 +2,7 @@
 // valid GLSL on its own terms; `#include "name.glsl"` lines are replaced by
 // the named file, once, and an unknown name fails loudly.
 
-import { constantDefines } from './defines.js';
+import { preamble } from './defines.js';
 
 const files = import.meta.glob('../../shaders/*.{glsl,frag,vert}', { query: '?raw', import: 'default', eager: true });
 
@@ -35,6 +35,5 @@ export const vertexSource = (sources = SHADER_FILES) => sources['fullscreen.vert
 /** The rays pass's vertex source (rays.vert): the same define header, then the file with its includes. */
 export const raysVertexSource = (header, sources = SHADER_FILES) => header + resolveIncludes('rays.vert', sources);
 
-/** A bake program's fragment source: `#version`, the one effect define its noise needs, the constants, then `file`. */
-export const bakeSource = (effectDefine, file, sources = SHADER_FILES) =>
-  `#version 300 es\nprecision highp float;\nprecision highp int;\n#define ${effectDefine}\n${constantDefines()}${resolveIncludes(file, sources)}`;
+/** A bake program's fragment source: the preamble, the one effect define its noise needs, then `file`. */
+export const bakeSource = (effectDefine, file, sources = SHADER_FILES) => `${preamble()}#define ${effectDefine}\n${resolveIncludes(file, sources)}`;

@@ -11,7 +11,7 @@ import { orbitPosition } from '../physics/orbit.js';
 const nextFrame = () => new Promise((resolve) => requestAnimationFrame(resolve));
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-/** The spinning rows: the default preset with these spins, after the presets (issue 13's cost). */
+/** The spinning rows: the default preset with these spins, after the presets (what a spin costs). */
 export const COST_SPINS = [0.9, 0.998];
 
 /**

@@ -1,3 +1,7 @@
+// in:   a camera option and a pixel (from the top-left, centres at +0.5)
+// out:  { origin, direction, shift } of the pixel's ray
+// twin: shaders/camera.glsl
+//
 // Pixel → ray, the CPU twin of shaders/camera.glsl.
 //
 // Two camera models (article §3, "the camera"):

@@ -1,3 +1,7 @@
+// in:   a temperature, or linear colour
+// out:  chromaticity (linear sRGB), the ACES tonemap, the sRGB encoding
+// twin: shaders/color.glsl
+//
 // Colour of the light (article §6–7), the CPU twin of shaders/color.glsl:
 // the Planck locus as linear sRGB of unit luminance, the ACES filmic curve
 // and the sRGB transfer function.

@@ -1,3 +1,7 @@
+// in:   a direction at infinity, or g
+// out:  RGBA bytes of the 'direction' and 'shift' outputs, and their decoding
+// twin: shaders/encode.glsl
+//
 // Packing of the renderer's 'direction' output; twin of shaders/encode.glsl.
 // Octahedral mapping (Meyer et al. 2010) of a unit vector to two 16-bit
 // numbers, stored as RGBA bytes (R·256 + G, B·256 + A).

@@ -1,3 +1,7 @@
+// in:   a ray's origin and coordinate direction, options { quality, disk, lensing, maxSteps, record }
+// out:  traceRay's { fate, steps, skyDirection, diskCrossings, … }, and the Verlet march's pieces
+// twin: shaders/integrator.glsl and shaders/verlet.glsl
+//
 // The ray march of article §4: traceRay and the seed's velocity-Verlet march,
 // the CPU twins of shaders/integrator.glsl and verlet.glsl. (The plane march
 // is src/physics/plane.js, twin of plane.glsl; straight rays straight.js.)
@@ -11,6 +15,7 @@ import { resolveQuality } from './presets.js';
 import { addScaled, cross, dot, isFiniteVec3, length, mix, normalize, scale } from './vec3.js';
 import { marchPlane } from './plane.js';
 import { marchStraight } from './straight.js';
+import { resolveDisk } from './scene.js';
 
 /** a = −1.5 h² x / r⁵ (twin: accel in integrator.glsl). */
 export function accel(p, h2) {
@@ -102,11 +107,6 @@ function marchRadial(p, v, record) {
   };
 }
 
-function resolveDisk(disk) {
-  if (disk === null || disk === false) return null;
-  const resolved = { ...DISK_DEFAULTS, ...(disk || {}) };
-  return { ...resolved, inner: resolved.inner ?? DISK_DEFAULTS.inner }; // null: the ISCO (of a hole at rest: this twin's)
-}
 
 /** The crossing of y = 0 between p and pn (linear in the step), or null. */
 function planeCrossing(p, v, pn, vn) {
@@ -116,6 +116,9 @@ function planeCrossing(p, v, pn, vn) {
   point[1] = 0;
   return { point, r: length(point), direction: normalize(mix(v, vn, s)) };
 }
+
+/** The disk the Verlet march refines its steps in (only it reads one): none, or a hole at rest's. */
+const verletDisk = (disk) => (disk === null || disk === false ? null : resolveDisk(disk ?? {}));
 
 /**
  * Trace one ray backwards from `origin` along the coordinate direction `direction`.
@@ -128,7 +131,6 @@ export function traceRay(origin, direction, options = {}) {
   if (!isFiniteVec3(direction)) throw new TypeError(`traceRay: direction must be three finite numbers, got ${JSON.stringify(direction)}`);
   if (length(direction) === 0) throw new RangeError('traceRay: direction must not be the zero vector');
   const rule = resolveQuality(options.quality ?? 'default');
-  const disk = resolveDisk(options.disk);
   const escapeRadius = options.escapeRadius ?? ESCAPE_RADIUS;
   const maxSteps = options.maxSteps ?? rule.maxSteps;
   const record = Boolean(options.record);
@@ -149,7 +151,7 @@ export function traceRay(origin, direction, options = {}) {
   if (options.lensing === false) return { ...marchStraight(origin, v, { record }), ...extras };
   const marched = rule.method === 'plane'
     ? marchPlane(origin, v, rule, { maxSteps, record }) ?? marchRadial(origin, v, record)
-    : marchVerlet(origin, v, h2, rule, disk, { maxSteps, record, escapeRadius });
+    : marchVerlet(origin, v, h2, rule, verletDisk(options.disk), { maxSteps, record, escapeRadius });
   return { ...marched, fate: guard(marched.fate), ...extras };
 }
 

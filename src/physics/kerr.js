@@ -1,5 +1,5 @@
-// A spinning (Kerr) hole's closed forms, the groundwork of the spin option
-// (issue 13): horizons, the innermost stable circular orbit and the circular
+// A spinning (Kerr) hole's closed forms, the groundwork of the spin option:
+// horizons, the innermost stable circular orbit and the circular
 // photon orbits in the disk's plane (Bardeen, Press & Teukolsky 1972), the
 // locally non-rotating (ZAMO) observer, circular orbits, and the shadow's
 // edge, Bardeen's (1973) critical curve of spherical photon orbits.

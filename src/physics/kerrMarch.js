@@ -1,9 +1,13 @@
-// The renderer's Kerr march (issue 13); twin of shaders/kerr.glsl (and of
+// in:   a spin and the camera's position (kerrCamera), a direction in the ZAMO's frame, a plane preset's step rule
+// out:  the photon (kerrPhoton) and its march: { fate, steps, direction, crossings, xi, eta, Ecam, sweep }
+// twin: shaders/kerr.glsl and shaders/kerrCamera.glsl
+//
+// The renderer's Kerr march; twin of shaders/kerr.glsl (and of
 // shaders/kerrCamera.glsl for the camera's photon), the same arithmetic in double precision. kerrRay.js is the independent reference it
 // is held to (adaptive Dormand–Prince at 1e-12, in r and θ).
 //
 // Why this formulation. Kerr rays are not planar, so the plane march's trick
-// is gone; what carries over is its variable. In Mino time λ (dλ = dτ/Σ) the
+// is gone; what carries over is its variable. In Mino time λ (dλ = dσ/Σ, σ the light ray's affine parameter) the
 // radial and polar motions separate. With u = 1/r the radial one is
 // (du/dλ)² = R̃(u) = u⁴R(1/u), a quartic, and
 //   u″ = R̃′(u)/2 = (2c − K)u + 3MK u² + 2(c² − a²K)u³,  c = a² − aξ, K = η + (ξ − a)²,

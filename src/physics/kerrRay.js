@@ -1,6 +1,6 @@
 // A ray from a ZAMO camera near a spinning hole, traced backwards in double
-// precision: the CPU reference the Kerr shader's float32 march will be held
-// to (issue 13). Mino time λ (dλ = dτ/Σ) with the second-order forms
+// precision: the CPU reference the Kerr shader's float32 march is held to.
+// Mino time λ (for light, dλ = dσ/Σ, σ the affine parameter) with the second-order forms
 // d²r/dλ² = R′(r)/2 and d²θ/dλ² = Θ′(θ)/2, which need no sign bookkeeping at
 // turning points, and dφ/dλ from the constants (ξ = L_z/E, η = Q/E²);
 // Dormand–Prince 5(4) with adaptive steps; each crossing of the disk plane

@@ -1,3 +1,7 @@
+// in:   a camera's position and named motion or velocity β, a pixel's direction
+// out:  β, the aberrated direction, the camera's factor, the motion's path
+// twin: shaders/motion.glsl
+//
 // A camera that moves (twin: shaders/motion.glsl): its velocity β measured
 // by the static observer at its position, in the renderer's frame, and what
 // the motion does to the light it receives. The pixels measure directions in

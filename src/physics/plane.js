@@ -1,3 +1,7 @@
+// in:   a ray's origin and coordinate direction, the plane preset's step rule
+// out:  { fate, steps, skyDirection, diskCrossings, … } (null for a radial ray)
+// twin: shaders/plane.glsl
+//
 // The ray in its own plane (article §4, "a better march"); twin of
 // shaders/plane.glsl. Every Schwarzschild light ray stays in the plane of its
 // starting position and direction. There, with u = 1/r as a function of the

@@ -1,3 +1,7 @@
+// in:   a crossing's point, the ray's direction there, the camera's radius
+// out:  g and its two parts (diskRedshiftParts)
+// twin: shaders/redshift.glsl
+//
 // The disk's frequency shift g = ν_obs / ν_emit (article §6), the CPU twin of
 // shaders/redshift.glsl.
 //

@@ -141,8 +141,14 @@ function resolveCameraModel(camera, quality, spin) {
   return 'zamo';
 }
 
-/** The disk's inner edge and its lower limit: circular orbits exist outside the photon orbit of their sense. */
-function resolveDisk(disk, spin) {
+/**
+ * A disk option (partial; the defaults fill the rest) → the disk: its inner
+ * edge null means the ISCO of the spin, and must lie outside the photon orbit
+ * of the gas's sense, where circular orbits exist. The one statement of both,
+ * for the scene and for traceRay's own `disk` option.
+ */
+export function resolveDisk(partial, spin = 0) {
+  const disk = { ...DISK_DEFAULTS, inner: null, ...partial };
   const isco = spin === 0 ? R_ISCO : kerrDiskIsco(spin);
   const photon = spin === 0 ? R_HORIZON : kerrPhotonOrbitRadii(spin)[spin > 0 ? 'prograde' : 'retrograde'];
   const inner = disk.inner ?? isco;

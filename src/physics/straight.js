@@ -1,3 +1,7 @@
+// in:   a ray's origin and direction
+// out:  { fate, skyDirection, diskCrossings (at most one), … }
+// twin: shaders/straight.glsl
+//
 // Rays without gravity: straight lines, for the side-by-side comparison the
 // `lensing` switch offers (twin: shaders/straight.glsl). The horizon is then
 // just a black ball of radius 1 and the disk a flat annulus.

@@ -1,10 +1,9 @@
+// in:   a resolved scene (resolveScene), an image's size, a pixel (from the top-left, centres at +0.5)
+// out:  { fate, steps, direction, crossings, crossedDisk, shift, g, march }
+// twin: tracePixel in shaders/trace.glsl (and the outputs of main.frag)
+//
 // One pixel's ray, from the camera to its fate: the CPU twin of
 // shaders/trace.glsl (tracePixel), for every camera model, motion and spin.
-//
-//   in:  a resolved scene (resolveScene in scene.js), the image's size, a
-//        pixel position (px, py from the top-left, centres at +0.5)
-//   out: { fate, steps, direction, crossings, crossedDisk, shift, g, march }
-//   twin: tracePixel in shaders/trace.glsl (and the outputs of main.frag)
 //
 // The march is chosen as the shader's preprocessor chooses it: straight rays
 // without lensing, else the spin's (the Kerr march for a spinning hole, the

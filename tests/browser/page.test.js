@@ -1,6 +1,6 @@
 // The article page as a reader gets it (dist/index.html, built by vite): it
 // loads without errors, the renderer's readout names its preset, the URL
-// carries the state, and the accuracy-and-cost figures draw real numbers.
+// carries the state, and the accuracy and cost figures draw real numbers.
 
 import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';

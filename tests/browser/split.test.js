@@ -21,7 +21,7 @@ const SCENES = {
   'spin −0.9, edge-on': { time: 1, spin: -0.9, camera: { position: orbitPosition(15, 90), fov: 50 } },
   'spin 0.9, the camera moving at 0.5 c': { time: 2, spin: 0.9, camera: { position: orbitPosition(8, 84, 20), velocity: [0.3, 0, -0.4], fov: 70 } },
 };
-/** The bound for the split against the single pass, per colour channel, in 1/255. */
+/** The bound for the split against the single pass, per colour channel, in 1/255 (measured 0–1). */
 const MAX = 2;
 const MEAN = 0.2;
 

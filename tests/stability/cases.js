@@ -28,7 +28,7 @@ export const MOVING_CAMERAS = {
 };
 
 /**
- * A spinning hole's hard cases (issue 13): the near-extremal spin 0.998 and
+ * A spinning hole's hard cases: the near-extremal spin 0.998 and
  * its frame dragging, cameras inside the ergosphere (r < 2M = 1 at the
  * equator) and on or near the spin axis, rays grazing the prograde and
  * retrograde photon orbits (the critical curve's ends edge-on: α = −1.055

@@ -1,5 +1,5 @@
-// The error half of the benchmark as assertions: the accuracy targets of the
-// accuracy-and-cost issue, measured on the CPU twin over the benchmark's
+// The error half of the benchmark as assertions: the accuracy targets,
+// measured on the CPU twin over the benchmark's
 // scenes (bench/accuracy.js states the metrics). Accuracy is deterministic;
 // the timing targets live in `npm run bench` only.
 

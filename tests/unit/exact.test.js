@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { B_CRIT, closestApproach, deflectionAtEpsilon, deflectionFromInfinity, exactRay } from '../../src/physics/index.js';
 import { num, oracle } from './oracle.js';
 
-const EXACT_REL = 1e-10; // the bar; measured worst ≈ 2e-12
+const EXACT_REL = 1e-10; // the reference's bar; measured worst ≈ 2e-12
 const EXACT_ABS = 1e-10;
 
 describe('deflection from infinity (Darwin, Carlson R_F)', () => {

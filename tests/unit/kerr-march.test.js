@@ -81,7 +81,7 @@ describe('the Kerr march against the exact rays', () => {
     }
     expect(escaped).toBeGreaterThan(100);
     for (const [key, bound] of Object.entries(BOUNDS[preset])) expect(worst[key], key).toBeLessThan(bound);
-    if (preset === 'reference') expect(worst.g).toBeLessThan(1e-6); // the bound on g
+    if (preset === 'reference') expect(worst.g).toBeLessThan(1e-6); // the reference preset's bound on g
   });
 });
 

@@ -74,7 +74,7 @@ describe('define header', () => {
 
 describe('the GLSL twin', () => {
   // File for file and function for function: each GLSL file of the physics, its JS twin module, and
-  // the functions defined under the same name in both (11 pairs; the Kerr march's disk redshift is
+  // the functions defined under the same name in both (12 files; the Kerr march's disk redshift is
   // diskRedshift in redshift.glsl under KERR, kerrDiskRedshift in kerrMarch.js).
   const TWINS = {
     'integrator.glsl': ['integrator.js', ['accel', 'insideDiskSlab', 'stepSize', 'distanceToSphere', 'enterSphere', 'exactFate']],
@@ -88,6 +88,7 @@ describe('the GLSL twin', () => {
     'motion.glsl': ['motion.js', ['aberrateToStatic', 'observerShift']],
     'kerr.glsl': ['kerrMarch.js', ['kerrRates', 'kerrDragRate', 'kerrRk4', 'kerrStep', 'kerrLand', 'turnAboutAxis', 'kerrCrossingDirection', 'marchKerr']],
     'kerrCamera.glsl': ['kerrMarch.js', ['kerrPhoton']],
+    'trace.glsl': ['trace.js', ['tracePixel']],
   };
   const JS = import.meta.glob('../../src/physics/*.js', { eager: true });
   const JS_TEXT = import.meta.glob('../../src/physics/*.js', { eager: true, query: '?raw', import: 'default' });
@@ -106,10 +107,21 @@ describe('the GLSL twin', () => {
     }
   });
 
+  it('each twin file opens with the same interface block: what goes in, what comes out, and its twin', () => {
+    const block = /^\/\/ in: {3}\S.*\n\/\/ out: {2}\S.*\n\/\/ twin: (.+)\n/;
+    for (const [file, [js]] of Object.entries(TWINS)) {
+      expect(SHADER_FILES[file], file).toMatch(block);
+      expect(SHADER_FILES[file].match(block)[1], file).toContain(`src/physics/${js}`);
+      expect(JS_TEXT[`../../src/physics/${js}`], js).toMatch(block);
+      expect(JS_TEXT[`../../src/physics/${js}`].match(block)[1], js).toContain(`shaders/${file}`);
+    }
+  });
+
   it('every function of the physics’ GLSL files is a twin, or named here as the shader’s own', () => {
     // Functions with no CPU twin: the shader's own texture, sky, disk light and shading.
     // The Kerr march's vector helpers (its JS twin does the same on arrays inline).
-    const SHADER_ONLY = new Set(['crossesAnnulus', 'kerrRadialRate', 'kerrAdd']);
+    // The broken-ray check (a NaN is a bug, drawn in an impossible colour).
+    const SHADER_ONLY = new Set(['crossesAnnulus', 'kerrRadialRate', 'kerrAdd', 'brokenMarch']);
     for (const [file, [, names]] of Object.entries(TWINS)) {
       const defined = [...SHADER_FILES[file].matchAll(new RegExp(`^${RETURN_TYPES}\\s+(\\w+)\\s*\\(`, 'gm'))].map((m) => m[1]);
       for (const name of defined) expect(names.includes(name) || SHADER_ONLY.has(name), `${file}: ${name}`).toBe(true);
