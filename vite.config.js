@@ -35,6 +35,10 @@ export default defineConfig(({ mode }) => {
     test: {
       testTimeout: 120000,
       hookTimeout: 120000,
+      // Three files at a time on two cores: a browser file spends much of its time waiting on
+      // Chromium (whose GPU process is SwiftShader, on the CPU), so the cores stay busy; each
+      // page has a window of its own (tests/browser/harness.js), so none is a hidden tab.
+      maxWorkers: 3,
       // Unit tests run in Node alone; the browser and stability suites share one
       // Chromium and one static server, started by the global setup.
       projects: [

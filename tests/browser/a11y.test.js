@@ -7,6 +7,7 @@ import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { connect, trackProblems } from './harness.js';
+import { withoutWebGL } from './article.js';
 
 const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 const WCAG = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
@@ -14,15 +15,7 @@ const WCAG = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
 async function openArticle(browser, { webgl }) {
   const page = await browser.newPage();
   const problems = trackProblems(page);
-  if (!webgl) {
-    // As a browser with WebGL disabled behaves: no context of either kind.
-    await page.evaluateOnNewDocument(() => {
-      const getContext = HTMLCanvasElement.prototype.getContext;
-      HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
-        return /webgl/i.test(kind) ? null : getContext.call(this, kind, ...rest);
-      };
-    });
-  }
+  if (!webgl) await withoutWebGL(page);
   await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
   await page.setViewport({ width: 1000, height: 800 });
   await page.goto(`${inject('serverUrl')}/dist/index.html?quality=draft`);

@@ -20,8 +20,24 @@ export async function drawFigures(page, ids, timeout = 30000) {
   }
 }
 
-/** Opens the article (`query` appended to its address) at `viewport` with its asides open. */
-export async function openArticle(page, viewport, query = '') {
+/** Makes `page` behave as a browser with WebGL disabled does, from its next navigation on: no context of either kind. */
+export async function withoutWebGL(page) {
+  await page.evaluateOnNewDocument(() => {
+    const getContext = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+      return /webgl/i.test(kind) ? null : getContext.call(this, kind, ...rest);
+    };
+  });
+}
+
+/**
+ * Opens the article (`query` appended to its address) at `viewport` with its
+ * asides open, its views holding still (reduced motion: each draws once, not
+ * a turning disk all the test long); `webgl: false` as without WebGL.
+ */
+export async function openArticle(page, viewport, query = '', { webgl = true } = {}) {
+  if (!webgl) await withoutWebGL(page);
+  await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
   await page.setViewport(viewport);
   await page.goto(`${inject('serverUrl')}/dist/index.html${query}`);
   await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));

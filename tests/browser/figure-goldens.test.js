@@ -8,16 +8,16 @@ import path from 'node:path';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
-import { inject } from 'vitest';
 import { connect } from './harness.js';
+import { DESKTOP, PHONE, drawFigures, openArticle } from './article.js';
 import { ROOT } from './server.js';
 
 const PIXEL_THRESHOLD = 0.1;
 const MAX_MISMATCH_FRACTION = 0.005;
 const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion', 'figure-kerr-orbits', 'figure-kerr-shadow'];
 const SIZES = [
-  { name: 'desktop', viewport: { width: 720, height: 900, deviceScaleFactor: 1 }, ids: FIGURES, suffix: '' },
-  { name: 'phone', viewport: { width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true }, ids: ['figure-impact', 'figure-shadow-size', 'figure-disk-shifts', 'figure-disk-map', 'figure-kerr-orbits', 'figure-kerr-shadow'], suffix: '-phone' },
+  { name: 'desktop', viewport: DESKTOP, ids: FIGURES, suffix: '' },
+  { name: 'phone', viewport: PHONE, ids: ['figure-impact', 'figure-shadow-size', 'figure-disk-shifts', 'figure-disk-map', 'figure-kerr-orbits', 'figure-kerr-shadow'], suffix: '-phone' },
 ];
 const DIR = path.join(ROOT, 'tests/goldens/figures');
 const OUT = path.join(ROOT, 'tests/output/figures');
@@ -28,15 +28,13 @@ describe('figure goldens', () => {
     const browser = await connect();
     const page = await browser.newPage();
     try {
-      await page.setViewport(viewport);
-      await page.goto(`${inject('serverUrl')}/dist/index.html`);
-      await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
+      // The figures are SVG drawn by the physics core; the article's live views are WebGL,
+      // whose pixels the renderer goldens hold. Without it here, no view compiles a program
+      // for shots that do not show one (a page's views cost some seconds of SwiftShader).
+      await openArticle(page, viewport, '', { webgl: false });
       // Mount every figure first and wait until each says it has drawn the page's state in its
       // own fonts (data-drawn, src/page/main.js), so nothing moves while the shots are taken.
-      for (const id of ids) {
-        await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
-        await page.waitForSelector(`#${id} .figure-body[data-drawn]`, { timeout: 30000 });
-      }
+      await drawFigures(page, ids);
       for (const id of ids) {
         // A clip of whole pixels: the size then depends on the figure alone, not on where a
         // fractional layout above happens to put its top edge.

@@ -15,6 +15,8 @@ describe('the page’s figures', () => {
     const problems = [];
     page.on('pageerror', (error) => problems.push(error.message));
     try {
+      // The views hold still (reduced motion): each draws its frames once, not a turning disk all the test long.
+      await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
       await page.setViewport({ width: 800, height: 900 });
       await page.goto(`${inject('serverUrl')}/dist/index.html`);
       await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));

@@ -4,8 +4,22 @@
 import puppeteer from 'puppeteer';
 import { afterAll, beforeAll, inject } from 'vitest';
 
+/**
+ * The shared Chromium. Its newPage() opens each page in a browser context of
+ * its own, that is a window of its own: test files run side by side, and a
+ * page that shares a window with another is a background tab, hidden, where
+ * nothing is drawn and no animation frame comes (the views stop off screen).
+ * Closing the page closes its context.
+ */
 export async function connect() {
-  return puppeteer.connect({ browserWSEndpoint: inject('browserEndpoint') });
+  const browser = await puppeteer.connect({ browserWSEndpoint: inject('browserEndpoint') });
+  browser.newPage = async () => {
+    const context = await browser.createBrowserContext();
+    const page = await context.newPage();
+    page.once('close', () => context.close().catch(() => {}));
+    return page;
+  };
+  return browser;
 }
 
 /**

@@ -18,6 +18,8 @@ describe('the impact-parameter figure', () => {
     const problems = [];
     page.on('pageerror', (error) => problems.push(error.message));
     try {
+      // The views hold still (reduced motion): each draws its frames once, not a turning disk all the test long.
+      await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
       await page.setViewport({ width: 900, height: 900 });
       await page.goto(`${inject('serverUrl')}/dist/index.html?b=0.97`);
       await page.evaluate(() => document.getElementById('figure-impact').scrollIntoView({ block: 'center' }));

@@ -16,6 +16,8 @@ describe('the article page', () => {
       if (!request.url().startsWith(origin) && !request.url().startsWith('data:')) problems.push(`outside request: ${request.url()}`);
     });
     try {
+      // The views hold still (reduced motion): each draws its frames once, not a turning disk all the test long.
+      await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
       await page.setViewport({ width: 900, height: 900 });
       await page.goto(`${origin}/dist/index.html?quality=high`);
       await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', { timeout: 60000 });
