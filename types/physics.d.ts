@@ -167,6 +167,8 @@ export function coordinateToLocal(position: ReadonlyVec3, d: ReadonlyVec3): Vec3
 
 // Redshift and the shadow (src/physics/redshift.js, shadow.js)
 export function diskRedshift(point: ReadonlyVec3, rayDirection: ReadonlyVec3, observerRadius?: number): number;
+/** g's two parts: the gravitational (with the camera's radius) and the Doppler (the gas's motion). */
+export function diskRedshiftParts(point: ReadonlyVec3, rayDirection: ReadonlyVec3, observerRadius?: number): { gravitational: number; doppler: number };
 export function orbitalSpeed(r: number): number;
 export function observerFactor(observerRadius: number): number;
 export function shadowAngularRadius(r0: number, model?: CameraModel): number;
@@ -203,6 +205,31 @@ export const SHIFT_RANGE: number;
 export function encodeShift(g: number, crossed: boolean): [number, number, number, number];
 export function decodeShift(r: number, g: number, b: number): { g: number; crossed: boolean };
 export function estimateSteps(camera: Camera, quality: Quality, disk: Partial<DiskOptions> | null, cols?: number, rows?: number, spin?: number): { mean: number; max: number };
+/** { mean, max } steps per ray over a cols×rows grid of a resolved scene (the CPU twin's, trace.js). */
+export function estimateSceneSteps(scene: ResolvedScene, cols?: number, rows?: number): { mean: number; max: number };
+
+// The CPU twin of shaders/trace.glsl (src/physics/trace.js): a pixel of a resolved scene to its ray's fate.
+export interface PixelTrace {
+  fate: 'escaped' | 'horizon' | 'undecided';
+  steps: number;
+  /** Unit direction at infinity; null unless escaped. */
+  direction: Vec3 | null;
+  /** Every crossing of the plane y = 0. */
+  crossings: { r: number; point: Vec3; direction: Vec3 }[];
+  /** A crossing lies on the annulus of a disk that is on (the fate output's green). */
+  crossedDisk: boolean;
+  /** The camera's factor ν_camera/ν_observer for this pixel's light (1 at rest). */
+  shift: number;
+  /** g at the first crossing on the annulus, as the 'shift' output writes it; null where none. */
+  g: number | null;
+  /** What the march itself returned (traceRay's or marchKerr's). */
+  march: unknown;
+}
+export function tracePixel(scene: ResolvedScene, width: number, height: number, px: number, py: number): PixelTrace;
+export function traceDirection(scene: ResolvedScene, local: ReadonlyVec3, shift?: number): PixelTrace;
+export function traceImage(scene: ResolvedScene, width: number, height: number): PixelTrace[];
+export function crossingShift(scene: ResolvedScene, crossing: { r: number; point: Vec3; direction: Vec3 }, shift: number, photon: { xi: number; Ecam: number } | null): number;
+export function fateBytes(trace: PixelTrace): [number, number, number, number];
 export function wavefronts(v: number, count: number, period?: number): { cx: number; cy: number; r: number; t: number }[];
 export function aberrate(thetaSource: number, beta: number): { theta: number; doppler: number };
 

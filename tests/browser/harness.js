@@ -12,7 +12,10 @@ import { afterAll, beforeAll, inject } from 'vitest';
  * Closing the page closes its context.
  */
 export async function connect() {
-  const browser = await puppeteer.connect({ browserWSEndpoint: inject('browserEndpoint') });
+  // The worker's browser: files in one worker share one, workers side by side use both.
+  const endpoints = inject('browserEndpoints');
+  const worker = Number(process.env.VITEST_POOL_ID ?? 1);
+  const browser = await puppeteer.connect({ browserWSEndpoint: endpoints[worker % endpoints.length] });
   browser.newPage = async () => {
     const context = await browser.createBrowserContext();
     const page = await context.newPage();

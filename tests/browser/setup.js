@@ -1,21 +1,27 @@
-// vitest globalSetup: one static server and one headless Chromium for every
-// browser test file; each file connects to the browser by its endpoint.
+// vitest globalSetup: one static server and two headless Chromiums for the
+// browser test files; each file connects to one of them by its endpoint.
 
 import fs from 'node:fs';
 import path from 'node:path';
 import { launchChrome } from './chrome.js';
 import { ROOT, startServer } from './server.js';
 
+const BROWSERS = 2;
+
 export default async function setup({ provide }) {
   const lib = path.join(ROOT, 'dist/lib/black-hole.js');
   if (!fs.existsSync(lib)) throw new Error('dist/lib/black-hole.js is missing: run `npm run build` first (npm test does).');
   const { server, url } = await startServer();
-  const { browser, userDataDir } = await launchChrome();
+  // Two Chromiums: each has one GPU process, whose main thread compiles and draws every
+  // WebGL context of that browser in turn, so files side by side on one would wait on each other.
+  const browsers = await Promise.all(Array.from({ length: BROWSERS }, () => launchChrome()));
   provide('serverUrl', url);
-  provide('browserEndpoint', browser.wsEndpoint());
+  provide('browserEndpoints', browsers.map(({ browser }) => browser.wsEndpoint()));
   return async () => {
-    await browser.close();
+    for (const { browser, userDataDir } of browsers) {
+      await browser.close();
+      fs.rmSync(userDataDir, { recursive: true, force: true });
+    }
     server.close();
-    fs.rmSync(userDataDir, { recursive: true, force: true });
   };
 }

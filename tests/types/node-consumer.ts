@@ -1,6 +1,6 @@
 // The type test of the physics entry, as Node code would use it.
 
-import { B_CRIT, deflectionFromInfinity, shadowAngularRadius, traceRay, cameraRay, type Trace, kerrCamera, marchKerr, kerrDiskIsco, criticalCurve, resolveQuality } from 'interstellar-black-hole/physics';
+import { B_CRIT, deflectionFromInfinity, shadowAngularRadius, traceRay, cameraRay, type Trace, kerrCamera, marchKerr, kerrDiskIsco, criticalCurve, resolveQuality, resolveScene, tracePixel, traceImage, type PixelTrace } from 'interstellar-black-hole/physics';
 
 const { origin, direction } = cameraRay({ position: [0, 0, 20] }, 64, 36, 32, 18);
 const trace: Trace = traceRay(origin, direction, { quality: 'reference', record: true });
@@ -21,4 +21,11 @@ const edge: number = criticalCurve(0.9, Math.PI / 2)[0].alpha;
 // @ts-expect-error a Kerr camera needs a spin
 kerrCamera([0, 1, 20]);
 
-export { escaped, sky, alpha, psi, captured, inner, edge };
+// A pixel of a scene, by the shader's CPU twin: the march the spin and the preset choose.
+const pixel: PixelTrace = tracePixel(resolveScene({ spin: 0.9 }), 64, 36, 32.5, 18.5);
+const g: number | null = pixel.g;
+const fates: string[] = traceImage(resolveScene({}), 8, 5).map((t) => t.fate);
+// @ts-expect-error a pixel needs a resolved scene, not options
+tracePixel({ spin: 0.9 }, 64, 36, 32.5, 18.5);
+
+export { escaped, sky, alpha, psi, captured, inner, edge, g, fates };
