@@ -1,13 +1,15 @@
 // The article for every reader: axe-core (WCAG 2.1 A and AA rules) finds no
-// serious or critical violation once every figure has mounted, and in a
-// browser without WebGL the SVG figures still work, each view says why it is
-// empty, and nothing throws.
+// serious or critical violation once every figure has mounted, every text
+// node is drawn in a font the page ships (the same page on every machine),
+// and in a browser without WebGL the SVG figures still work, each view says
+// why it is empty, and nothing throws.
 
 import { createRequire } from 'node:module';
-import { describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { connect, trackProblems } from './harness.js';
 import { withoutWebGL } from './article.js';
+import { SHIPPED, fontsUsed } from './fonts.js';
 
 const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 const WCAG = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
@@ -27,27 +29,44 @@ async function openArticle(browser, { webgl }) {
   for (const id of ids) {
     if (webgl && id === 'figure-cost') continue;
     await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
-    await page.waitForSelector(`#${id} .figure-body svg`, { timeout: 20000 });
+    await page.waitForSelector(`#${id} .figure-body[data-drawn]`, { timeout: 20000 });
   }
   return { page, problems };
 }
 
 describe('the article’s accessibility', () => {
+  // One page with WebGL, its figures mounted and drawn, for the two checks that only read it.
+  const withWebGL = { browser: null, page: null, problems: null };
+  beforeAll(async () => {
+    withWebGL.browser = await connect();
+    Object.assign(withWebGL, await openArticle(withWebGL.browser, { webgl: true }));
+  });
+  afterAll(async () => {
+    await withWebGL.page?.close();
+    await withWebGL.browser?.disconnect();
+  });
+
   it('has no serious or critical WCAG 2.1 A/AA violation (axe-core)', async () => {
-    const browser = await connect();
-    const { page, problems } = await openArticle(browser, { webgl: true });
-    try {
-      await page.addScriptTag({ path: AXE });
-      const violations = await page.evaluate(async (tags) => {
-        const result = await window.axe.run(document, { runOnly: { type: 'tag', values: tags } });
-        return result.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.map((n) => n.target.join(' ')) }));
-      }, WCAG);
-      expect(violations.filter((v) => v.impact === 'serious' || v.impact === 'critical')).toEqual([]);
-      expect(problems).toEqual([]);
-    } finally {
-      await page.close();
-      await browser.disconnect();
-    }
+    const { page, problems } = withWebGL;
+    await page.addScriptTag({ path: AXE });
+    const violations = await page.evaluate(async (tags) => {
+      const result = await window.axe.run(document, { runOnly: { type: 'tag', values: tags } });
+      return result.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.map((n) => n.target.join(' ')) }));
+    }, WCAG);
+    expect(violations.filter((v) => v.impact === 'serious' || v.impact === 'critical')).toEqual([]);
+    expect(problems).toEqual([]);
+  });
+
+  it('draws every text node in a font it ships, its figures\' and its views\' too: no system font (tests/browser/fonts.js)', async () => {
+    const { page, problems } = withWebGL;
+    const used = await fontsUsed(page);
+    const families = [...used.keys()];
+    expect(families.filter((f) => f.endsWith('(system)')), JSON.stringify(Object.fromEntries(used))).toEqual([]);
+    expect(families.filter((f) => !SHIPPED.some((name) => f.startsWith(name)))).toEqual([]);
+    for (const name of SHIPPED) expect(families.some((f) => f.startsWith(name)), name).toBe(true);
+    // The views' own text (the hero's readout) is among it, in the page's fonts.
+    expect(await page.evaluate(() => getComputedStyle(document.getElementById('hero-view').shadowRoot.querySelector('.readout')).fontFamily)).toMatch(/Source Code Pro/);
+    expect(problems).toEqual([]);
   });
 
   it('without WebGL: the figures work, every view explains itself, nothing throws', async () => {
