@@ -8,7 +8,7 @@ import path from 'node:path';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
-import { connect } from './harness.js';
+import { connect, throttleIfAsked } from './harness.js';
 import { DESKTOP, PHONE, drawFigures, openArticle } from './article.js';
 import { ROOT } from './server.js';
 
@@ -31,6 +31,7 @@ describe('figure goldens', () => {
       // The figures are SVG drawn by the physics core; the article's live views are WebGL,
       // whose pixels the renderer goldens hold. Without it here, no view compiles a program
       // for shots that do not show one (a page's views cost some seconds of SwiftShader).
+      await throttleIfAsked(page);
       await openArticle(page, viewport, '', { webgl: false });
       // Mount every figure first and wait until each says it has drawn the page's state in its
       // own fonts (data-drawn, src/page/main.js), so nothing moves while the shots are taken.

@@ -62,6 +62,7 @@ export function usePage(pagePath) {
   beforeAll(async () => {
     context.browser = await connect();
     Object.assign(context, await openPage(context.browser, pagePath));
+    await throttleIfAsked(context.page);
   });
   afterAll(async () => {
     await context.page?.close();
@@ -83,4 +84,16 @@ export async function renderInPage(page, width, height, options, how = {}) {
 export function pixel(image, x, y) {
   const i = (y * image.width + x) * 4;
   return Array.from(image.data.subarray(i, i + 4));
+}
+
+/**
+ * With CPU_THROTTLE=N in the environment, slows `page`'s CPU N times
+ * (Emulation.setCPUThrottlingRate), to show that a test waits on signals, not
+ * on time: `CPU_THROTTLE=4 npx vitest run tests/browser/figure-goldens.test.js`.
+ */
+export async function throttleIfAsked(page) {
+  const rate = Number(process.env.CPU_THROTTLE ?? 1);
+  if (!(rate > 1)) return;
+  const cdp = await page.createCDPSession();
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate });
 }
