@@ -21,7 +21,7 @@ async function openArticle(browser, { webgl }) {
   await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
   await page.setViewport({ width: 1000, height: 800 });
   await page.goto(`${inject('serverUrl')}/dist/index.html?quality=draft`);
-  await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === (window.WebGL2RenderingContext && document.createElement('canvas').getContext('webgl2') ? 'ready' : 'error'), { timeout: 60000 });
+  await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === (window.WebGL2RenderingContext && document.createElement('canvas').getContext('webgl2') ? 'ready' : 'error'), {});
   // Every figure mounts when it scrolls into view (the asides' once opened). With WebGL the cost
   // figure is left unmounted: it would spend ~15 s measuring every preset on SwiftShader.
   await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
@@ -29,7 +29,7 @@ async function openArticle(browser, { webgl }) {
   for (const id of ids) {
     if (webgl && id === 'figure-cost') continue;
     await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
-    await page.waitForSelector(`#${id} .figure-body[data-drawn]`, { timeout: 20000 });
+    await page.waitForSelector(`#${id} .figure-body[data-drawn]`, {});
   }
   return { page, problems };
 }
@@ -94,7 +94,7 @@ describe('the article’s accessibility', () => {
       await page.keyboard.press('ArrowRight');
       expect(await page.$eval('#figure-impact-plot', (el) => el.innerHTML)).not.toBe(before);
       // The live cost figure says it cannot measure here.
-      await page.waitForFunction(() => /not measurable here/.test(document.getElementById('figure-cost-plot').textContent), { timeout: 10000 });
+      await page.waitForFunction(() => /not measurable here/.test(document.getElementById('figure-cost-plot').textContent), {});
       expect(problems).toEqual([]);
     } finally {
       await page.close();

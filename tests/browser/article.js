@@ -13,10 +13,10 @@ export async function figureIds(page) {
 }
 
 /** Scrolls each of `ids` into view (they mount when seen) and waits until each has drawn. */
-export async function drawFigures(page, ids, timeout = 30000) {
+export async function drawFigures(page, ids) {
   for (const id of ids) {
     await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
-    await page.waitForSelector(`#${id} .figure-body[data-drawn]`, { timeout });
+    await page.waitForSelector(`#${id} .figure-body[data-drawn]`);
   }
 }
 

@@ -11,7 +11,7 @@ const centre = async (page, id) => page.$eval(`#${id}`, (el) => {
   const r = el.getBoundingClientRect();
   return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
 });
-const settled = (page, id) => page.waitForFunction((v) => !document.getElementById(v).moving, { timeout: 10000 }, id);
+const settled = (page, id) => page.waitForFunction((v) => !document.getElementById(v).moving, {}, id);
 
 describe('<black-hole-view> interaction', () => {
   const context = usePage('/tests/pages/element.html');
@@ -36,7 +36,7 @@ describe('<black-hole-view> interaction', () => {
     await context.page.waitForFunction(() => {
       const s = window.state('one');
       return !s.moving && s.pixelRatio === 1 && s.buffer[0] === 320 && s.buffer[1] === 180;
-    }, { timeout: 10000 });
+    }, {});
     const after = await context.page.evaluate(() => window.state('one'));
     expect(after.state).toBe('ready');
     const other = await context.page.evaluate(() => window.state('two'));
@@ -53,7 +53,7 @@ describe('<black-hole-view> interaction', () => {
     const at = await centre(page, 'two');
     await page.mouse.move(at.x, at.y);
     await page.mouse.wheel({ deltaY: 120 });
-    await page.waitForFunction(() => window.scrollY > 0, { timeout: 10000 });
+    await page.waitForFunction(() => window.scrollY > 0, {});
     const hint = await page.$eval('#two', (el) => ({ shown: el.shadowRoot.querySelector('.hint').classList.contains('shown'), text: el.shadowRoot.querySelector('.hint').textContent }));
     expect(hint).toEqual({ shown: true, text: 'Ctrl + scroll to zoom' });
     expect((await page.evaluate(() => window.state('two'))).distance).toBe(before.distance);
@@ -64,7 +64,7 @@ describe('<black-hole-view> interaction', () => {
     await page.keyboard.down('Control');
     await page.mouse.wheel({ deltaY: -100 });
     await page.keyboard.up('Control');
-    await page.waitForFunction((d) => window.state('two').distance < d, { timeout: 10000 }, before.distance);
+    await page.waitForFunction((d) => window.state('two').distance < d, {}, before.distance);
     expect((await page.evaluate(() => window.state('two'))).distance).toBeCloseTo(before.distance * Math.exp(-0.2), 9);
     expect(await page.evaluate(() => window.scrollY)).toBe(scrolled); // the zoom did not scroll the page
     await settled(page, 'two');
@@ -210,11 +210,11 @@ describe('<black-hole-view> interaction', () => {
       await page.mouse.move(at.x, at.y);
       await page.mouse.wheel({ deltaY: 100 });
       if (zooms) {
-        await page.waitForFunction((v, d) => window.state(v).distance > d, { timeout: 10000 }, id, before);
+        await page.waitForFunction((v, d) => window.state(v).distance > d, {}, id, before);
         expect(await page.evaluate(() => window.scrollY)).toBe(scrollBefore); // greedy: the view took the wheel
         await settled(page, id);
       } else {
-        await page.waitForFunction((s) => window.scrollY !== s, { timeout: 10000 }, scrollBefore);
+        await page.waitForFunction((s) => window.scrollY !== s, {}, scrollBefore);
         const now = await centre(page, id);
         await page.mouse.move(now.x, now.y);
         await page.mouse.down();
@@ -244,9 +244,9 @@ describe('<black-hole-view> interaction', () => {
     await page.evaluate(() => document.getElementById('one').removeAttribute('time'));
     expect(await animated()).toBe(true);
     await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
-    await page.waitForFunction(() => document.getElementById('one').animated === false, { timeout: 5000 });
+    await page.waitForFunction(() => document.getElementById('one').animated === false, {});
     await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'no-preference' }]);
-    await page.waitForFunction(() => document.getElementById('one').animated === true, { timeout: 5000 });
+    await page.waitForFunction(() => document.getElementById('one').animated === true, {});
     await page.evaluate(() => document.getElementById('one').setAttribute('time', '2'));
   });
 

@@ -23,7 +23,7 @@ describe('examples/', () => {
     const browser = await connect();
     const { page, problems } = await open(browser, 'element.html');
     try {
-      await page.waitForFunction(() => [...document.querySelectorAll('black-hole-view')].every((v) => v.state === 'ready'), { timeout: 60000 });
+      await page.waitForFunction(() => [...document.querySelectorAll('black-hole-view')].every((v) => v.state === 'ready'), {});
       expect(await page.$$eval('black-hole-view', (views) => views.map((v) => v.effects))).toEqual(['', '-doppler -beaming']);
       expect(problems).toEqual([]);
     } finally {
@@ -36,7 +36,7 @@ describe('examples/', () => {
     const browser = await connect();
     const { page, problems } = await open(browser, 'controls.html');
     try {
-      await page.waitForFunction(() => document.body.dataset.state === 'ready', { timeout: 60000 });
+      await page.waitForFunction(() => document.body.dataset.state === 'ready', {});
       await page.evaluate(() => {
         const input = document.getElementById('distance');
         input.value = '40';
@@ -47,7 +47,7 @@ describe('examples/', () => {
       await page.waitForFunction(() => {
         const text = document.getElementById('status').textContent;
         return text.startsWith('ready: ') && !text.includes('doppler');
-      }, { timeout: 60000 });
+      }, {});
       expect(problems).toEqual([]);
     } finally {
       await page.close();
@@ -59,12 +59,12 @@ describe('examples/', () => {
     const browser = await connect();
     const { page, problems } = await open(browser, 'still.html');
     try {
-      await page.waitForFunction(() => document.getElementById('view').state === 'ready', { timeout: 60000 });
+      await page.waitForFunction(() => document.getElementById('view').state === 'ready', {});
       await page.click('#save');
       await page.waitForFunction(() => {
         const img = document.getElementById('preview');
         return !img.hidden && img.complete && img.naturalWidth > 0;
-      }, { timeout: 60000 });
+      }, {});
       const saved = await page.evaluate(() => {
         const view = document.getElementById('view');
         const img = document.getElementById('preview');

@@ -22,7 +22,7 @@ describe('the page’s figures', () => {
       await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
       for (const id of FIGURES) {
         await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
-        await page.waitForSelector(`#${id} svg`, { timeout: 20000 });
+        await page.waitForSelector(`#${id} svg`, {});
         const svg = await page.$eval(`#${id} svg`, (el) => ({ html: el.innerHTML, title: el.querySelector('title')?.textContent ?? '' }));
         expect(svg.html, id).not.toMatch(/NaN|Infinity/);
         expect(svg.title.length, id).toBeGreaterThan(20);
@@ -64,9 +64,9 @@ describe('the page’s figures', () => {
       await set('spin', 0);
       // The moving camera's buttons: a fall from r = 20 plays, and pauses.
       await page.evaluate(() => document.getElementById('figure-motion-view').scrollIntoView({ block: 'center' }));
-      await page.waitForFunction(() => document.getElementById('motion-view').state === 'ready', { timeout: 60000 });
+      await page.waitForFunction(() => document.getElementById('motion-view').state === 'ready', {});
       await page.click('#motion-controls [data-motion="fall"]');
-      await page.waitForFunction(() => document.getElementById('motion-view').distance < 19.9, { timeout: 30000 });
+      await page.waitForFunction(() => document.getElementById('motion-view').distance < 19.9, {});
       expect(await page.$eval('#motion-view', (el) => [el.playing, el.getAttribute('motion'), el.renderer.stats.programKey.includes('+moving')])).toEqual([true, 'fall', true]);
       await page.click('#motion-controls [data-motion="pause"]');
       expect(await page.$eval('#motion-view', (el) => el.playing)).toBe(false);

@@ -17,7 +17,7 @@ async function openArticle(browser, viewport) {
   await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
   await page.setViewport(viewport);
   await page.goto(`${inject('serverUrl')}/dist/index.html?quality=draft`);
-  await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', { timeout: 60000 });
+  await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', {});
   return { page, problems };
 }
 
@@ -39,7 +39,7 @@ async function bringIntoView(page, index) {
   await scrollSettled(page);
   await page.evaluate((i) => document.querySelectorAll('black-hole-view')[i].scrollIntoView({ block: 'center' }), index);
   await scrollSettled(page);
-  await page.waitForFunction((i) => document.querySelectorAll('black-hole-view')[i].dataset.state === 'ready', { timeout: 60000 }, index);
+  await page.waitForFunction((i) => document.querySelectorAll('black-hole-view')[i].dataset.state === 'ready', {}, index);
   return page.evaluate((i) => {
     const r = document.querySelectorAll('black-hole-view')[i].getBoundingClientRect();
     return { x: r.left + r.width / 2, y: r.top + r.height / 2, width: r.width };
@@ -50,7 +50,7 @@ const orbitOf = (page, index) => page.evaluate((i) => {
   return { distance: view.distance, inclination: view.inclination, azimuth: view.azimuth, position: view.renderer.options.camera.position };
 }, index);
 const scrollY = (page) => page.evaluate(() => window.scrollY);
-const settled = (page, index) => page.waitForFunction((i) => !document.querySelectorAll('black-hole-view')[i].moving, { timeout: 10000 }, index);
+const settled = (page, index) => page.waitForFunction((i) => !document.querySelectorAll('black-hole-view')[i].moving, {}, index);
 
 describe('gestures on the article page', () => {
   let browser;
@@ -70,7 +70,7 @@ describe('gestures on the article page', () => {
         const orbit = await orbitOf(page, i);
         await page.mouse.move(at.x, at.y);
         await page.mouse.wheel({ deltaY: 150 });
-        await page.waitForFunction((y) => window.scrollY > y, { timeout: 15000 }, before);
+        await page.waitForFunction((y) => window.scrollY > y, {}, before);
         expect((await orbitOf(page, i)).distance).toBe(orbit.distance);
       }
 
@@ -82,7 +82,7 @@ describe('gestures on the article page', () => {
       await page.keyboard.down('Control');
       await page.mouse.wheel({ deltaY: -100 });
       await page.keyboard.up('Control');
-      await page.waitForFunction((d) => document.getElementById('hero-view').distance < d, { timeout: 15000 }, d0);
+      await page.waitForFunction((d) => document.getElementById('hero-view').distance < d, {}, d0);
       expect(await scrollY(page)).toBe(y0);
       await settled(page, 0);
 
@@ -135,7 +135,7 @@ describe('gestures on the article page', () => {
         const before = await scrollY(page);
         const orbit = await orbitOf(page, i);
         await swipe(at.x, at.y, 0, -100); // the finger moves up: the page scrolls down
-        await page.waitForFunction((y) => window.scrollY > y + 40, { timeout: 15000 }, before);
+        await page.waitForFunction((y) => window.scrollY > y + 40, {}, before);
         expect(await orbitOf(page, i)).toEqual(orbit);
       }
 

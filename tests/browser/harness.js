@@ -4,8 +4,11 @@
 import puppeteer from 'puppeteer';
 import { afterAll, beforeAll, inject } from 'vitest';
 
+/** How long a wait on a page may last before it fails: vitest's test limit is 120 s. */
+const WAIT_LIMIT_MS = 100000;
+
 /**
- * The shared Chromium. Its newPage() opens each page in a browser context of
+ * The worker's Chromium (of the two the global setup starts). Its newPage() opens each page in a browser context of
  * its own, that is a window of its own: test files run side by side, and a
  * page that shares a window with another is a background tab, hidden, where
  * nothing is drawn and no animation frame comes (the views stop off screen).
@@ -20,6 +23,10 @@ export async function connect() {
     const context = await browser.createBrowserContext();
     const page = await context.newPage();
     page.once('close', () => context.close().catch(() => {}));
+    // Waits end on a signal of the page; this only bounds them, below the test's own limit,
+    // so that a machine under load (another suite beside this one) is slow, never failed.
+    page.setDefaultTimeout(WAIT_LIMIT_MS);
+    page.setDefaultNavigationTimeout(WAIT_LIMIT_MS);
     return page;
   };
   return browser;

@@ -13,7 +13,7 @@ describe('the page’s state', () => {
       await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
       await page.setViewport({ width: 800, height: 700 });
       await page.goto(`${inject('serverUrl')}/dist/index.html?distance=30&elevation=70&azimuth=40`);
-      await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', { timeout: 60000 });
+      await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', {});
       const hero = await page.$eval('#hero-view', (el) => ({ view: { ...el.view }, animated: el.animated, position: el.renderer.options.camera.position }));
       expect(hero.view).toEqual({ distance: 30, inclination: 70, azimuth: 40 });
       expect(Math.hypot(...hero.position)).toBeCloseTo(30, 9);

@@ -20,7 +20,7 @@ describe('the article page', () => {
       await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
       await page.setViewport({ width: 900, height: 900 });
       await page.goto(`${origin}/dist/index.html?quality=high`);
-      await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', { timeout: 60000 });
+      await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', {});
       // The readout names the preset the URL asked for.
       await page.waitForFunction(() => document.getElementById('hero-view').shadowRoot.querySelector('[data-field="quality"]').textContent === 'high');
       expect(await page.$eval('select[name="quality"]', (el) => el.value)).toBe('high');
@@ -39,7 +39,7 @@ describe('the article page', () => {
       expect(accuracy.current).toBe('high');
 
       await page.evaluate(() => document.getElementById('figure-cost').scrollIntoView());
-      await page.waitForFunction(() => document.querySelectorAll('#figure-cost-plot .bar').length === 7, { timeout: 90000 });
+      await page.waitForFunction(() => document.querySelectorAll('#figure-cost-plot .bar').length === 7, {});
       const cost = await page.$eval('#figure-cost-plot', (el) => ({ svg: el.innerHTML, current: el.querySelector('.bar.current')?.dataset.preset }));
       expect(cost.svg).not.toMatch(/NaN|Infinity/);
       expect(cost.current).toBe('high');

@@ -24,7 +24,7 @@ describe('the article on a phone', () => {
       const ids = await page.evaluate(() => [...document.querySelectorAll('figure .figure-body')].map((b) => b.closest('figure').id).filter((id) => id !== 'figure-cost'));
       for (const id of ids) {
         await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
-        await page.waitForSelector(`#${id} .figure-body svg`, { timeout: 20000 });
+        await page.waitForSelector(`#${id} .figure-body svg`, {});
       }
       await page.evaluate(() => document.fonts.ready);
       const layout = await page.evaluate((minText) => {

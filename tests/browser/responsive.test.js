@@ -20,9 +20,9 @@ describe('the article while the hero animates', () => {
     problems = trackProblems(page);
     await page.setViewport({ width: 1280, height: 800 });
     await page.goto(`${inject('serverUrl')}/dist/index.html`);
-    await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', { timeout: 60000 });
+    await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', {});
     // Animating: frames keep coming, each sliced to the budget.
-    await page.waitForFunction(() => document.getElementById('hero-view').renderer.stats.frames >= 3, { timeout: 60000, polling: 100 });
+    await page.waitForFunction(() => document.getElementById('hero-view').renderer.stats.frames >= 3, { polling: 100 });
   });
   afterAll(async () => {
     await page?.close();
@@ -51,7 +51,7 @@ describe('the article while the hero animates', () => {
       const before = await page.evaluate(() => window.scrollY);
       const started = Date.now();
       await page.mouse.wheel({ deltaY: 120 });
-      await page.waitForFunction((y) => window.scrollY > y, { polling: 5, timeout: 30000 }, before);
+      await page.waitForFunction((y) => window.scrollY > y, { polling: 5 }, before);
       times.push(Date.now() - started);
       await page.evaluate(() => window.scrollTo(0, 0));
       await page.waitForFunction(() => window.scrollY === 0);
