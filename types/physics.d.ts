@@ -225,8 +225,8 @@ export interface PixelTrace {
   /** What the march itself returned (traceRay's or marchKerr's). */
   march: unknown;
 }
-export function tracePixel(scene: ResolvedScene, width: number, height: number, px: number, py: number): PixelTrace;
-export function traceDirection(scene: ResolvedScene, local: ReadonlyVec3, shift?: number): PixelTrace;
+export function tracePixel(scene: ResolvedScene, width: number, height: number, px: number, py: number, options?: { record?: boolean }): PixelTrace;
+export function traceDirection(scene: ResolvedScene, local: ReadonlyVec3, shift?: number, options?: { record?: boolean }): PixelTrace;
 export function traceImage(scene: ResolvedScene, width: number, height: number): PixelTrace[];
 export function crossingShift(scene: ResolvedScene, crossing: { r: number; point: Vec3; direction: Vec3 }, shift: number, photon: { xi: number; Ecam: number } | null): number;
 export function fateBytes(trace: PixelTrace): [number, number, number, number];

@@ -42,10 +42,11 @@ export function crossingShift(scene, crossing, shift, photon) {
  * crossing of the plane y = 0, [{ r, point, direction }]), crossedDisk (one
  * lies on the annulus of a disk that is on), shift, g (at the first crossing
  * on the annulus, the camera's motion included; null where none), march (what
- * the march itself returned) }. For a fan of rays that are not pixels (the
- * accuracy figure's); tracePixel is the pixel's.
+ * the march itself returned; `record: true` keeps a Schwarzschild march's
+ * path in it) }. For a fan of rays that are not pixels (the accuracy
+ * figure's); tracePixel is the pixel's.
  */
-export function traceDirection(scene, local, shift = 1) {
+export function traceDirection(scene, local, shift = 1, { record = false } = {}) {
   const lensing = scene.options.effects.lensing;
   let march;
   let fate;
@@ -58,7 +59,7 @@ export function traceDirection(scene, local, shift = 1) {
     sky = fate === 'escaped' ? march.direction : null;
     photon = march;
   } else {
-    march = traceRay(scene.camera.position, local, { quality: scene.quality, disk: scene.disk, lensing });
+    march = traceRay(scene.camera.position, local, { quality: scene.quality, disk: scene.disk, lensing, record });
     fate = march.fate;
     sky = march.skyDirection;
     crossings = march.diskCrossings;
@@ -82,9 +83,9 @@ export function traceDirection(scene, local, shift = 1) {
  * tracePixel): the camera's ray through the pixel (cameraRay, for the
  * scene's camera model and motion), marched by traceDirection.
  */
-export function tracePixel(scene, width, height, px, py) {
+export function tracePixel(scene, width, height, px, py, options) {
   const { direction, shift } = cameraRay(scene.camera, width, height, px, py);
-  return traceDirection(scene, direction, shift);
+  return traceDirection(scene, direction, shift, options);
 }
 
 /** Every pixel of a width×height image of `scene`, row by row from the top: tracePixel's results. */

@@ -1,10 +1,10 @@
 // The stability suite on the CPU: the hard cases of ray tracing around a
-// black hole through traceRay, cameraRay and the exact reference. Nothing may
+// black hole through traceRay, the pixel's trace (trace.js) and the exact reference. Nothing may
 // come back NaN or infinite, and fates are right or reported undecided.
 
 import { describe, expect, it } from 'vitest';
 import {
-  B_CRIT, PRESET_NAMES, QUALITY_PRESETS, cameraRay, exactFate, exactRay, orbitPosition, shadowAngularRadius, traceRay,
+  B_CRIT, PRESET_NAMES, QUALITY_PRESETS, exactFate, exactRay, orbitPosition, resolveScene, shadowAngularRadius, tracePixel, traceRay,
 } from '../../src/physics/index.js';
 import { shearClocks, SHEAR_PERIOD } from '../../src/gl/shear.js';
 import { DISK_TIME_SCALE } from '../../src/physics/constants.js';
@@ -16,14 +16,12 @@ function rayWithB(r0, b) {
   return { origin: [0, 0, r0], direction: [sinTheta, 0, -Math.sqrt(1 - sinTheta * sinTheta)] };
 }
 
-/** Every pixel of a coarse grid through the camera: all finite, with a path. */
+/** Every pixel of a coarse grid through the camera, as the renderer traces it (trace.js), each with its path. */
 function traceGrid(camera, quality, width = 24, height = 14) {
+  const scene = resolveScene({ camera, quality });
   const traces = [];
   for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      const { origin, direction } = cameraRay(camera, width, height, x + 0.5, y + 0.5);
-      traces.push({ direction, trace: traceRay(origin, direction, { quality, record: true }) });
-    }
+    for (let x = 0; x < width; x++) traces.push({ trace: tracePixel(scene, width, height, x + 0.5, y + 0.5, { record: true }) });
   }
   return traces;
 }
