@@ -10,13 +10,13 @@
 // (no pole), and the frame dragging as a quadrature φ_d about ŷ. A step
 // lands on each crossing of the disk plane (n_y = 0) and on u = 0 (infinity).
 
-// (u, w) → (w, u″), u″ = (2c − K)u + 3MK u² + 2(c² − a²K)u³.
+// (u, w) → (w, u″), u″ = (2χ − K)u + 3MK u² + 2(χ² − a²K)u³.
 vec2 kerrRadialRate(vec2 q) {
   float u = q.x;
-  float c = gKerr.c;
+  float chi = gKerr.chi;
   float k = gKerr.k;
-  float cubic = 2.0 * (c * c - uKerrA * uKerrA * k);
-  return vec2(q.y, u * (2.0 * c - k + u * (3.0 * MASS * k + u * cubic)));
+  float cubic = 2.0 * (chi * chi - uKerrA * uKerrA * k);
+  return vec2(q.y, u * (2.0 * chi - k + u * (3.0 * MASS * k + u * cubic)));
 }
 
 // ds/dλ (twin: kerrRates); |n̂′|² from the photon's constants, η + ξ² + a² n_y².

@@ -17,12 +17,12 @@ struct KerrRay {
 };
 
 // ξ = L_z/E, η = Q/E², E_cam = the photon's energy for the camera (E = 1 at
-// infinity), c = a² − aξ and K = η + (ξ − a)², and where its ray starts.
+// infinity), χ = a² − aξ and K = η + (ξ − a)², and where its ray starts.
 struct KerrPhoton {
   float xi;
   float eta;
   float ecam;
-  float c;
+  float chi;
   float k;
   KerrRay start;
 };

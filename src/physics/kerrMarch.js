@@ -10,7 +10,7 @@
 // is gone; what carries over is its variable. In Mino time λ (dλ = dσ/Σ, σ the light ray's affine parameter) the
 // radial and polar motions separate. With u = 1/r the radial one is
 // (du/dλ)² = R̃(u) = u⁴R(1/u), a quartic, and
-//   u″ = R̃′(u)/2 = (2c − K)u + 3MK u² + 2(c² − a²K)u³,  c = a² − aξ, K = η + (ξ − a)²,
+//   u″ = R̃′(u)/2 = (2χ − K)u + 3MK u² + 2(χ² − a²K)u³,  χ = a² − aξ, K = η + (ξ − a)²,
 // a polynomial: no cancellation of r³-sized terms in float32 (as R′(r)/2 has),
 // and u reaches 0, infinity, at a finite λ, so an escaped ray ends where
 // u = 0, with no escape radius and no bending left out, as the plane march's does.
@@ -82,16 +82,16 @@ export function kerrPhoton(camera, local) {
   return { xi, eta, Ecam, s: [u, -u * u * nr * sqrtSigmaDelta * Ecam, ...axes.r, ...velocity] };
 }
 
-/** The march's constants of one photon: a, ξ, η, c = a² − aξ, K = η + (ξ − a)². */
+/** The march's constants of one photon: a, ξ, η, chi = χ = a² − aξ, K = η + (ξ − a)². */
 export function kerrConstants(camera, photon) {
   const { a } = camera;
   const { xi, eta } = photon;
-  return { a, xi, eta, c: a * a - a * xi, K: eta + (xi - a) ** 2 };
+  return { a, xi, eta, chi: a * a - a * xi, K: eta + (xi - a) ** 2 };
 }
 
 /** ds/dλ = (w, u″, n̂′, n̂″) (twin: kerrRates). */
-export function kerrRates([u, w, nx, ny, nz, vx, vy, vz], { a, xi, eta, c, K }) {
-  const accelU = u * (2 * c - K + u * (3 * M * K + 2 * u * (c * c - a * a * K)));
+export function kerrRates([u, w, nx, ny, nz, vx, vy, vz], { a, xi, eta, chi, K }) {
+  const accelU = u * (2 * chi - K + u * (3 * M * K + 2 * u * (chi * chi - a * a * K)));
   const speed2 = eta + xi * xi + a * a * ny * ny; // |n̂′|² = Θ + ξ²/sin²θ, by the constants: not the state's own
   const pull = a * a * ny;
   return [w, accelU, vx, vy, vz, -speed2 * nx - pull * ny * nx, -speed2 * ny + pull * (1 - ny * ny), -speed2 * nz - pull * ny * nz];
