@@ -12,6 +12,9 @@ import { shadowCurves, coordinateExcess } from '../../figures/shadowSizeData.js'
 import { rayInPlane } from '../../figures/rayPlaneData.js';
 import { shiftCurves } from '../../figures/diskShiftsData.js';
 import { NUMBERS } from '../../src/page/numbers.js';
+import { orbitPosition } from '../../src/physics/orbit.js';
+import { resolveScene } from '../../src/physics/scene.js';
+import { crossingShift, tracePixel } from '../../src/physics/trace.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -133,5 +136,59 @@ describe('the numbers the article quotes', () => {
     const beta = orbitalSpeed(DISK_DEFAULTS.inner);
     expect((1 + beta) / (1 - beta)).toBeCloseTo(3, 14);
     expect(html).toContain('(1+\\beta)/(1-\\beta) = 3');
+  });
+});
+
+describe('a camera riding a circular orbit in the disk\'s plane', () => {
+  // The camera's 4-velocity and the gas's on its own orbit are both ∝ ∂t + Ω∂φ (the same Ω,
+  // the same u^t), so k·u is the same for both and light from any gas on that orbit, near side,
+  // far side or a lensed image, arrives with g = 1; only gas at other radii is shifted. It holds
+  // for that orbit only (a camera on any other path sees its own radius shifted). The
+  // prograde orbit at r0 = 6, in the plane (inclination 90°), the camera's own place excluded.
+  const r0 = 6;
+  const W = 64;
+  const H = 64;
+  const scene = resolveScene({ camera: { position: orbitPosition(r0, 90), motion: 'orbit', fov: 90 }, effects: { diskVolume: false } });
+  const camera = scene.camera.position;
+  const elsewhere = (c) => Math.hypot(c.point[0] - camera[0], c.point[1] - camera[1], c.point[2] - camera[2]) > 1e-3;
+  const crossingsAt = (px, py) => {
+    const t = tracePixel(scene, W, H, px, py);
+    return { t, crossings: t.crossings.filter(elsewhere) };
+  };
+
+  it('receives the light of gas on its own orbit at g = 1, on the near side and the far, and of gas elsewhere shifted', () => {
+    const onOrbit = [];
+    const others = [];
+    for (let px = 1.5; px < W; px += 4) {
+      for (const k of [0, 1]) {
+        // Down each column, where the k-th crossing's radius passes r0, bisected on the pixel's height.
+        const radius = (py) => crossingsAt(px, py).crossings[k]?.r;
+        let prev = null;
+        for (let py = 0.5; py < H; py += 0.5) {
+          const { t, crossings } = crossingsAt(px, py);
+          for (const c of crossings) if (c.r >= scene.disk.inner && c.r <= scene.disk.outer && Math.abs(c.r - r0) > 0.5) others.push(crossingShift(scene, c, t.shift, null));
+          const r = radius(py);
+          if (prev !== null && r !== undefined && Math.sign(prev.r - r0) !== Math.sign(r - r0)) {
+            let [lo, hi] = [prev.py, py];
+            for (let i = 0; i < 60; i++) {
+              const mid = (lo + hi) / 2;
+              const rm = radius(mid);
+              if (rm === undefined) break;
+              if (Math.sign(rm - r0) === Math.sign(prev.r - r0)) lo = mid;
+              else hi = mid;
+            }
+            const at = crossingsAt(px, (lo + hi) / 2);
+            const c = at.crossings[k];
+            if (c && Math.abs(c.r - r0) < 1e-9) onOrbit.push(crossingShift(scene, c, at.t.shift, null));
+          }
+          prev = r === undefined ? null : { r, py };
+        }
+      }
+    }
+    // Measured: 20 crossings at r0 (first crossings, above and below the plane; no second crossing of these columns passes r0).
+    expect(onOrbit.length).toBeGreaterThanOrEqual(16);
+    for (const g of onOrbit) expect(Math.abs(g - 1)).toBeLessThan(1e-6); // measured ≤ 1.5e-8
+    expect(Math.min(...others)).toBeLessThan(0.8); // and gas at other radii is shifted both ways
+    expect(Math.max(...others)).toBeGreaterThan(1.1);
   });
 });
