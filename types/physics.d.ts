@@ -161,6 +161,8 @@ export function checkVelocity(velocity: ReadonlyVec3): ReadonlyVec3;
 export function aberrateToStatic(n: ReadonlyVec3, velocity: ReadonlyVec3): Vec3;
 export function observerShift(n: ReadonlyVec3, velocity: ReadonlyVec3): number;
 export function movingShadowRadius(psiStatic: number, beta: number): number;
+/** The shadow's angular radius (rad) seen falling from rest at infinity, at the horizon: 2 arctan(rs/bc). */
+export function fallingShadowAtHorizon(): number;
 export function motionPath(motion: CameraMotion, start: ReadonlyVec3, tau: number, floor?: number): { position: Vec3; velocity: Vec3; done: boolean };
 export function localToCoordinate(position: ReadonlyVec3, n: ReadonlyVec3): Vec3;
 export function coordinateToLocal(position: ReadonlyVec3, d: ReadonlyVec3): Vec3;

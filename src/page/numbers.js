@@ -5,7 +5,7 @@
 import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/constants.js';
 import { beamingContrast, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
-import { fallSpeed, movingShadowRadius } from '../physics/motion.js';
+import { fallSpeed, fallingShadowAtHorizon, movingShadowRadius } from '../physics/motion.js';
 import { coordinateExcess } from '../../figures/shadowSizeData.js';
 import { orbitalSpeed } from '../physics/redshift.js';
 import { circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii } from '../physics/kerr.js';
@@ -41,6 +41,9 @@ export const NUMBERS = {
   'fall-shadow-3': () => (fallingShadow(DISK_DEFAULTS.inner) * DEG).toFixed(0),
   'fall-shadow-12-rest': () => (shadowAngularRadius(1.2) * DEG).toFixed(0),
   'fall-shadow-12': () => (fallingShadow(1.2) * DEG).toFixed(0),
+  'fall-shadow-20': () => (fallingShadow(HERO_R0) * DEG).toFixed(1),
+  'fall-shadow-20-rest': () => (shadowAngularRadius(HERO_R0) * DEG).toFixed(1),
+  'fall-shadow-horizon': () => (fallingShadowAtHorizon() * DEG).toFixed(1),
   'contrast-map': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination).toFixed(0),
   'contrast-map-bolometric': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination, 4).toFixed(0),
   // A spinning hole (§8), at the spins the text names.

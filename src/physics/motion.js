@@ -11,7 +11,7 @@
 // the frequency factor γ(1 + β·n̂) between the static observer and the camera
 // for light arriving from n̂, which multiplies every g.
 
-import { MASS, R_HORIZON, R_PHOTON } from './constants.js';
+import { B_CRIT, MASS, R_HORIZON, R_PHOTON } from './constants.js';
 import { orbitalSpeed } from './orbit.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, scale } from './vec3.js';
 
@@ -90,6 +90,15 @@ export function movingShadowRadius(psiStatic, beta) {
   const c = Math.cos(psiStatic);
   return Math.acos(Math.min(1, Math.max(-1, (c + beta) / (1 + beta * c))));
 }
+
+/**
+ * The shadow's angular radius seen by a camera falling from rest at infinity
+ * as it reaches the horizon: finite, though the hovering camera's tends to π
+ * there. With x = 1 − rs/r → 0, cos ψ_s ≈ −1 + bc²x/(2rs²) and β ≈ 1 − x/2, so
+ * the aberration gives cos ψ → (bc² − rs²)/(bc² + rs²), that is
+ * ψ = 2 arctan(rs/bc) (42.1° at rest: cos ψ = 23/31).
+ */
+export const fallingShadowAtHorizon = () => 2 * Math.atan(R_HORIZON / B_CRIT);
 
 /**
  * Where a moving camera is after τ (rs/c) on its path from `start`:

@@ -15,6 +15,8 @@ import { NUMBERS } from '../../src/page/numbers.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { resolveScene } from '../../src/physics/scene.js';
 import { crossingShift, tracePixel } from '../../src/physics/trace.js';
+import { fallSpeed, fallingShadowAtHorizon, movingShadowRadius } from '../../src/physics/motion.js';
+import { shadowAngularRadius } from '../../src/physics/shadow.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -126,6 +128,21 @@ describe('the numbers the article quotes', () => {
     expect(NUMBERS['fall-shadow-12-rest'](state)).toBe(moving(1.2)[0].toFixed(0));
     expect(NUMBERS['fall-shadow-12'](state)).toBe(moving(1.2)[1].toFixed(0));
     expect(Number(NUMBERS['fall-shadow-12-rest'](state))).toBeGreaterThan(90); // more than half the sky, as the text says
+    expect(NUMBERS['fall-shadow-20'](state)).toBe(moving(20)[1].toFixed(1));
+    expect(NUMBERS['fall-shadow-20-rest'](state)).toBe(moving(20)[0].toFixed(1));
+  });
+
+  it('the falling camera\'s shadow: smaller than the hovering one\'s at every radius, growing all the way in, to 2 arctan(rs/bc) at the horizon', () => {
+    const deg = 180 / Math.PI;
+    const falling = (r0) => movingShadowRadius(shadowAngularRadius(r0), fallSpeed(r0));
+    const radii = [40, 20, 10, 6, 3, 2, 1.5, 1.2, 1.05, 1.01, 1.001, 1 + 1e-6];
+    for (let i = 1; i < radii.length; i++) expect(falling(radii[i])).toBeGreaterThan(falling(radii[i - 1]));
+    for (const r0 of radii) expect(falling(r0)).toBeLessThan(shadowAngularRadius(r0));
+    // The limit in closed form: cos ψ = (bc² − 1)/(bc² + 1) = 23/31 at rs = 1.
+    expect(fallingShadowAtHorizon()).toBeCloseTo(Math.acos(23 / 31), 14);
+    expect(Math.abs(falling(1 + 1e-10) - fallingShadowAtHorizon())).toBeLessThan(1e-6);
+    expect(NUMBERS['fall-shadow-horizon'](state)).toBe((Math.acos(23 / 31) * deg).toFixed(1));
+    expect(html).toContain('data-number="fall-shadow-horizon"');
   });
 
   it('and the formulas’ numbers match the physics core', () => {
