@@ -37,6 +37,7 @@ export const NUMBERS = {
   'map-inclination': (state) => String(state.inclination),
   'orbit-speed-isco': () => orbitalSpeed(DISK_DEFAULTS.inner).toFixed(2),
   'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),
+  'fall-speed-20': () => fallSpeed(HERO_R0).toFixed(2),
   'fall-shadow-3-rest': () => (shadowAngularRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),
   'fall-shadow-3': () => (fallingShadow(DISK_DEFAULTS.inner) * DEG).toFixed(0),
   'fall-shadow-12-rest': () => (shadowAngularRadius(1.2) * DEG).toFixed(0),

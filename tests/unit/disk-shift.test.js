@@ -123,6 +123,7 @@ describe('the numbers the article quotes', () => {
     };
     expect(NUMBERS['orbit-speed-isco'](state)).toBe('0.50');
     expect(NUMBERS['fall-speed-3'](state)).toBe(Math.sqrt(1 / 3).toFixed(2));
+    expect(NUMBERS['fall-speed-20'](state)).toBe('0.22'); // √(1/20): Figure 18's fall, from rest at infinity, passing 20 rs
     expect(NUMBERS['fall-shadow-3-rest'](state)).toBe(moving(3)[0].toFixed(0));
     expect(NUMBERS['fall-shadow-3'](state)).toBe(moving(3)[1].toFixed(0));
     expect(NUMBERS['fall-shadow-12-rest'](state)).toBe(moving(1.2)[0].toFixed(0));
