@@ -18,3 +18,21 @@ export function shadowCurves(count = 120) {
 
 /** The coordinate camera's shadow against the static one's at r0: the ratio of angular radii, minus one. */
 export const coordinateExcess = (r0) => shadowAngularRadius(r0, 'coordinate') / shadowAngularRadius(r0, 'static') - 1;
+
+/**
+ * Where the coordinate camera's shadow is widest against the static one's, outside the photon
+ * sphere (inside it both take ψ → π − ψ, and at it both are 90°): { r0, excess }, by
+ * golden-section search on (1.5, 20), where the excess has its one maximum.
+ */
+export function coordinateExcessPeak() {
+  const phi = (Math.sqrt(5) - 1) / 2;
+  let [a, b] = [1.5, 20];
+  for (let i = 0; i < 80; i++) {
+    const c = b - phi * (b - a);
+    const d = a + phi * (b - a);
+    if (coordinateExcess(c) > coordinateExcess(d)) b = d;
+    else a = c;
+  }
+  const r0 = (a + b) / 2;
+  return { r0, excess: coordinateExcess(r0) };
+}

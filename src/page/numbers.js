@@ -6,7 +6,7 @@ import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/cons
 import { beamingContrast, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
 import { fallSpeed, fallingShadowAtHorizon, movingShadowRadius } from '../physics/motion.js';
-import { coordinateExcess } from '../../figures/shadowSizeData.js';
+import { coordinateExcess, coordinateExcessPeak } from '../../figures/shadowSizeData.js';
 import { orbitalSpeed } from '../physics/redshift.js';
 import { circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii } from '../physics/kerr.js';
 import { kerrForwardShift } from '../physics/kerrMarch.js';
@@ -31,6 +31,9 @@ export const NUMBERS = {
   'bc-over-horizon': () => (B_CRIT / R_HORIZON).toFixed(1),
   'escape-radius': () => String(ESCAPE_RADIUS),
   'seed-shadow-excess': () => (100 * coordinateExcess(HERO_R0)).toFixed(1),
+  'seed-shadow-excess-peak': () => (100 * coordinateExcessPeak().excess).toFixed(1),
+  'seed-shadow-excess-peak-r': () => coordinateExcessPeak().r0.toFixed(1),
+  'seed-shadow-deficit-12': () => (-100 * coordinateExcess(1.2)).toFixed(0),
   'shadow-20-degrees': () => (shadowAngularRadius(HERO_R0) * DEG).toFixed(2),
   'peak-radius': () => thinDiskPeakRadius(DISK_DEFAULTS.inner).toFixed(1),
   'contrast-edge-on': () => beamingContrast(DISK_DEFAULTS.inner, 90).toFixed(0),

@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { B_CRIT, DISK_DEFAULTS } from '../../src/physics/constants.js';
 import { beamingContrast, beamingContrastClosedForm, ringShift, thinDiskPeakRadius, thinDiskTemperature } from '../../src/physics/diskShift.js';
 import { diskRedshift, orbitalSpeed } from '../../src/physics/redshift.js';
-import { shadowCurves, coordinateExcess } from '../../figures/shadowSizeData.js';
+import { shadowCurves, coordinateExcess, coordinateExcessPeak } from '../../figures/shadowSizeData.js';
 import { rayInPlane } from '../../figures/rayPlaneData.js';
 import { shiftCurves } from '../../figures/diskShiftsData.js';
 import { NUMBERS } from '../../src/page/numbers.js';
@@ -71,6 +71,21 @@ describe('the new figures’ data', () => {
     for (const p of curve.filter((q) => q.r0 < 1.5)) expect(p.degrees).toBeGreaterThan(90);
     expect(coordinate.every((p) => Number.isFinite(p.degrees))).toBe(true);
     expect(coordinateExcess(20)).toBeCloseTo(0.0257, 3);
+  });
+
+  it('the coordinate camera\'s excess is not monotonic: widest near 2.9 rs, zero at the photon sphere, negative inside', () => {
+    const peak = coordinateExcessPeak();
+    // The search's answer is the maximum over a fine grid of the same range.
+    let grid = 0;
+    for (let r0 = 1.5; r0 < 20; r0 += 1e-3) grid = Math.max(grid, coordinateExcess(r0));
+    expect(peak.excess).toBeGreaterThanOrEqual(grid - 1e-9);
+    expect(peak.r0).toBeGreaterThan(2.8);
+    expect(peak.r0).toBeLessThan(3);
+    expect(coordinateExcess(1.5)).toBeCloseTo(0, 12);
+    for (const r0 of [1.4, 1.2, 1.05]) expect(coordinateExcess(r0)).toBeLessThan(0);
+    expect(NUMBERS['seed-shadow-excess-peak']({})).toBe((100 * peak.excess).toFixed(1));
+    expect(NUMBERS['seed-shadow-excess-peak-r']({})).toBe(peak.r0.toFixed(1));
+    expect(NUMBERS['seed-shadow-deficit-12']({})).toBe((-100 * coordinateExcess(1.2)).toFixed(0));
   });
 
   it('ray plane: the ray meets the disk plane only at φ0 + kπ, on the line where the planes cut', () => {
