@@ -247,6 +247,8 @@ export function ringShift(r: number, inclination: number, phi: number): RingShif
 export function ringShifts(r: number, inclination: number, samples?: number): RingShift[];
 export function beamingContrast(r: number, inclination: number, power?: number): number;
 export function beamingContrastClosedForm(r: number, inclination: number, power?: number): number;
+/** Degrees of inclination above which the Doppler part of g at r swings above one somewhere round the ring. */
+export function dopplerSwingInclination(r: number): number;
 export function thinDiskPeakRadius(inner: number): number;
 export function thinDiskTemperature(r: number, inner: number): number;
 

@@ -3,7 +3,7 @@
 // the code cannot disagree. In index.html: <span data-number="name"></span>.
 
 import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/constants.js';
-import { beamingContrast, thinDiskPeakRadius } from '../physics/diskShift.js';
+import { beamingContrast, dopplerSwingInclination, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
 import { fallSpeed, fallingShadowAtHorizon, movingShadowRadius } from '../physics/motion.js';
 import { coordinateExcess, coordinateExcessPeak } from '../../figures/shadowSizeData.js';
@@ -39,6 +39,7 @@ export const NUMBERS = {
   'contrast-edge-on': () => beamingContrast(DISK_DEFAULTS.inner, 90).toFixed(0),
   'map-inclination': (state) => String(state.inclination),
   'orbit-speed-isco': () => orbitalSpeed(DISK_DEFAULTS.inner).toFixed(2),
+  'doppler-swing-inclination': () => dopplerSwingInclination(DISK_DEFAULTS.inner).toFixed(1),
   'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),
   'fall-speed-20': () => fallSpeed(HERO_R0).toFixed(2),
   'fall-shadow-3-rest': () => (shadowAngularRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),

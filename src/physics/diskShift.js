@@ -29,6 +29,19 @@ export const ringShifts = (r, inclination, samples = 360) =>
   Array.from({ length: samples }, (_, k) => ringShift(r, inclination, (2 * Math.PI * k) / samples));
 
 /**
+ * The inclination (degrees) above which the Doppler part of g swings above one
+ * somewhere round the ring at r: its largest value, 1/[γ(1 − β sin i)] where
+ * the gas comes straight at the camera's side, passes one when β sin i > 1 − 1/γ.
+ * Closer to face-on the time dilation γ wins all round. (Straight light paths,
+ * as ringShift takes them.)
+ */
+export function dopplerSwingInclination(r) {
+  const beta = orbitalSpeed(r);
+  const gamma = 1 / Math.sqrt(1 - beta * beta);
+  return (Math.asin((1 - 1 / gamma) / beta) * 180) / Math.PI;
+}
+
+/**
  * How much brighter the approaching side of the ring at r looks than the
  * receding side, (g_max / g_min)^power: power 3 is the renderer's brightness
  * rule (I ∝ g³), 4 the bolometric one. The extremes lie where the gas moves

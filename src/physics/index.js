@@ -15,7 +15,7 @@ export { encodeDirection, decodeDirection, encodeShift, decodeShift, SHIFT_RANGE
 export { estimateSteps, estimateSceneSteps } from './estimate.js';
 export { tracePixel, traceDirection, traceImage, crossingShift, fateBytes } from './trace.js';
 export { wavefronts, aberrate } from './doppler.js';
-export { ringShift, ringShifts, beamingContrast, beamingContrastClosedForm, thinDiskPeakRadius, thinDiskTemperature, towardsCamera } from './diskShift.js';
+export { ringShift, ringShifts, beamingContrast, beamingContrastClosedForm, thinDiskPeakRadius, thinDiskTemperature, towardsCamera, dopplerSwingInclination } from './diskShift.js';
 export { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS, mergeOptions, validateOptions, resolveScene } from './scene.js';
 export { CAMERA_MOTIONS, fallSpeed, motionPath, motionVelocity, checkVelocity, aberrateToStatic, observerShift, movingShadowRadius, fallingShadowAtHorizon } from './motion.js';
 export { kerrHorizons, kerrIscoRadii, kerrDiskIsco, kerrPhotonOrbitRadii, zamo, keplerOmega, circularOrbitSpeed, visiblePhotonShell, criticalCurve, boyerLindquist, renderPoint } from './kerr.js';

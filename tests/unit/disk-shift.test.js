@@ -6,7 +6,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { B_CRIT, DISK_DEFAULTS } from '../../src/physics/constants.js';
-import { beamingContrast, beamingContrastClosedForm, ringShift, thinDiskPeakRadius, thinDiskTemperature } from '../../src/physics/diskShift.js';
+import { beamingContrast, beamingContrastClosedForm, dopplerSwingInclination, ringShift, ringShifts, thinDiskPeakRadius, thinDiskTemperature } from '../../src/physics/diskShift.js';
 import { diskRedshift, orbitalSpeed } from '../../src/physics/redshift.js';
 import { shadowCurves, coordinateExcess, coordinateExcessPeak } from '../../figures/shadowSizeData.js';
 import { rayInPlane } from '../../figures/rayPlaneData.js';
@@ -71,6 +71,17 @@ describe('the new figures’ data', () => {
     for (const p of curve.filter((q) => q.r0 < 1.5)) expect(p.degrees).toBeGreaterThan(90);
     expect(coordinate.every((p) => Number.isFinite(p.degrees))).toBe(true);
     expect(coordinateExcess(20)).toBeCloseTo(0.0257, 3);
+  });
+
+  it('the Doppler part swings above one only above 15.5° of inclination at the inner edge, below it stays under one all round', () => {
+    const edge = dopplerSwingInclination(DISK_DEFAULTS.inner);
+    expect(edge).toBeCloseTo((Math.asin((1 - Math.sqrt(0.75)) / 0.5) * 180) / Math.PI, 12); // β = 1/2, 1/γ = √(3/4)
+    const highest = (i) => Math.max(...ringShifts(DISK_DEFAULTS.inner, i, 720).map((p) => p.doppler));
+    expect(highest(edge + 0.1)).toBeGreaterThan(1);
+    expect(highest(edge - 0.1)).toBeLessThan(1);
+    expect(highest(5)).toBeLessThan(1); // the slider's lowest inclination
+    expect(NUMBERS['doppler-swing-inclination']({})).toBe(edge.toFixed(1));
+    expect(fs.readFileSync(path.join(ROOT, 'index.html'), 'utf8')).toContain('data-number="doppler-swing-inclination"');
   });
 
   it('the coordinate camera\'s excess is not monotonic: widest near 2.9 rs, zero at the photon sphere, negative inside', () => {
