@@ -5,17 +5,27 @@
 import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/constants.js';
 import { beamingContrast, dopplerSwingInclination, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
-import { fallSpeed, fallingShadowAtHorizon, movingShadowRadius } from '../physics/motion.js';
+import { fallSpeed, fallingShadowAtHorizon, motionVelocity, movingShadowCircle, movingShadowRadius } from '../physics/motion.js';
 import { coordinateExcess, coordinateExcessPeak } from '../../figures/shadowSizeData.js';
 import { orbitalSpeed } from '../physics/redshift.js';
 import { circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii } from '../physics/kerr.js';
 import { kerrForwardShift } from '../physics/kerrMarch.js';
 import { shadowEdge } from '../../figures/kerrShadowData.js';
+import { orbitPosition } from '../physics/orbit.js';
+import { angleBetween } from '../physics/vec3.js';
 
 const DEG = 180 / Math.PI;
 const HERO_R0 = 20;
 /** The shadow's radius seen falling past r0 from rest at infinity. */
 const fallingShadow = (r0) => movingShadowRadius(shadowAngularRadius(r0), fallSpeed(r0));
+
+/** The shadow seen riding the ISCO in the disk's plane, and the angles it is moved by (degrees). */
+const iscoShadow = () => {
+  const position = orbitPosition(DISK_DEFAULTS.inner, 90);
+  const circle = movingShadowCircle(position, motionVelocity('orbit', position), shadowAngularRadius(DISK_DEFAULTS.inner));
+  const towards = position.map((x) => -x / DISK_DEFAULTS.inner);
+  return { radius: circle.radius * DEG, rest: circle.rest * DEG, centre: angleBetween(circle.centre, towards) * DEG, hole: angleBetween(circle.hole, towards) * DEG };
+};
 
 /** A value computed on first use and kept (numbers that no parameter changes, refilled at every slider step). */
 const once = (compute) => {
@@ -40,6 +50,10 @@ export const NUMBERS = {
   'map-inclination': (state) => String(state.inclination),
   'orbit-speed-isco': () => orbitalSpeed(DISK_DEFAULTS.inner).toFixed(2),
   'doppler-swing-inclination': () => dopplerSwingInclination(DISK_DEFAULTS.inner).toFixed(1),
+  'orbit-shadow-radius': () => iscoShadow().radius.toFixed(1),
+  'orbit-shadow-rest': () => iscoShadow().rest.toFixed(0),
+  'orbit-shadow-centre': () => iscoShadow().centre.toFixed(1),
+  'orbit-hole-ahead': () => iscoShadow().hole.toFixed(0),
   'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),
   'fall-speed-20': () => fallSpeed(HERO_R0).toFixed(2),
   'fall-shadow-3-rest': () => (shadowAngularRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),

@@ -92,6 +92,29 @@ export function movingShadowRadius(psiStatic, beta) {
 }
 
 /**
+ * The shadow seen by a camera at `position` moving at β = `velocity` (as the
+ * static observer there measures it), in any direction. A boost maps circles
+ * on the sky to circles (the aberration is conformal on the celestial sphere:
+ * Penrose 1959), so the static shadow, a circle of radius ψ_s round the
+ * direction d of the hole, stays a circle: the image of the static one's two
+ * points in the plane of d and β, which by symmetry are the ends of a
+ * diameter, give its centre and radius. Returns { radius (rad), centre (unit,
+ * the camera's frame), hole (where the camera sees the direction that points
+ * at the hole in the static frame), rest (ψ_s) }; movingShadowRadius is the
+ * case β ∥ d.
+ */
+export function movingShadowCircle(position, velocity, psiStatic) {
+  const d = scale(normalize(position), -1);
+  const toCamera = (n) => aberrateToStatic(n, scale(velocity, -1));
+  const across = addScaled(velocity, d, -dot(velocity, d));
+  const e = length(across) > 1e-12 * Math.max(1, length(velocity)) ? normalize(across) : normalize(cross(d, Math.abs(d[1]) < 0.9 ? [0, 1, 0] : [1, 0, 0]));
+  const rim = (angle) => toCamera(addScaled(scale(d, Math.cos(angle)), e, Math.sin(angle)));
+  const [a, b] = [rim(psiStatic), rim(-psiStatic)];
+  const chord = Math.atan2(length(cross(a, b)), dot(a, b));
+  return { radius: chord / 2, centre: normalize(addScaled(a, b, 1)), hole: toCamera(d), rest: psiStatic };
+}
+
+/**
  * The shadow's angular radius seen by a camera falling from rest at infinity
  * as it reaches the horizon: finite, though the hovering camera's tends to π
  * there. With x = 1 − rs/r → 0, cos ψ_s ≈ −1 + bc²x/(2rs²) and β ≈ 1 − x/2, so

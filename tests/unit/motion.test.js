@@ -6,13 +6,15 @@
 // each one's local static frame, with the photon's conserved energy).
 
 import { describe, expect, it } from 'vitest';
-import { cameraRay, coordinateToLocal } from '../../src/physics/camera.js';
-import { aberrateToStatic, motionPath, motionVelocity, movingShadowRadius, observerShift } from '../../src/physics/motion.js';
+import { cameraRay, coordinateToLocal, localToCoordinate } from '../../src/physics/camera.js';
+import { aberrateToStatic, motionPath, motionVelocity, movingShadowCircle, movingShadowRadius, observerShift } from '../../src/physics/motion.js';
+import { exactFate, impactParameter } from '../../src/physics/integrator.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { diskRedshift } from '../../src/physics/redshift.js';
+import { NUMBERS } from '../../src/page/numbers.js';
 import { shadowAngularRadius } from '../../src/physics/shadow.js';
 import { traceRay } from '../../src/physics/integrator.js';
-import { length, normalize } from '../../src/physics/vec3.js';
+import { addScaled, angleBetween, cross, dot, length, normalize, scale } from '../../src/physics/vec3.js';
 
 /** The photon's 4-momentum (E, p) in the moving frame, boosted by −β back to the static frame: (E, p) there. */
 function boostToStatic(E, p, beta) {
@@ -134,5 +136,68 @@ describe('a moving camera', () => {
     const end = motionPath('fall', fallStart, (2 / 3) * 20 ** 1.5);
     expect(end.done).toBe(true);
     expect(length(end.position)).toBe(1.05);
+  });
+});
+
+describe('the shadow of a camera moving across the line of sight', () => {
+  // The exact edge, found without the circle: a camera-frame direction is in the shadow when the
+  // ray it sees, taken to the static frame and to the flat embedding, falls in by the exact criterion.
+  const inShadow = (position, velocity, n) => {
+    const direction = localToCoordinate(position, aberrateToStatic(n, velocity));
+    return exactFate(length(position), dot(position, direction) < 0, impactParameter(position, direction).b) === 'horizon';
+  };
+
+  it.each([
+    ['riding the ISCO in the disk\'s plane', [0, 0, 3], 'orbit'],
+    ['on the retrograde orbit at 6', orbitPosition(6, 70, 40), 'orbit-retrograde'],
+    ['at 0.9 c sideways and inwards at 10', orbitPosition(10, 60, -30), [0.6, -0.2, -0.5]],
+  ])('stays a circle, smaller and moved towards the motion: %s', (name, position, motion) => {
+    const velocity = typeof motion === 'string' ? motionVelocity(motion, position) : motion;
+    const psi = shadowAngularRadius(length(position));
+    const circle = movingShadowCircle(position, velocity, psi);
+    expect(circle.radius).toBeLessThan(psi);
+    // The edge in 24 directions round the predicted centre, bisected on the exact fate: all at the predicted radius.
+    const helper = Math.abs(circle.centre[1]) < 0.9 ? [0, 1, 0] : [1, 0, 0];
+    const t1 = normalize(cross(circle.centre, helper));
+    const t2 = cross(circle.centre, t1);
+    for (let k = 0; k < 24; k++) {
+      const phi = (2 * Math.PI * k) / 24;
+      const along = (alpha) => {
+        const t = addScaled(scale(t1, Math.cos(phi)), t2, Math.sin(phi));
+        return addScaled(scale(circle.centre, Math.cos(alpha)), t, Math.sin(alpha));
+      };
+      let [lo, hi] = [0, Math.PI * 0.999];
+      expect(inShadow(position, velocity, along(lo))).toBe(true);
+      expect(inShadow(position, velocity, along(hi))).toBe(false);
+      for (let i = 0; i < 60; i++) {
+        const mid = (lo + hi) / 2;
+        if (inShadow(position, velocity, along(mid))) lo = mid;
+        else hi = mid;
+      }
+      expect(Math.abs((lo + hi) / 2 - circle.radius), `${name}, ${k}`).toBeLessThan(1e-9);
+    }
+  });
+
+  it('riding the ISCO: 40.89° against 45° hovering, its centre 22.2° ahead of the hole\'s static direction, the hole itself 30° ahead', () => {
+    const position = [0, 0, 3];
+    const circle = movingShadowCircle(position, motionVelocity('orbit', position), shadowAngularRadius(3));
+    const deg = 180 / Math.PI;
+    const d = [0, 0, -1];
+    expect(circle.radius * deg).toBeCloseTo(40.893, 3);
+    expect(circle.rest * deg).toBeCloseTo(45, 12);
+    expect(angleBetween(circle.centre, d) * deg).toBeCloseTo(22.208, 3);
+    // The hole's direction moves by the aberration of a right angle at β = 1/2: sin θ' = 1/γ, 30° exactly.
+    expect(angleBetween(circle.hole, d) * deg).toBeCloseTo(30, 10);
+    expect(dot(circle.centre, [1, 0, 0])).toBeGreaterThan(0); // ahead: the orbit moves along +x here
+    // The article quotes these, computed by the same function at the ISCO in the disk's plane.
+    expect([NUMBERS['orbit-shadow-radius']({}), NUMBERS['orbit-shadow-rest']({}), NUMBERS['orbit-shadow-centre']({}), NUMBERS['orbit-hole-ahead']({})]).toEqual(['40.9', '45', '22.2', '30']);
+  });
+
+  it('is movingShadowRadius for motion straight at the hole, and the static shadow at rest', () => {
+    const position = orbitPosition(6, 80, 20);
+    const psi = shadowAngularRadius(6);
+    const inward = scale(normalize(position), -0.4);
+    expect(movingShadowCircle(position, inward, psi).radius).toBeCloseTo(movingShadowRadius(psi, 0.4), 12);
+    expect(movingShadowCircle(position, [0, 0, 0], psi).radius).toBeCloseTo(psi, 12);
   });
 });
