@@ -12,6 +12,7 @@ import { circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii } 
 import { kerrForwardShift } from '../physics/kerrMarch.js';
 import { shadowEdge } from '../../figures/kerrShadowData.js';
 import { orbitPosition } from '../physics/orbit.js';
+import { IMPACT, flatAndCurved } from '../../figures/flatCurvedData.js';
 import { angleBetween } from '../physics/vec3.js';
 
 const DEG = 180 / Math.PI;
@@ -54,6 +55,9 @@ export const NUMBERS = {
   'orbit-shadow-rest': () => iscoShadow().rest.toFixed(0),
   'orbit-shadow-centre': () => iscoShadow().centre.toFixed(1),
   'orbit-hole-ahead': () => iscoShadow().hole.toFixed(0),
+  'flat-curved-b': () => IMPACT.toFixed(1),
+  'flat-curved-b-over-bc': () => (IMPACT / B_CRIT).toFixed(2),
+  'flat-curved-deflection': once(() => (flatAndCurved().deflection * DEG).toFixed(0)),
   'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),
   'fall-speed-20': () => fallSpeed(HERO_R0).toFixed(2),
   'fall-shadow-3-rest': () => (shadowAngularRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),

@@ -12,6 +12,7 @@ import { shadowCurves, coordinateExcess, coordinateExcessPeak } from '../../figu
 import { rayInPlane } from '../../figures/rayPlaneData.js';
 import { shiftCurves } from '../../figures/diskShiftsData.js';
 import { NUMBERS } from '../../src/page/numbers.js';
+import { deflectionFromInfinity } from '../../src/physics/exact.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { resolveScene } from '../../src/physics/scene.js';
 import { crossingShift, tracePixel } from '../../src/physics/trace.js';
@@ -71,6 +72,14 @@ describe('the new figures’ data', () => {
     for (const p of curve.filter((q) => q.r0 < 1.5)) expect(p.degrees).toBeGreaterThan(90);
     expect(coordinate.every((p) => Number.isFinite(p.degrees))).toBe(true);
     expect(coordinateExcess(20)).toBeCloseTo(0.0257, 3);
+  });
+
+  it('Figure 3\'s caption: its ray at b = 3.6 (1.39 bc) turns through 61°, as the exact deflection from infinity says', () => {
+    expect(NUMBERS['flat-curved-b']({})).toBe('3.6');
+    expect(NUMBERS['flat-curved-b-over-bc']({})).toBe((3.6 / B_CRIT).toFixed(2));
+    // The figure's ray starts 60 rs out, so a hair of the bending (4e-3°) is not in it; rounded, the two agree.
+    expect(NUMBERS['flat-curved-deflection']({})).toBe(((deflectionFromInfinity(3.6) * 180) / Math.PI).toFixed(0));
+    expect(fs.readFileSync(path.join(ROOT, 'index.html'), 'utf8')).toContain('data-number="flat-curved-deflection"');
   });
 
   it('the Doppler part swings above one only above 15.5° of inclination at the inner edge, below it stays under one all round', () => {
