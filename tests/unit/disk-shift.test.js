@@ -13,6 +13,8 @@ import { rayInPlane } from '../../figures/rayPlaneData.js';
 import { shiftCurves } from '../../figures/diskShiftsData.js';
 import { NUMBERS } from '../../src/page/numbers.js';
 import { deflectionFromInfinity } from '../../src/physics/exact.js';
+import { kerrDiskRedshift } from '../../src/physics/kerrMarch.js';
+import { zamo } from '../../src/physics/kerr.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { resolveScene } from '../../src/physics/scene.js';
 import { crossingShift, tracePixel } from '../../src/physics/trace.js';
@@ -72,6 +74,16 @@ describe('the new figures’ data', () => {
     for (const p of curve.filter((q) => q.r0 < 1.5)) expect(p.degrees).toBeGreaterThan(90);
     expect(coordinate.every((p) => Number.isFinite(p.degrees))).toBe(true);
     expect(coordinateExcess(20)).toBeCloseTo(0.0257, 3);
+  });
+
+  it('round a spinning hole the gravitational part of g depends on the photon\'s ξ (the dragging), at rest it does not', () => {
+    const r = 3;
+    const grav = (spin, xi) => kerrDiskRedshift(r, spin, xi, 1, { doppler: false }); // a camera far away: E_cam = 1
+    const { omega, alpha } = zamo(r, Math.PI / 2, 0.9);
+    for (const xi of [-4, 0, 3]) expect(grav(0.9, xi)).toBeCloseTo(alpha / (1 - omega * xi), 12); // α(1 − ω_cam ξ)/(α_cam(1 − ωξ)), ω_cam = 0, α_cam = 1
+    expect(Math.abs(grav(0.9, 3) - grav(0.9, -4))).toBeGreaterThan(0.05);
+    expect(grav(0, 3)).toBeCloseTo(grav(0, -4), 14);
+    expect(fs.readFileSync(path.join(ROOT, 'index.html'), 'utf8')).toContain('no longer the same all round the ring as in section 6');
   });
 
   it('Figure 3\'s caption: its ray at b = 3.6 (1.39 bc) turns through 61°, as the exact deflection from infinity says', () => {
