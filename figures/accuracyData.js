@@ -13,7 +13,7 @@ import { traceDirection } from '../src/physics/trace.js';
 import { angleBetween } from '../src/physics/vec3.js';
 
 const R0 = 20;
-const B_OVER_BC = [1.05, 1.1, 1.3, 1.6, 2, 3, 5, 7];
+export const B_OVER_BC = [1.05, 1.1, 1.3, 1.6, 2, 3, 5, 7];
 
 export const SWEEPS = {
   verlet: { label: 'Verlet in 3-D (the seed’s march)', factors: [0.4, 0.24, 0.12, 0.06, 0.03], rule: (k) => ({ method: 'verlet', stepFactor: k, minStep: k / 6, maxStep: 0.7 * (k / 0.12), diskStep: 0.085, maxSteps: 20000 }) },
@@ -58,7 +58,7 @@ export function measureRule(rule, rays = fan()) {
  * this hole winds so often that the reference itself is only good to 1e-4
  * (its answers at 1e-12 and 1e-13 differ by that at 1.05).
  */
-const KERR_RATIOS = B_OVER_BC.filter((ratio) => ratio >= 1.6);
+export const KERR_RATIOS = B_OVER_BC.filter((ratio) => ratio >= 1.6);
 export const KERR_SPIN = 0.998;
 function kerrFan() {
   const spin = KERR_SPIN;

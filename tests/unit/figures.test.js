@@ -2,7 +2,8 @@
 import { describe, expect, it } from 'vitest';
 import { B_CRIT } from '../../src/physics/constants.js';
 import { FAN, PEAK, effectivePotential, photonPath, turningPoint } from '../../figures/impactParameterData.js';
-import { accuracyCurves } from '../../figures/accuracyData.js';
+import fs from 'node:fs';
+import { B_OVER_BC, KERR_RATIOS, accuracyCurves } from '../../figures/accuracyData.js';
 import { allFinite } from '../stability/scan.js';
 
 describe('the impact-parameter figure', () => {
@@ -35,6 +36,13 @@ describe('the impact-parameter figure', () => {
 });
 
 describe('figure A: accuracy against steps', () => {
+  it('its caption names the fans the curves are measured on (they differ)', () => {
+    const html = fs.readFileSync(new URL('../../index.html', import.meta.url), 'utf8').replace(/\s+/g, ' ');
+    expect(html).toContain(`impact parameters from ${B_OVER_BC[0]} to ${B_OVER_BC.at(-1)} times critical`);
+    expect(html).toContain(`from ${KERR_RATIOS[0]} to ${KERR_RATIOS.at(-1)} times critical only`);
+    expect(KERR_RATIOS[0]).toBeGreaterThan(B_OVER_BC[0]);
+  });
+
   it('has RK4 in the plane beat Verlet at every step count it shares, and errors that fall with the step', () => {
     const { curves, presets } = accuracyCurves();
     for (const curve of Object.values(curves)) {
