@@ -48,10 +48,8 @@ function setState(change) {
   // The shift section's renderer compiles only the shifts that are on.
   const off = ['doppler', 'beaming', 'gravitationalRedshift'].filter((name) => !state[name]);
   document.getElementById('shift-view').setAttribute('effects', off.map((name) => `-${name}`).join(' '));
-  for (const { element, figure } of mounted) {
-    figure.update(state);
-    announceDrawn(element);
-  }
+  for (const { figure } of mounted) figure.update(state);
+  announceDrawn(mounted.map(({ element }) => element));
   fillNumbers(state);
 }
 
@@ -63,15 +61,21 @@ function setState(change) {
  * those fonts, so that `document.fonts.ready` waits for them.
  */
 const drawCounts = new WeakMap();
-function announceDrawn(element) {
-  const draws = (drawCounts.get(element) ?? 0) + 1;
-  drawCounts.set(element, draws);
-  const snapshot = JSON.parse(JSON.stringify(state));
-  element.getBoundingClientRect();
+function announceDrawn(elements) {
+  if (elements.length === 0) return;
+  const snapshot = JSON.parse(JSON.stringify(state)); // once for all: the state they drew
+  const draws = elements.map((element) => {
+    const count = (drawCounts.get(element) ?? 0) + 1;
+    drawCounts.set(element, count);
+    return count;
+  });
+  document.body.getBoundingClientRect(); // one layout for all of them, after every update
   document.fonts.ready.then(() => {
-    if (Number(element.dataset.drawn ?? 0) >= draws) return;
-    element.dataset.drawn = String(draws);
-    element.dispatchEvent(new CustomEvent('drawn', { detail: { draws, state: snapshot } }));
+    elements.forEach((element, i) => {
+      if (Number(element.dataset.drawn ?? 0) >= draws[i]) return;
+      element.dataset.drawn = String(draws[i]);
+      element.dispatchEvent(new CustomEvent('drawn', { detail: { draws: draws[i], state: snapshot } }));
+    });
   });
 }
 
@@ -83,7 +87,7 @@ function mountWhenVisible(element, module, then) {
     const figure = module.mount(element, state);
     mounted.push({ element, figure });
     scaleSvgText(element);
-    announceDrawn(element);
+    announceDrawn([element]);
     then?.(figure);
   });
   observer.observe(element);

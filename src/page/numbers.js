@@ -20,19 +20,20 @@ const HERO_R0 = 20;
 /** The shadow's radius seen falling past r0 from rest at infinity. */
 const fallingShadow = (r0) => movingShadowRadius(shadowAngularRadius(r0), fallSpeed(r0));
 
-/** The shadow seen riding the ISCO in the disk's plane, and the angles it is moved by (degrees). */
-const iscoShadow = () => {
-  const position = orbitPosition(DISK_DEFAULTS.inner, 90);
-  const circle = movingShadowCircle(position, motionVelocity('orbit', position), shadowAngularRadius(DISK_DEFAULTS.inner));
-  const towards = position.map((x) => -x / DISK_DEFAULTS.inner);
-  return { radius: circle.radius * DEG, rest: circle.rest * DEG, centre: angleBetween(circle.centre, towards) * DEG, hole: angleBetween(circle.hole, towards) * DEG };
-};
-
 /** A value computed on first use and kept (numbers that no parameter changes, refilled at every slider step). */
 const once = (compute) => {
   let value;
   return () => (value ??= compute());
 };
+
+/** The shadow seen riding the ISCO in the disk's plane, and the angles it is moved by (degrees). */
+const iscoShadow = once(() => {
+  const position = orbitPosition(DISK_DEFAULTS.inner, 90);
+  const circle = movingShadowCircle(position, motionVelocity('orbit', position), shadowAngularRadius(DISK_DEFAULTS.inner));
+  const towards = position.map((x) => -x / DISK_DEFAULTS.inner);
+  return { radius: circle.radius * DEG, rest: circle.rest * DEG, centre: angleBetween(circle.centre, towards) * DEG, hole: angleBetween(circle.hole, towards) * DEG };
+});
+const excessPeak = once(coordinateExcessPeak);
 // Bardeen's curve edge-on: 160 points, ~2 ms each, that no slider changes.
 const EDGE_0998 = once(() => shadowEdge(0.998, 90));
 const EDGE_0 = once(() => shadowEdge(0, 90));
@@ -42,8 +43,8 @@ export const NUMBERS = {
   'bc-over-horizon': () => (B_CRIT / R_HORIZON).toFixed(1),
   'escape-radius': () => String(ESCAPE_RADIUS),
   'seed-shadow-excess': () => (100 * coordinateExcess(HERO_R0)).toFixed(1),
-  'seed-shadow-excess-peak': () => (100 * coordinateExcessPeak().excess).toFixed(1),
-  'seed-shadow-excess-peak-r': () => coordinateExcessPeak().r0.toFixed(1),
+  'seed-shadow-excess-peak': () => (100 * excessPeak().excess).toFixed(1),
+  'seed-shadow-excess-peak-r': () => excessPeak().r0.toFixed(1),
   'seed-shadow-deficit-12': () => (-100 * coordinateExcess(1.2)).toFixed(0),
   'shadow-20-degrees': () => (shadowAngularRadius(HERO_R0) * DEG).toFixed(2),
   'peak-radius': () => thinDiskPeakRadius(DISK_DEFAULTS.inner).toFixed(1),
