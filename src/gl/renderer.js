@@ -7,24 +7,15 @@
 // the work is cut into slices that each fit it. The passes themselves and
 // what they draw with are src/gl/frame.js's.
 
-import { createProgramInfoFromProgram } from 'twgl.js';
 import { sceneDefines } from './defines.js';
 import { resolveScene } from '../physics/scene.js';
-import { PROGRAM_CACHE_SIZE, createProgramCache, startProgram } from './program.js';
+import { PROGRAM_CACHE_SIZE, createProgramCache } from './program.js';
+import { createProgramEntry } from './programEntry.js';
 import { fragmentSource, raysVertexSource, vertexSource } from './shaderSource.js';
-import { shearClocks } from './shear.js';
+import { sceneUniforms } from './uniforms.js';
 import { createGpuTimer } from './gpuTimer.js';
 import { singlePassReason, splitDefines } from './split.js';
 import { createFrameDrawer } from './frame.js';
-
-/** The Kerr camera's uniforms (shaders/uniforms.glsl) from the scene's kerrCamera constants. */
-const kerrUniforms = (k) => ({
-  uKerrA: k.a,
-  uKerrAxes: [...k.axes.r, ...k.axes.theta, ...k.axes.phi],
-  uKerrZamo: [k.omega, k.varpi, k.alpha, k.axisFactor],
-  uKerrMetric: [k.sqrtSigma, k.sqrtSigmaDelta, Math.cos(k.theta), 1 / k.r],
-  uKerrLimits: [k.uHorizon, k.uCapture],
-});
 
 /** Thrown when the browser offers no WebGL2 context. */
 export class WebGLUnavailableError extends Error {
@@ -35,7 +26,6 @@ export class WebGLUnavailableError extends Error {
 }
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
-const nextFrame = (fn) => (typeof requestAnimationFrame === 'function' ? requestAnimationFrame(fn) : setTimeout(fn, 16));
 
 export function createBlackHole(canvas, options = {}) {
   if (!canvas || typeof canvas.getContext !== 'function') {
@@ -126,39 +116,11 @@ export function createBlackHole(canvas, options = {}) {
     return plan;
   }
 
+  /** The cached entry for `defines`, or a new one compiling in the background (programEntry.js). */
   function entryFor(defines, vertex = vertexSource()) {
     const cached = cache.get(defines.header);
     if (cached) return cached;
-    const started = now();
-    const entry = { key: defines.key, header: defines.header, program: null, programInfo: null, error: null };
-    const handle = startProgram(gl, vertex, fragmentSource(defines.header), parallel);
-    const settle = () => {
-      try {
-        entry.program = handle.finish();
-        entry.programInfo = createProgramInfoFromProgram(gl, entry.program);
-        entry.compileMs = now() - started;
-      } catch (error) {
-        entry.error = error; // finish() has deleted the program already
-        entry.program = null;
-      }
-    };
-    entry.program = handle.program;
-    entry.poll = () => {
-      if (entry.programInfo || entry.error) return true;
-      if (!handle.isDone()) return false;
-      settle();
-      return true;
-    };
-    entry.ready = new Promise((resolve, reject) => {
-      const check = () => {
-        if (disposed) return reject(new Error('createBlackHole: disposed before the program was ready'));
-        if (!entry.poll()) return nextFrame(check);
-        if (entry.error) return reject(entry.error);
-        return resolve(renderer);
-      };
-      check();
-    });
-    entry.ready.catch(() => {}); // observed through renderer.ready; no unhandled rejection here
+    const entry = createProgramEntry(gl, defines, vertex, { parallel, isDisposed: () => disposed, value: renderer });
     cache.set(defines.header, entry);
     return entry;
   }
@@ -171,32 +133,8 @@ export function createBlackHole(canvas, options = {}) {
     if (canvas.height !== height) canvas.height = height;
   }
 
-  function uniforms(width, height) {
-    const { camera } = opts;
-    const disk = scene.diskShape;
-    const tanHalfFov = Math.tan((camera.fov * Math.PI) / 360);
-    const seconds = opts.time ?? (now() - clockStart) / 1000;
-    const shear = shearClocks(seconds);
-    return {
-      uResolution: [width, height],
-      uCameraPosition: camera.position,
-      uCameraForward: scene.basis.forward,
-      uCameraRight: scene.basis.right,
-      uCameraUp: scene.basis.up,
-      uTanHalfFov: tanHalfFov,
-      uPixelAngle: (2 * tanHalfFov) / height,
-      uExposure: opts.exposure,
-      uObserverFactorInv: scene.observerFactorInv,
-      uCameraVelocity: scene.velocity,
-      uDiskInner: disk.inner,
-      uDiskOuter: disk.outer,
-      uDiskHalfThickness: disk.halfThickness,
-      uDiskTemperature: disk.temperature,
-      uShearTime: shear.times,
-      uShearWeight: shear.weights,
-      ...(scene.kerr ? kerrUniforms(scene.kerr) : {}),
-    };
-  }
+  /** This frame's uniforms: the scene's, at the clock's time unless the options fix one. */
+  const uniforms = (width, height) => sceneUniforms(scene, width, height, opts.time ?? (now() - clockStart) / 1000);
 
   /** The compiled plan, or false while compiling; throws a program's error. */
   function readyPlan() {
