@@ -51,11 +51,19 @@ describe('<black-hole-view> interaction', () => {
     const { page } = context;
     const before = await page.evaluate(() => window.state('two'));
     const at = await centre(page, 'two');
+    // The hint shows for a moment: record it when it appears, so that a slow machine that looks late still sees it.
+    await page.evaluate(() => {
+      const hint = document.getElementById('two').shadowRoot.querySelector('.hint');
+      window.hintSeen = null;
+      new MutationObserver(() => {
+        if (hint.classList.contains('shown')) window.hintSeen ??= { shown: true, text: hint.textContent };
+      }).observe(hint, { attributes: true, attributeFilter: ['class'] });
+    });
     await page.mouse.move(at.x, at.y);
     await page.mouse.wheel({ deltaY: 120 });
     await page.waitForFunction(() => window.scrollY > 0, {});
-    const hint = await page.$eval('#two', (el) => ({ shown: el.shadowRoot.querySelector('.hint').classList.contains('shown'), text: el.shadowRoot.querySelector('.hint').textContent }));
-    expect(hint).toEqual({ shown: true, text: 'Ctrl + scroll to zoom' });
+    await page.waitForFunction(() => window.hintSeen !== null, {});
+    expect(await page.evaluate(() => window.hintSeen)).toEqual({ shown: true, text: 'Ctrl + scroll to zoom' });
     expect((await page.evaluate(() => window.state('two'))).distance).toBe(before.distance);
 
     const scrolled = await page.evaluate(() => window.scrollY);
