@@ -8,12 +8,10 @@
 // it stops rendering.
 
 import { ORBIT_LIMITS, clampOrbit, orbitOf, orbitPosition } from '../physics/orbit.js';
-import { motionPath } from '../physics/motion.js';
-import { DISK_TIME_SCALE } from '../physics/constants.js';
 import { ATTRIBUTE_TABLE, ORBIT_ATTRIBUTES, VIEW_ATTRIBUTES, parseAttributes, parseControls } from './attributes.js';
 import { createBlackHole } from './renderer.js';
-import { estimateSceneSteps } from '../physics/estimate.js';
-import { resolveScene } from '../physics/scene.js';
+import { READOUT_HTML, createReadout } from './readout.js';
+import { createMotionClock, tickMotionClock } from './motionClock.js';
 import { ELEMENT_STYLE } from './elementStyle.js';
 import { isMac, listenForGestures } from './gestures.js';
 
@@ -39,10 +37,8 @@ export function defineBlackHoleView(name = 'black-hole-view') {
         <div class="view" part="view" role="img"><canvas part="canvas"></canvas></div>
         <div class="hint" part="hint" aria-hidden="true"></div>
         <div class="message" part="message" role="alert"></div>
-        <details class="readout" part="readout"><summary>renderer</summary><dl>
-          <dt>preset</dt><dd data-field="quality"></dd><dt>steps per pixel</dt><dd data-field="steps"></dd>
-          <dt>frame</dt><dd data-field="frame"></dd><dt>GPU time</dt><dd data-field="gpu"></dd></dl></details>`;
-      this.readoutFields = Object.fromEntries([...root.querySelectorAll('[data-field]')].map((el) => [el.dataset.field, el]));
+        ${READOUT_HTML}`;
+      this.readoutPanel = createReadout(root); // not `readout`: that is the attribute's property
       this.viewBox = root.querySelector('.view');
       this.canvas = root.querySelector('canvas');
       this.hintBox = root.querySelector('.hint');
@@ -200,7 +196,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
     play() {
       const motion = this.getAttribute('motion') ?? 'static';
       if (motion === 'static' || !this.renderer || !this.view || this.dataset.state === 'error') return;
-      this.clock = { motion, start: this.cameraFor(this.view).position, tau: 0, last: null, camera: null };
+      this.clock = createMotionClock(motion, this.cameraFor(this.view).position);
       this.schedule();
     }
 
@@ -222,17 +218,13 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       return Boolean(this.clock);
     }
 
-    /** One step of the clock: DISK_TIME_SCALE rs/c per second of wall time, times time-scale. */
+    /** One step of the clock (motionClock.js): the camera moves on along its path. */
     advanceClock(now) {
-      const c = this.clock;
-      if (c.last !== null) c.tau += ((now - c.last) / 1000) * DISK_TIME_SCALE * (this.timeScaleValue ?? 1);
-      c.last = now;
-      const path = motionPath(c.motion, c.start, c.tau);
-      c.camera = { position: path.position, target: [0, 0, 0], up: [0, 1, 0], motion: undefined, velocity: path.velocity };
-      this.view = orbitOf(path.position);
-      this.renderer.set({ camera: c.camera });
+      const step = tickMotionClock(this.clock, now, this.timeScaleValue ?? 1);
+      this.view = orbitOf(step.position);
+      this.renderer.set({ camera: step.camera });
       this.announceCamera('motion');
-      if (path.done) {
+      if (step.done) {
         this.clock = null; // the fall has reached r = 1.05: stay there, still moving inwards
         this.dispatchEvent(new CustomEvent('motion-end', { detail: { distance: this.view.distance } }));
       }
@@ -270,20 +262,9 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       return this.renderer.toBlob(type, quality, request);
     }
 
-    /** The readout: preset, steps per pixel (CPU twin, coarse grid, redone when the view settles), frame and GPU time. */
+    /** The readout (readout.js), while the attribute asks for it. */
     updateReadout() {
-      if (!this.hasAttribute('readout') || !this.renderer) return;
-      const { stats, options } = this.renderer;
-      const f = this.readoutFields;
-      f.quality.textContent = stats.quality;
-      f.frame.textContent = `${stats.frameMs.toFixed(1)} ms`;
-      f.gpu.textContent = stats.gpuMs === null ? 'no timer query' : `${stats.gpuMs.toFixed(2)} ms`;
-      const key = JSON.stringify([options.camera, options.quality, options.effects, options.disk, options.spin]);
-      if (key !== this.stepsKey && !this.moving) {
-        this.stepsKey = key;
-        const { mean, max } = estimateSceneSteps(resolveScene(options));
-        f.steps.textContent = `${mean.toFixed(0)} mean, ${max} max`;
-      }
+      if (this.hasAttribute('readout') && this.renderer) this.readoutPanel.update(this.renderer, !this.moving);
     }
 
     announceCamera(source) {
