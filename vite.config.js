@@ -6,6 +6,7 @@
 //   vite build --mode lib-shaders  → dist/lib/shaders.js: the GLSL sources, for porters
 // `npm run build:lib` runs the three library builds; each file stands alone.
 import { defineConfig } from 'vite';
+import { figureData } from './scripts/figure-data.mjs';
 import { pageFonts } from './scripts/page-fonts.mjs';
 
 const LIBRARIES = {
@@ -29,8 +30,9 @@ export default defineConfig(({ mode }) => {
   }
   return {
     base: './',
-    // The article's own fonts, subset to its characters (scripts/page-fonts.mjs).
-    plugins: [pageFonts()],
+    // The article's own fonts, subset to its characters (scripts/page-fonts.mjs), and the
+    // figures' fixed numbers, computed at build time (scripts/figure-data.mjs).
+    plugins: [pageFonts(), figureData()],
     build: { outDir: 'dist', emptyOutDir: true },
     test: {
       testTimeout: 120000,

@@ -2,9 +2,9 @@
 // the worst error of the sky direction, for the seed's Verlet march and for
 // RK4 in the ray's plane over a sweep of step factors, with each preset
 // marked and the current one ringed, and the Kerr march's sweep at spin
-// 0.998 (§8). Numbers from figures/accuracyData.js.
+// 0.998 (§8). Numbers from figures/accuracyData.js, computed when the page is built.
 
-import { accuracyCurves } from './accuracyData.js';
+import baked from 'virtual:figure-data';
 import { logScale, pathData, svgEl } from './svg.js';
 
 const W = 560;
@@ -13,7 +13,7 @@ const M = { left: 64, right: 16, top: 16, bottom: 44 };
 const COLORS = { verlet: '#ff8a5c', plane: '#7cc7ff', kerr: '#c9a3ff' };
 
 export function mount(element, state) {
-  const data = accuracyCurves(); // once (the physics does not change with the state): ~70 ms warm, ~180 cold, most of it the Kerr fan's reference rays
+  const data = baked.accuracy; // accuracyCurves(), at build time (figures/baked.js): ~150 ms of rays, most of them the Kerr fan's references
   const svg = svgEl('svg', { viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-labelledby': 'accuracy-figure-title', class: 'figure-svg' });
   svgEl('title', { id: 'accuracy-figure-title' }, svg).textContent =
     'Worst sky-direction error against steps per ray, for the Verlet march and for RK4 in the ray’s plane, with the presets marked';

@@ -2,7 +2,8 @@
 // time, measured live (src/page/measureCost.js): with the camera moving (every
 // ray marched) and at rest (the disk turning: re-shaded only), the current
 // preset marked. The measuring is done by the page; this module only draws
-// what it is given.
+// what it is given, and says so at once while nothing is in yet: its svg's
+// data-state is 'waiting', 'measuring', 'measured' or 'unmeasurable'.
 
 import { svgEl } from './svg.js';
 
@@ -23,6 +24,7 @@ export function mount(element, state) {
     const height = M.top * 2 + Math.max(1, names.length) * ROW;
     svg.setAttribute('viewBox', `0 0 ${W} ${height}`);
     svg.replaceChildren(title);
+    svg.dataset.state = next.costError ? 'unmeasurable' : next.costMeasuring ? 'measuring' : names.length ? 'measured' : 'waiting';
     if (next.costError) {
       title.textContent = `Frame time per preset: not measurable here (${next.costError})`;
       svgEl('text', { x: 8, y: M.top + 18, class: 'figure-message' }, svg).textContent = `Not measurable here: ${next.costError}`;
@@ -34,7 +36,11 @@ export function mount(element, state) {
     };
     title.textContent = names.length
       ? `Frame time per preset on this device, camera moving and at rest: ${names.map((n) => `${n} ${timesOf(n)}`).join('; ')}`
-      : 'Frame time per preset on this device: not measured yet';
+      : `Frame time per preset on this device: ${next.costMeasuring ? 'measuring' : 'not measured yet'}`;
+    if (!names.length) {
+      const message = next.costMeasuring ? 'Measuring each preset’s frame time on this device…' : 'Not measured yet: the button below measures each preset on this device.';
+      svgEl('text', { x: 8, y: M.top + 18, class: 'figure-message' }, svg).textContent = message;
+    }
     const max = Math.max(1e-9, ...names.map((n) => next.costs[n].ms), ...names.map((n) => next.costs[n].stillMs ?? 0));
     const scale = (ms) => Math.max(1, ((W - M.left - M.right) * ms) / max);
     names.forEach((name, i) => {

@@ -3,7 +3,8 @@
 // as pulled in towards the mass.
 
 import { R_HORIZON } from '../src/physics/constants.js';
-import { flatAndCurved, warpedGrid } from './flatCurvedData.js';
+import baked from 'virtual:figure-data';
+import { warpedGrid } from './flatCurvedData.js';
 import { pathData, svgEl } from './svg.js';
 
 const W = 560;
@@ -14,7 +15,7 @@ const inside = ([x, y]) => Math.abs(x) < 9.7 && Math.abs(y) < 5.2;
 
 export function mount(element) {
   const svg = svgEl('svg', { viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-labelledby': 'flat-title', class: 'figure-svg flat-curved' });
-  const { straight, curved, deflection } = flatAndCurved();
+  const { straight, curved, deflection } = baked.flatCurved; // flatAndCurved(), at build time (figures/baked.js)
   svgEl('title', { id: 'flat-title' }, svg).textContent = `The same ray with and without the hole: the hole bends it by ${((deflection * 180) / Math.PI).toFixed(1)} degrees`;
   const grid = svgEl('g', { class: 'grid-lines' }, svg);
   for (const line of warpedGrid(9.5, 23)) svgEl('path', { d: pathData(line.filter(inside).map(view)) }, grid);

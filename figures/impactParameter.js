@@ -4,7 +4,8 @@
 // red. Right, the effective potential with the ray's 1/b² and its turning point.
 
 import { B_CRIT, R_HORIZON, R_PHOTON } from '../src/physics/constants.js';
-import { FAN, PEAK, effectivePotential, photonPath, turningPoint } from './impactParameterData.js';
+import baked from 'virtual:figure-data';
+import { PEAK, effectivePotential, photonPath, turningPoint } from './impactParameterData.js';
 import { pathData, svgEl } from './svg.js';
 
 const VIEW = 7.5; // half-width of the paths panel, rs
@@ -27,13 +28,12 @@ export function mount(element, state) {
   svgEl('rect', { x: 0, y: 0, width: W, height: 330 }, clip);
   const paths = svgEl('g', { 'clip-path': 'url(#impact-paths-clip)' }, svg);
   const fan = svgEl('g', { class: 'fan' }, paths);
-  let integrated = 0; // rays traced so far: the fan once, then one per change of b
+  let integrated = 0; // rays traced in the page: one per change of b (the fan is traced at build time, figures/baked.js)
   const trace = (b) => {
     integrated++;
     return photonPath(b);
   };
-  for (const ratio of FAN) {
-    const ray = trace(ratio * B_CRIT);
+  for (const ray of baked.impactFan) {
     svgEl('path', { d: clipped(ray.path), class: `ray ${ray.fate === 'falls in' ? 'captured' : 'escaped'}` }, fan);
   }
   const [cx, cy] = toPanel([0, 0]);

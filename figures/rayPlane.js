@@ -5,7 +5,7 @@
 // march lands a step exactly. Data: figures/rayPlaneData.js.
 
 import { DISK_DEFAULTS, R_HORIZON, R_PHOTON } from '../src/physics/constants.js';
-import { rayInPlane } from './rayPlaneData.js';
+import baked from 'virtual:figure-data';
 import { pathData, svgEl } from './svg.js';
 
 const SIZE = 360;
@@ -14,7 +14,7 @@ const S = SIZE / (2 * EXTENT);
 const px = ([x, y]) => [SIZE / 2 + x * S, SIZE / 2 - y * S];
 
 export function mount(element) {
-  const data = rayInPlane();
+  const data = baked.rayPlane; // rayInPlane(), at build time (figures/baked.js)
   const svg = svgEl('svg', { viewBox: `0 0 ${SIZE} ${SIZE}`, role: 'img', 'aria-labelledby': 'ray-plane-title', class: 'figure-svg ray-plane' });
   svgEl('title', { id: 'ray-plane-title' }, svg).textContent =
     `One ray in its own plane, b = ${(data.b / 2.598076211353316).toFixed(3)} bc: it meets the disk plane ${data.crossings.length} times, ` +

@@ -79,25 +79,38 @@ function announceDrawn(elements) {
   });
 }
 
-/** Mount `module` into `element` the first time it scrolls into view. */
+/**
+ * Mount `module` into `element` when it comes within a screen's height of the
+ * view, so that a reader scrolling down finds it drawn; `then` runs when it is
+ * first in view itself (the cost figure's measuring, which takes the GPU).
+ */
 function mountWhenVisible(element, module, then) {
-  const observer = new IntersectionObserver(([entry]) => {
-    if (!entry.isIntersecting) return;
-    observer.disconnect();
-    const figure = module.mount(element, state);
+  const whenNear = (margin, run) => {
+    const observer = new IntersectionObserver(([entry]) => {
+      if (!entry.isIntersecting) return;
+      observer.disconnect();
+      run();
+    }, { rootMargin: `${margin} 0px` });
+    observer.observe(element);
+  };
+  let figure = null;
+  const mount = () => {
+    if (figure) return;
+    const start = performance.now();
+    figure = module.mount(element, state);
+    performance.measure(`mount ${element.id}`, { start }); // what the note reports; nothing asserts on it
     mounted.push({ element, figure });
     scaleSvgText(element);
     announceDrawn([element]);
-    then?.(figure);
-  });
-  observer.observe(element);
+  };
+  whenNear('100%', mount);
+  if (then) whenNear('0px', () => { mount(); then(figure); });
 }
 
 async function measure(button) {
   button.disabled = true;
   button.textContent = 'measuring…';
-  state.costs = {};
-  state.costError = null;
+  setState({ costs: {}, costError: null, costMeasuring: true });
   try {
     await measurePresetCosts({ onResult: (quality, cost) => setState({ costs: { ...state.costs, [quality]: cost } }) });
     button.textContent = 'measure again';
@@ -107,6 +120,7 @@ async function measure(button) {
     button.textContent = 'try again';
   } finally {
     button.disabled = false;
+    setState({ costMeasuring: false });
   }
 }
 

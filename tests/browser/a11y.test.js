@@ -93,7 +93,8 @@ describe('the article’s accessibility', () => {
       await page.focus('input[name="b"]');
       await page.keyboard.press('ArrowRight');
       expect(await page.$eval('#figure-impact-plot', (el) => el.innerHTML)).not.toBe(before);
-      // The live cost figure says it cannot measure here.
+      // The live cost figure, once seen (it measures only then), says it cannot measure here.
+      await page.evaluate(() => document.getElementById('figure-cost').scrollIntoView({ block: 'center' }));
       await page.waitForFunction(() => /not measurable here/.test(document.getElementById('figure-cost-plot').textContent), {});
       expect(problems).toEqual([]);
     } finally {

@@ -35,7 +35,7 @@ describe('figure goldens', () => {
       await openArticle(page, viewport, '', { webgl: false });
       // Mount every figure first and wait until each says it has drawn the page's state in its
       // own fonts (data-drawn, src/page/main.js), so nothing moves while the shots are taken.
-      await drawFigures(page, ids);
+      await drawFigures(page, FIGURES); // all of them: a figure mounting beside a shot would move it
       for (const id of ids) {
         // A clip of whole pixels: the size then depends on the figure alone, not on where a
         // fractional layout above happens to put its top edge.

@@ -1,9 +1,11 @@
 // Every figure on the page mounts when scrolled into view (the asides'
 // figures once the aside is opened), draws SVG with no NaN, has a title for
-// its text alternative, and answers its control.
+// its text alternative, and answers its control; each shows its drawing (or
+// says it is measuring) in the first animation frame after it mounts.
 
 import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
+import { withoutWebGL } from './article.js';
 import { connect } from './harness.js';
 
 const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion', 'figure-kerr-orbits', 'figure-kerr-shadow'];
@@ -70,6 +72,48 @@ describe('the page’s figures', () => {
       expect(await page.$eval('#motion-view', (el) => [el.playing, el.getAttribute('motion'), el.renderer.stats.programKey.includes('+moving')])).toEqual([true, 'fall', true]);
       await page.click('#motion-controls [data-motion="pause"]');
       expect(await page.$eval('#motion-view', (el) => el.playing)).toBe(false);
+      expect(problems).toEqual([]);
+    } finally {
+      await page.close();
+      await browser.disconnect();
+    }
+  });
+
+  // No clock: whatever a figure's mount costs, the frame after it must show the figure, not an
+  // empty box to be filled later (the fixed numbers are baked at build time: figures/baked.js).
+  it('each shows its drawing in the first animation frame after it mounts', async () => {
+    const browser = await connect();
+    const page = await browser.newPage();
+    const problems = [];
+    page.on('pageerror', (error) => problems.push(error.message));
+    try {
+      await withoutWebGL(page); // the views are not what this test is about
+      await page.evaluateOnNewDocument(() => {
+        // Each figure body's first children (its mount), and what the next frame finds in it.
+        window.firstFrames = {};
+        new MutationObserver((records) => {
+          for (const { target, addedNodes } of records) {
+            if (!target.classList?.contains('figure-body') || addedNodes.length === 0 || target.id in window.firstFrames) continue;
+            window.firstFrames[target.id] = null;
+            requestAnimationFrame(() => {
+              const svg = target.querySelector('svg');
+              const marks = svg ? svg.querySelectorAll('path[d], circle, rect, polygon, line, text').length : 0;
+              window.firstFrames[target.id] = { marks, state: svg?.dataset.state ?? null };
+            });
+          }
+        }).observe(document, { childList: true, subtree: true });
+      });
+      await page.setViewport({ width: 800, height: 900 });
+      await page.goto(`${inject('serverUrl')}/dist/index.html`);
+      await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
+      for (const id of [...FIGURES, 'figure-cost']) {
+        await page.evaluate((i) => document.getElementById(i).scrollIntoView({ block: 'center' }), id);
+        const body = await page.$eval(`#${id} .figure-body`, (el) => el.id);
+        await page.waitForFunction((b) => window.firstFrames[b], {}, body);
+        const first = await page.evaluate((b) => window.firstFrames[b], body);
+        if (id === 'figure-cost') expect(['waiting', 'measuring', 'unmeasurable'], id).toContain(first.state); // a measured figure: it says what it is doing
+        else expect(first.marks, id).toBeGreaterThan(5);
+      }
       expect(problems).toEqual([]);
     } finally {
       await page.close();

@@ -7,14 +7,15 @@ import * as cost from '../../figures/cost.js';
 import { FAN } from '../../figures/impactParameterData.js';
 
 describe('figure modules', () => {
-  it('the impact figure traces its fan once and then only the slider’s ray, only when b changes', () => {
+  it('the impact figure draws its fan from the build\'s data and traces only the slider’s ray, only when b changes', () => {
     const element = document.createElement('div');
     const figure = impact.mount(element, { b: 1.05 });
-    expect(figure.integrated).toBe(FAN.length + 1);
+    expect(element.querySelectorAll('.fan path').length).toBe(FAN.length);
+    expect(figure.integrated).toBe(1);
     figure.update({ b: 1.05, quality: 'high' }); // another figure's parameter changed: nothing to trace
-    expect(figure.integrated).toBe(FAN.length + 1);
+    expect(figure.integrated).toBe(1);
     figure.update({ b: 0.98 });
-    expect(figure.integrated).toBe(FAN.length + 2);
+    expect(figure.integrated).toBe(2);
     expect(element.innerHTML).not.toMatch(/NaN|Infinity/);
     expect(element.querySelector('.readout-line [data-field="fate"]').textContent).toBe('fate: falls in');
     figure.destroy();

@@ -1,0 +1,35 @@
+// The figures' numbers that no reader's input changes, computed once at build
+// time and shipped as data (scripts/figure-data.mjs turns this table into the
+// module `virtual:figure-data`), so that no figure integrates a ray on the
+// page's main thread when it mounts. What a slider changes is still computed
+// in the page: the impact figure's highlighted ray, the side view's rays.
+
+import { B_CRIT } from '../src/physics/constants.js';
+import { accuracyCurves } from './accuracyData.js';
+import { flatAndCurved } from './flatCurvedData.js';
+import { FAN, photonPath } from './impactParameterData.js';
+import { rayInPlane } from './rayPlaneData.js';
+
+/** Each baked value by name, and the function of the physics core that computes it. */
+export const BAKED = Object.freeze({
+  accuracy: accuracyCurves,
+  flatCurved: flatAndCurved,
+  impactFan: () => FAN.map((ratio) => photonPath(ratio * B_CRIT)),
+  rayPlane: () => rayInPlane(),
+});
+
+/**
+ * Significant digits kept: relative 5e-8, a hundred-thousandth of a pixel on
+ * the figures' scales (and far below the accuracy figure's smallest error).
+ */
+export const BAKED_DIGITS = 8;
+
+/** Every baked value, as the JSON text the page ships: numbers to BAKED_DIGITS, none of them non-finite. */
+export function bakeFigureData() {
+  const values = Object.fromEntries(Object.entries(BAKED).map(([name, compute]) => [name, compute()]));
+  return JSON.stringify(values, (key, value) => {
+    if (typeof value !== 'number') return value;
+    if (!Number.isFinite(value)) throw new RangeError(`figure data: ${key} is ${value}, which JSON cannot carry`);
+    return Number(value.toPrecision(BAKED_DIGITS));
+  });
+}
