@@ -3,6 +3,7 @@
 // the code cannot disagree. In index.html: <span data-number="name"></span>.
 
 import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/constants.js';
+import { bentBeamingContrast } from '../physics/bentShift.js';
 import { beamingContrast, dopplerSwingInclination, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
 import { fallSpeed, fallingShadowAtHorizon, motionVelocity, movingShadowCircle, movingShadowRadius } from '../physics/motion.js';
@@ -38,6 +39,15 @@ const excessPeak = once(coordinateExcessPeak);
 const EDGE_0998 = once(() => shadowEdge(0.998, 90));
 const EDGE_0 = once(() => shadowEdge(0, 90));
 
+/** The ISCO ring's extremes of g with the light bent, for the inclination last asked (~15 ms each). */
+let bentRing = null;
+const bentRingAt = (inclination) => {
+  if (bentRing?.inclination !== inclination) bentRing = { inclination, ...bentBeamingContrast(DISK_DEFAULTS.inner, inclination) };
+  return bentRing;
+};
+const bentContrast = (inclination, power) => (bentRingAt(inclination).max.g / bentRingAt(inclination).min.g) ** power;
+const edgeOnBent = once(() => bentBeamingContrast(DISK_DEFAULTS.inner, 90));
+
 /** name → (state) → the text shown. */
 export const NUMBERS = {
   'bc-over-horizon': () => (B_CRIT / R_HORIZON).toFixed(1),
@@ -68,8 +78,12 @@ export const NUMBERS = {
   'fall-shadow-20': () => (fallingShadow(HERO_R0) * DEG).toFixed(1),
   'fall-shadow-20-rest': () => (shadowAngularRadius(HERO_R0) * DEG).toFixed(1),
   'fall-shadow-horizon': () => (fallingShadowAtHorizon() * DEG).toFixed(1),
-  'contrast-map': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination).toFixed(0),
-  'contrast-map-bolometric': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination, 4).toFixed(0),
+  // With the renderer's bent rays (bentShift.js), and along straight paths as Figure 15 draws them.
+  'contrast-map': (state) => bentContrast(state.inclination, 3).toFixed(1),
+  'contrast-map-bolometric': (state) => bentContrast(state.inclination, 4).toFixed(0),
+  'contrast-map-straight': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination).toFixed(1),
+  'contrast-map-bolometric-straight': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination, 4).toFixed(0),
+  'contrast-edge-on-bent-offset': () => (edgeOnBent().max.phi - 180).toFixed(0),
   // A spinning hole (§8), at the spins the text names.
   'kerr-horizon-0998': () => kerrHorizons(0.998).outer.toFixed(2),
   'kerr-isco-09': () => kerrDiskIsco(0.9).toFixed(2),

@@ -5,6 +5,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
+import { bentBeamingContrast } from '../../src/physics/bentShift.js';
 import { withoutWebGL } from './article.js';
 import { connect } from './harness.js';
 
@@ -47,7 +48,8 @@ describe('the page’s figures', () => {
       expect(await title('figure-disk-shifts')).toMatch(/inclination 30°/);
       // The prose's contrast number follows the same slider, computed by the physics core.
       expect(await page.$eval('[data-number="map-inclination"]', (el) => el.textContent)).toBe('30');
-      expect(await page.$eval('[data-number="contrast-map"]', (el) => el.textContent)).toBe((((1 + 0.5 * Math.sin(Math.PI / 6)) / (1 - 0.5 * Math.sin(Math.PI / 6))) ** 3).toFixed(0));
+      expect(await page.$eval('[data-number="contrast-map-straight"]', (el) => el.textContent)).toBe((((1 + 0.5 * Math.sin(Math.PI / 6)) / (1 - 0.5 * Math.sin(Math.PI / 6))) ** 3).toFixed(1));
+      expect(await page.$eval('[data-number="contrast-map"]', (el) => el.textContent)).toBe(bentBeamingContrast(3, 30).contrast.toFixed(1));
       expect(await page.evaluate(() => location.search)).toBe('?height=2.5&v=0.8&inclination=30');
       // The hero's spin slider turns the hero's hole and redraws §8's figures; the shadow figure has its own inclination.
       await set('spin', 0.9);

@@ -151,9 +151,13 @@ describe('the numbers the article quotes', () => {
     expect(NUMBERS['shadow-20-degrees'](state)).toBe((synge(20) / deg).toFixed(2));
     expect(NUMBERS['contrast-edge-on'](state)).toBe('27');
     const b = 0.5 * Math.sin(70 * deg);
-    expect(NUMBERS['contrast-map'](state)).toBe((((1 + b) / (1 - b)) ** 3).toFixed(0));
-    expect(NUMBERS['contrast-map'](state)).toBe('21');
-    expect(NUMBERS['contrast-map-bolometric'](state)).toBe((((1 + b) / (1 - b)) ** 4).toFixed(0));
+    // Along straight paths, the closed form; along the renderer's bent rays (bent-shift.test.js) less.
+    expect(NUMBERS['contrast-map-straight'](state)).toBe((((1 + b) / (1 - b)) ** 3).toFixed(1));
+    expect(NUMBERS['contrast-map-straight'](state)).toBe('21.3');
+    expect(NUMBERS['contrast-map-bolometric-straight'](state)).toBe((((1 + b) / (1 - b)) ** 4).toFixed(0));
+    expect(NUMBERS['contrast-map'](state)).toBe('20.3');
+    expect(NUMBERS['contrast-map-bolometric'](state)).toBe('55');
+    expect(NUMBERS['contrast-edge-on-bent-offset'](state)).toBe('29');
     expect(NUMBERS['peak-radius'](state)).toBe(((49 / 36) * DISK_DEFAULTS.inner).toFixed(1));
     expect(NUMBERS['map-inclination']({ inclination: 45 })).toBe('45');
     expect(NUMBERS['bc-over-horizon'](state)).toBe(((3 * Math.sqrt(3)) / 2).toFixed(1));
