@@ -1,7 +1,3 @@
-// in:   a ring's radius, a far camera's inclination, an azimuth on the ring
-// out:  g of the ring's direct image there, with the light's path bent
-// twin: none (the renderer gets the same g per pixel from its march: diskRedshift)
-//
 // The disk's g seen from far away, with the light's path bent as the renderer
 // bends it (article §6): diskShift.js takes the path to the camera as straight,
 // so the photon leaves the gas along the camera's direction; bent, it leaves
