@@ -106,3 +106,42 @@ describe('GLSL twin of the disk’s g, the camera’s motion included', () => {
     expect(differences[Math.floor(differences.length * 0.99)]).toBeLessThan(MAX_P99_SHIFT);
   });
 });
+
+// The camera on a circular orbit in the disk's plane moves with the gas at its own radius
+// (both along ∂t + Ω∂φ): the light of every crossing on that ring arrives at g = 1 exactly
+// (tests/unit/disk-shift.test.js bisects the CPU twin's crossings onto r0 and finds it to 1e-6).
+// Here the shader's 'shift' output, on a ring of gas 0.04 wide round r0: each crossing is off
+// r0 by up to 0.02, which the CPU twin's g at the same crossing measures; the shader's g lies
+// within that plus the output's 16-bit step of 1. The same ring seen hovering is shifted.
+describe('the shader’s g for a camera riding its own orbit', () => {
+  const context = usePage();
+  const R0 = 6;
+  const ring = { inner: R0 - 0.02, outer: R0 + 0.02 };
+  const riding = { camera: { position: orbitPosition(R0, 90), motion: 'orbit', fov: 100 }, disk: ring, effects: { diskVolume: false }, output: 'shift' };
+  const SIZE = 240;
+
+  it('is 1 on the ring of gas at the camera’s radius, on every image of it', async () => {
+    const image = await renderInPage(context.page, SIZE, SIZE, riding);
+    const hovering = await renderInPage(context.page, SIZE, SIZE, { ...riding, camera: { ...riding.camera, motion: 'static' } });
+    expect(context.errors).toEqual([]);
+    const { traces } = expectedFateImage(riding, SIZE, SIZE);
+    const off = [];
+    const still = [];
+    traces.forEach((trace, index) => {
+      const i = index * 4;
+      const shader = decodeShift(image.data[i], image.data[i + 1], image.data[i + 2]);
+      if (trace.g === null || !shader.crossed) return;
+      expect(Math.abs(trace.g - 1)).toBeLessThan(2e-2); // the ring is thin: the CPU's g is 1 to its width
+      off.push(Math.abs(shader.g - 1) - Math.abs(trace.g - 1));
+      const rest = decodeShift(hovering.data[i], hovering.data[i + 1], hovering.data[i + 2]);
+      if (rest.crossed) still.push(rest.g);
+    });
+    // Seen from inside the plane the ring is a line and its lensed images thin arcs: measured 34
+    // pixels, the shader's g within 3.0e-5 of what the CPU's own offset from r0 allows.
+    expect(off.length).toBeGreaterThanOrEqual(24);
+    expect(Math.max(...off)).toBeLessThan(1e-4);
+    // Hovering, the same gas is shifted both ways (its Doppler no longer cancels the camera's).
+    expect(Math.min(...still)).toBeLessThan(0.8);
+    expect(Math.max(...still)).toBeGreaterThan(1.2);
+  });
+});
