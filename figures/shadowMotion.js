@@ -1,11 +1,13 @@
 // Figure: the shadow a moving camera sees (article §7). Its angular radius
 // against the camera's speed straight towards the hole (negative: away), for
 // cameras at three radii; the dot on each curve is the speed of a fall from
-// rest at infinity, the ring the camera hovering there. Data:
+// rest at infinity, the ring the camera hovering there. Below it, the two
+// cameras side by side all the way down to the horizon: hovering, the shadow
+// swallows the sky; falling, it tends to a finite cap. Data:
 // figures/shadowMotionData.js.
 
-import { shadowMotionCurves } from './shadowMotionData.js';
-import { pathData, svgEl } from './svg.js';
+import { ALONG_RANGE, shadowAlongFall, shadowMotionCurves } from './shadowMotionData.js';
+import { logScale, pathData, svgEl } from './svg.js';
 
 const W = 560;
 const H = 320;
@@ -36,12 +38,44 @@ export function mount(element) {
     svgEl('circle', { cx: x(d.fall.beta), cy: y(d.fall.degrees), r: 4.5, fill: COLORS[r0] }, svg);
     svgEl('tspan', { x: W - M.right - 8, dy: '1.3em', fill: COLORS[r0] }, legend).textContent = `r₀ = ${r0}`;
   }
-  element.replaceChildren(svg);
+  const along = alongPanel(shadowAlongFall());
+  element.replaceChildren(svg, along.svg);
   return {
     update() {}, // fixed: the physics alone
     destroy() {
-      svg.remove();
+      element.replaceChildren();
     },
-    data,
+    data: { ...data, along: along.data },
   };
+}
+
+const ALONG_COLORS = { hovering: '#c9a3ff', falling: '#ffd27a' };
+
+/** The second panel: the shadow's radius against r, hovering and falling, down to the horizon. */
+function alongPanel(data) {
+  const svg = svgEl('svg', { viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-labelledby': 'shadow-along-title', class: 'figure-svg shadow-along' });
+  const at = (curve, r) => curve.reduce((a, p) => (Math.abs(p.r - r) < Math.abs(a.r - r) ? p : a)).degrees;
+  svgEl('title', { id: 'shadow-along-title' }, svg).textContent =
+    `Shadow radius along the fall, against the radius: hovering ${at(data.hovering, 1.5).toFixed(0)}° at 1.5 rs, tending to 180° at the horizon; ` +
+    `falling from rest far away ${at(data.falling, 1.5).toFixed(1)}° at 1.5 rs, tending to ${data.horizon.toFixed(1)}° at the horizon`;
+  const x = logScale(1, ALONG_RANGE.max, W - M.right, M.left); // the fall runs left to right, inwards
+  const y = (deg) => H - M.bottom - (deg / 180) * (H - M.top - M.bottom);
+  const axes = svgEl('g', { class: 'axes' }, svg);
+  for (const d of [0, 45, 90, 135, 180]) {
+    svgEl('line', { x1: M.left, x2: W - M.right, y1: y(d), y2: y(d), class: 'grid' }, axes);
+    svgEl('text', { x: M.left - 8, y: y(d) + 4, 'text-anchor': 'end' }, axes).textContent = `${d}°`;
+  }
+  for (const r of [1, 1.5, 3, 10, 30]) {
+    svgEl('line', { x1: x(r), x2: x(r), y1: M.top, y2: H - M.bottom, class: 'grid' }, axes);
+    svgEl('text', { x: x(r), y: H - M.bottom + 16, 'text-anchor': 'middle' }, axes).textContent = String(r);
+  }
+  svgEl('text', { x: (M.left + W - M.right) / 2, y: H - 8, 'text-anchor': 'middle' }, axes).textContent = 'radius r (rs), falling inwards to the right';
+  svgEl('line', { x1: M.left, x2: W - M.right, y1: y(data.horizon), y2: y(data.horizon), class: 'limit' }, svg);
+  svgEl('text', { x: M.left + 8, y: y(data.horizon) - 6, class: 'curve-label' }, svg).textContent = `falling camera's limit at the horizon, ${data.horizon.toFixed(1)}°`;
+  const legend = svgEl('text', { x: M.left + 8, y: M.top + 4, class: 'curve-label' }, svg);
+  for (const kind of ['hovering', 'falling']) {
+    svgEl('path', { d: pathData(data[kind].map((p) => [x(p.r), y(p.degrees)])), class: 'curve', stroke: ALONG_COLORS[kind], 'data-camera': kind }, svg);
+    svgEl('tspan', { x: M.left + 8, dy: '1.3em', fill: ALONG_COLORS[kind] }, legend).textContent = kind === 'hovering' ? 'hovering' : 'falling from rest far away';
+  }
+  return { svg, data };
 }

@@ -2,9 +2,10 @@
 // angular radius for a camera moving straight towards the hole (β > 0) or
 // away (β < 0) at several radii, from the static shadow through the
 // aberration formula (src/physics/motion.js), and where radial free fall
-// from rest at infinity puts each radius (β = √(rs/r0)).
+// from rest at infinity puts each radius (β = √(rs/r0)); and the two
+// cameras side by side all the way down, hovering and falling.
 
-import { fallSpeed, movingShadowRadius } from '../src/physics/motion.js';
+import { fallSpeed, fallingShadowAtHorizon, movingShadowRadius } from '../src/physics/motion.js';
 import { shadowAngularRadius } from '../src/physics/shadow.js';
 
 export const MOTION_RADII = Object.freeze([1.2, 3, 20]);
@@ -21,4 +22,21 @@ export function shadowMotionCurves(count = 121) {
     const beta = fallSpeed(r0);
     return [r0, { curve, fall: { beta, degrees: movingShadowRadius(psi, beta) * DEG }, rest: psi * DEG }];
   }));
+}
+
+/** The radii of the second panel: log-spaced from just above the horizon out to 30 rs. */
+export const ALONG_RANGE = Object.freeze({ min: 1.001, max: 30 });
+
+/**
+ * The shadow's radius along the fall, against r: { hovering: [{ r, degrees }],
+ * falling: [{ r, degrees }], horizon (the falling camera's limit at r = 1, degrees) }.
+ * Hovering it tends to 180° at the horizon; falling, to 2 arctan(rs/bc).
+ */
+export function shadowAlongFall(count = 121) {
+  const radii = Array.from({ length: count }, (_, k) => ALONG_RANGE.min * (ALONG_RANGE.max / ALONG_RANGE.min) ** (k / (count - 1)));
+  return {
+    hovering: radii.map((r) => ({ r, degrees: shadowAngularRadius(r) * DEG })),
+    falling: radii.map((r) => ({ r, degrees: movingShadowRadius(shadowAngularRadius(r), fallSpeed(r)) * DEG })),
+    horizon: fallingShadowAtHorizon() * DEG,
+  };
 }

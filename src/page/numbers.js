@@ -9,7 +9,7 @@ import { shadowAngularRadius } from '../physics/shadow.js';
 import { fallSpeed, fallingShadowAtHorizon, motionVelocity, movingShadowCircle, movingShadowRadius } from '../physics/motion.js';
 import { coordinateExcess, coordinateExcessPeak } from '../../figures/shadowSizeData.js';
 import { orbitalSpeed } from '../physics/redshift.js';
-import { circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii } from '../physics/kerr.js';
+import { circularOrbitEnergy, circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii, properRadialDistance } from '../physics/kerr.js';
 import { kerrForwardShift } from '../physics/kerrMarch.js';
 import { shadowEdge } from '../../figures/kerrShadowData.js';
 import { orbitPosition } from '../physics/orbit.js';
@@ -47,6 +47,13 @@ const bentRingAt = (inclination) => {
 };
 const bentContrast = (inclination, power) => (bentRingAt(inclination).max.g / bentRingAt(inclination).min.g) ** power;
 const edgeOnBent = once(() => bentBeamingContrast(DISK_DEFAULTS.inner, 90));
+
+/** 1 − E at the disk's inner edge, in percent: what gas has radiated by the time it gets there. */
+const bindingAtIsco = (spin) => (100 * (1 - circularOrbitEnergy(kerrDiskIsco(spin), spin))).toFixed(1);
+/** The proper radial distance between two of a spinning hole's radii in the disk's plane. */
+const properBetween = (spin, from, to) => properRadialDistance(from(spin), to(spin), spin).toFixed(2);
+const horizonOf = (spin) => kerrHorizons(spin).outer;
+const photonWith = (spin) => kerrPhotonOrbitRadii(spin).prograde;
 
 /** name → (state) → the text shown. */
 export const NUMBERS = {
@@ -100,6 +107,13 @@ export const NUMBERS = {
   'kerr-shadow-right-0998': () => EDGE_0998().right.toFixed(2),
   'kerr-shadow-shift-0998': () => EDGE_0998().shift.toFixed(2),
   'kerr-shadow-radius-0': () => EDGE_0().right.toFixed(2),
+  'kerr-binding-0': () => bindingAtIsco(0),
+  'kerr-binding-09': () => bindingAtIsco(0.9),
+  'kerr-binding-0998': () => bindingAtIsco(0.998),
+  'kerr-binding-against-0998': () => bindingAtIsco(-0.998),
+  'kerr-proper-horizon-photon-0998': () => properBetween(0.998, horizonOf, photonWith),
+  'kerr-proper-photon-isco-0998': () => properBetween(0.998, photonWith, kerrDiskIsco),
+  'proper-distance-12': () => properRadialDistance(R_HORIZON, 12).toFixed(1),
 };
 
 /** Fills every [data-number] under `root`; an unknown name is an error, not a blank. */

@@ -24,10 +24,13 @@ function swept(r, s) {
   const b = outward ? s * bTangent : bTangent - (s - 1) * (bTangent - B_CRIT);
   const eps = b / B_CRIT - 1;
   if (b === 0) return { b, outward, angle: 0 };
-  if (outward) return { b, outward, angle: sweep(eps, 0, u0) };
-  // Inwards first: to the periapsis u_T (1/b² = u_T² − u_T³) and out again.
-  const { uT } = turningRoots(eps);
-  return { b, outward, angle: sweep(eps, u0, uT) + sweep(eps, 0, uT) };
+  // The periapsis u_T (1/b² = u_T² − u_T³) of a ray that has one, at or beyond 1/r; at the
+  // tangential ray's b it is 1/r itself, which rounding may put a hair on either side of.
+  const uT = eps > 0 ? turningRoots(eps).uT : Infinity;
+  const uStart = Math.min(u0, uT);
+  if (outward) return { b, outward, angle: sweep(eps, 0, uStart) };
+  // Inwards first, to the periapsis, and out again.
+  return { b, outward, angle: sweep(eps, uStart, uT) + sweep(eps, 0, uT) };
 }
 
 /**

@@ -212,3 +212,31 @@ export function circularOrbitSpeed(r, spin) {
   const { omega, varpi, alpha } = zamo(r, Math.PI / 2, spin);
   return (varpi * (keplerOmega(r, spin) - omega)) / alpha;
 }
+
+/**
+ * The energy per unit rest mass of gas on the circular equatorial orbit at r
+ * with angular momentum along +y (BPT eq. 2.12, a signed: negative against
+ * the hole): E = (r^{3/2} − 2M r^{1/2} + a M^{1/2}) / [r^{3/4} (r^{3/2} − 3M r^{1/2} + 2a M^{1/2})^{1/2}].
+ * Gas that spirals in through the disk has radiated 1 − E by the time it
+ * reaches the orbit at r: at the ISCO, the disk's efficiency.
+ */
+export function circularOrbitEnergy(r, spin) {
+  const a = checkSpin(spin);
+  const s = Math.sqrt(r);
+  const m = Math.sqrt(M);
+  return (r * s - 2 * M * s + a * m) / (r ** 0.75 * Math.sqrt(r * s - 3 * M * s + 2 * a * m));
+}
+
+/**
+ * Proper radial distance in the disk's plane, at one Boyer–Lindquist time,
+ * from r1 out to r2 (both outside the outer horizon): ∫ √(g_rr) dr with
+ * g_rr = Σ/Δ = r²/[(r − r₊)(r − r₋)] at the equator, in closed form
+ * F(r2) − F(r1), F(r) = √((r − r₊)(r − r₋)) + (r₊ + r₋) ln(√(r − r₊) + √(r − r₋)).
+ * At spin 0 the distance from the horizon to r is √(r(r − 1)) + ln(√r + √(r − 1)).
+ */
+export function properRadialDistance(r1, r2, spin = 0) {
+  const { outer, inner } = kerrHorizons(spin);
+  if (!(r1 >= outer && r2 >= r1)) throw new RangeError(`properRadialDistance: needs r+ = ${outer} ≤ r1 ≤ r2, got r1 = ${r1}, r2 = ${r2}`);
+  const F = (r) => Math.sqrt((r - outer) * (r - inner)) + (outer + inner) * Math.log(Math.sqrt(r - outer) + Math.sqrt(r - inner));
+  return F(r2) - F(r1);
+}

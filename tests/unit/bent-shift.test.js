@@ -46,4 +46,17 @@ describe('the ring seen with its light bent', () => {
     // Face-on the bending matters little: the two agree to a couple of percent at 5°.
     expect(bentBeamingContrast(ISCO, 5).contrast / beamingContrast(ISCO, 5)).toBeCloseTo(1, 1);
   });
+
+  it('finds an image for every point of the ring at every inclination, the tangential ray included', () => {
+    // The page asks at any slider inclination; a ray leaving the ring tangentially sits where the
+    // outward and the inward branches meet, and rounding there must not throw.
+    for (let inclination = 5; inclination <= 90; inclination += 5) {
+      for (let k = 0; k < 90; k++) {
+        const { g } = bentRingShift(ISCO, inclination, (2 * Math.PI * k) / 90);
+        expect(g).toBeGreaterThan(0.3);
+        expect(g).toBeLessThan(1.5);
+      }
+      expect(() => bentBeamingContrast(ISCO, inclination)).not.toThrow();
+    }
+  });
 });

@@ -5,6 +5,8 @@ import { FAN, PEAK, effectivePotential, photonPath, turningPoint } from '../../f
 import fs from 'node:fs';
 import { B_OVER_BC, KERR_RATIOS, accuracyCurves } from '../../figures/accuracyData.js';
 import { allFinite } from '../stability/scan.js';
+import { shadowAlongFall } from '../../figures/shadowMotionData.js';
+import { fallingShadowAtHorizon } from '../../src/physics/motion.js';
 
 describe('the impact-parameter figure', () => {
   it('flips the fate exactly at bc', () => {
@@ -139,5 +141,23 @@ describe('figures 1, 2, 4 and 7', async () => {
       expect(p.g).toBeGreaterThan(Math.SQRT2 / 3 - 1e-9); // |λ| ≤ b_max: √2/3 ≤ g ≤ √2 at r = 3, looser further out
       expect(p.rgb.every((c) => c >= 0 && c <= 255)).toBe(true);
     }
+  });
+});
+
+describe('the shadow along the fall (Figure 17, below)', () => {
+  it('grows all the way down for both cameras, the falling one towards its finite limit, the hovering one towards the whole sky', () => {
+    const { hovering, falling, horizon } = shadowAlongFall();
+    expect(horizon).toBeCloseTo((fallingShadowAtHorizon() * 180) / Math.PI, 12);
+    expect(horizon).toBeCloseTo((2 * Math.atan(1 / B_CRIT) * 180) / Math.PI, 12);
+    for (let i = 1; i < falling.length; i++) {
+      expect(falling[i].r).toBeGreaterThan(falling[i - 1].r);
+      expect(falling[i].degrees).toBeLessThan(falling[i - 1].degrees); // further out, smaller
+      expect(hovering[i].degrees).toBeLessThan(hovering[i - 1].degrees);
+      expect(falling[i].degrees).toBeLessThan(hovering[i].degrees);
+    }
+    // Just above the horizon (r = 1.001): the falling camera within half a degree of its limit, never past it.
+    expect(falling[0].degrees).toBeLessThan(horizon);
+    expect(horizon - falling[0].degrees).toBeLessThan(0.5);
+    expect(hovering[0].degrees).toBeGreaterThan(170);
   });
 });
