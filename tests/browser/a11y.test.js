@@ -85,8 +85,9 @@ describe('the article’s accessibility', () => {
         expect(view.message).toMatch(/WebGL2 is not available/);
       }
       // The SVG figures are drawn from the CPU physics and still follow their controls.
-      const figures = await page.evaluate(() => [...document.querySelectorAll('figure .figure-body svg')].map((svg) => svg.outerHTML));
-      expect(figures.length).toBe(await page.evaluate(() => document.querySelectorAll('figure .figure-body').length));
+      // Every figure body holds its drawing (one SVG, or two panels), none of them empty.
+      const figures = await page.evaluate(() => [...document.querySelectorAll('figure .figure-body')].map((body) => [...body.querySelectorAll('svg')].map((svg) => svg.outerHTML).join('')));
+      expect(figures.filter((svg) => svg === '')).toEqual([]);
       expect(figures.length).toBeGreaterThanOrEqual(12);
       for (const svg of figures) expect(svg).not.toMatch(/NaN|Infinity/);
       const before = await page.$eval('#figure-impact-plot', (el) => el.innerHTML);
