@@ -39,6 +39,13 @@ export const FRAME_COST_VARIANTS = {
   'split, camera at rest, procedural textures': { patch: { textures: 'procedural' }, mode: 'still' },
   'split, after a camera move, antialiased': { patch: { antialias: true }, mode: 'moved' },
   'split, camera at rest, antialiased': { patch: { antialias: true }, mode: 'still' },
+  // A camera turned about the spin axis keeps its marched rays (src/physics/symmetry.js): each against its still frame.
+  'split, orbit drag in azimuth, 0.5° a frame': { patch: {}, mode: 'turned' },
+  'split, spin 0.9, camera at rest': { patch: { spin: 0.9 }, mode: 'still' },
+  'split, spin 0.9, orbit drag in azimuth': { patch: { spin: 0.9 }, mode: 'turned' },
+  'split, spin 0.9, first frame after a camera move': { patch: { spin: 0.9 }, mode: 'moved' },
+  'split, orbiting in the disk’s plane, clock only': { patch: { camera: { position: orbitPosition(20, 90), motion: 'orbit', fov: 45 } }, mode: 'still' },
+  'split, orbiting in the disk’s plane, its orbit played': { patch: { camera: { position: orbitPosition(20, 90), motion: 'orbit', fov: 45 } }, mode: 'turned' },
   'cost floor (a pass reading the same targets)': { floor: true },
 };
 

@@ -1,8 +1,8 @@
 // The split frame's geometry targets (src/gl/split.js): what the shading pass
 // needs of each pixel's ray, written by the geometry pass into four RGBA32F
 // render targets:
-//   0: the sky's light behind an escaped ray (rgb: a function of its direction
-//      at infinity alone, so looked up here once) and, in w, a code, fate + 4 ×
+//   0: an escaped ray's direction at infinity (xyz, unit; the shading pass
+//      looks the sky up there, through the camera's turn) and, in w, a code, fate + 4 ×
 //      crossings (counted up to GBUFFER_CROSSINGS + 1, which means "more"; fate
 //      3 marks a ray whose state went NaN or infinite), plus in its fraction
 //      the azimuth the ray swept in its plane over SWEEP_RANGE (antialiasing's

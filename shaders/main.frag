@@ -41,6 +41,9 @@ struct March {
 #include "sky.glsl"
 #include "encode.glsl"
 #include "gbuffer.glsl"
+#if defined(PASS_SHADE) || defined(PASS_RAYS)
+#include "turn.glsl"
+#endif
 #include "crossing.glsl"
 #if !defined(EFFECT_LENSING)
 #include "straight.glsl"
@@ -64,9 +67,10 @@ layout(location = 3) out vec4 geometry3;
 void main() {
   March m = tracePixel(vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y));
   int fate = brokenMarch(m) ? FATE_BROKEN : m.fate;
-  // The sky behind the ray is a function of its direction alone: looked up once here, not every frame.
-  vec3 skyLight = m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? sky(normalize(m.direction)) : vec3(0.0);
-  geometry0 = vec4(skyLight, geometryWord(fate));
+  // The direction at infinity, not the sky's light there: the shading pass looks the sky up
+  // through the camera's turn (turn.glsl), so a turned camera keeps this geometry.
+  vec3 direction = m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? normalize(m.direction) : vec3(0.0);
+  geometry0 = vec4(direction, geometryWord(fate));
   geometry1 = gCrossings > 0 ? gCrossing[0] : vec4(0.0);
   geometry2 = gCrossings > 1 ? gCrossing[1] : vec4(0.0);
   geometry3 = gCrossings > 2 ? gCrossing[2] : vec4(0.0);

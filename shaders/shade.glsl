@@ -1,9 +1,12 @@
 // The shading pass: each pixel's colour from its geometry (gbuffer.glsl), so
-// that a frame where only the time or a shading option changed costs no march.
+// that a frame where only the time, a shading option or the camera's turn
+// about the spin axis changed costs no march: the stored directions and
+// crossings are read turned (turn.glsl), and the sky is looked up here.
 // The crossings are lit in the order the ray met them, exactly as the single
 // pass lights them. Nothing here marches or looks up the sky: on a GPU that
 // runs both sides of a branch (a CPU rasteriser does) code that is almost never
-// taken still costs every pixel, so what needs rays is the rays pass's.
+// taken still costs every pixel, so what needs rays is the rays pass's. The
+// sky's lookup is the exception: most pixels see the sky.
 
 #if defined(PASS_SHADE) || defined(PASS_RAYS)
 
@@ -28,12 +31,12 @@ vec3 shadeCentre(ivec2 texel, vec2 pixel) {
   for (int i = 0; i < GBUFFER_CROSSINGS; i++) {
     if (i >= crossings) break;
     vec4 c = crossingAt(texel, i);
-    diskCrossingLight(vec3(c.x, 0.0, c.y), octDecode(c.zw), m.radiance, m.transmittance);
+    diskCrossingLight(turnAbout(vec3(c.x, 0.0, c.y)), turnAbout(octDecode(c.zw)), m.radiance, m.transmittance);
     // The single pass stops here, before the sky.
     if (m.transmittance < OPAQUE_TRANSMITTANCE) return finishColor(m.radiance, false);
   }
 #endif
-  return finishColor(m.radiance + (fate == FATE_ESCAPED ? m.transmittance * g0.rgb : vec3(0.0)), false);
+  return finishColor(m.radiance + (fate == FATE_ESCAPED ? m.transmittance * sky(turnAbout(g0.xyz)) : vec3(0.0)), false);
 }
 
 #endif  // PASS_SHADE || PASS_RAYS

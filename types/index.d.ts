@@ -81,6 +81,12 @@ export interface RendererStats {
   path: 'split' | 'single' | '';
   /** Why the frame is drawn in one pass (the preset, the output, the browser), or null. */
   pathReason: string | null;
+  /**
+   * How the last frame started was made: 'march' (every ray marched: the geometry pass, or one pass),
+   * 'rotated' (the stored rays turned about the spin axis, the camera having turned about it),
+   * 'reshade' (the stored rays as they are).
+   */
+  frameKind: 'march' | 'rotated' | 'reshade' | '';
   /** Geometry, shading and rays passes completed so far (the rays pass is skipped where no pixel needs rays). */
   geometryPasses: number;
   shadingPasses: number;

@@ -11,6 +11,7 @@ import { createGalaxyTexture } from './galaxyTexture.js';
 import { createGeometryTargets, splitCapabilities } from './split.js';
 import { createSliceScheduler } from './slices.js';
 import { createFrameTarget, createRaysQuery } from './targets.js';
+import { NO_TURN, axialTurn } from '../physics/symmetry.js';
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
@@ -41,35 +42,40 @@ export function createFrameDrawer(gl, stats) {
   // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
   const raysQuery = createRaysQuery(gl);
   let geometryKey = null; // what the geometry targets hold now
+  let geometryCamera = null; // the camera they were marched for
+  let geometryCount = 0; // counts the geometry passes: the rays query's answers are per marched geometry
   let pending = null; // a sliced frame under way
 
   /**
    * Everything a frame's passes read, fixed when it starts: { plan, uniforms,
-   * geometry (its key, or null if the targets hold it), width, height }.
-   * `geometryInputs`: what, besides the program and the size, the geometry depends on.
+   * geometry (its key, or null if the targets hold it), camera, kind, width,
+   * height }. `geometryInputs`: what, besides the program, the size and the
+   * camera, the geometry depends on; `camera` ({ position, basis, velocity }):
+   * a camera that is the stored one turned about the spin axis keeps the
+   * geometry, read turned (symmetry.js). `kind`: how the frame is made,
+   * 'march' (every ray marched), 'rotated' (the stored rays turned) or 'reshade'.
    */
-  function prepare(plan, uniforms, width, height, disk, geometryInputs) {
+  function prepare(plan, uniforms, width, height, disk, geometryInputs, camera) {
     if (plan.bakedDisk) {
       const baked = diskNoise.update(disk);
       uniforms.uDiskNoise = baked.texture;
       uniforms.uDiskNoiseRange = baked.range;
     }
     if (plan.bakedGalaxy) uniforms.uGalaxyDust = galaxyDust.update();
-    let geometry = null;
-    if (plan.path === 'split') {
-      if (geometryTargets.ensure(width, height)) geometryKey = null;
-      const key = JSON.stringify([plan.geometry.header, width, height, ...geometryInputs]);
-      if (key !== geometryKey) geometry = key;
-      Object.assign(uniforms, geometryTargets.uniforms);
-    }
-    return { plan, uniforms, geometry, width, height };
+    if (plan.path !== 'split') return { plan, uniforms, geometry: null, camera, kind: 'march', width, height };
+    if (geometryTargets.ensure(width, height)) geometryKey = null;
+    const key = JSON.stringify([plan.geometry.header, width, height, ...geometryInputs]);
+    const turn = key === geometryKey ? axialTurn(geometryCamera, camera) : null;
+    Object.assign(uniforms, geometryTargets.uniforms, { uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin] });
+    const kind = turn === null ? 'march' : turn.angle === 0 ? 'reshade' : 'rotated';
+    return { plan, uniforms, geometry: turn === null ? key : null, camera, kind, width, height };
   }
 
   /** The frame's passes in order: [kind, entry] ('geometry', 'shade', 'rays'; or 'single'). */
   function framePasses(frame) {
     const { plan } = frame;
     if (plan.path === 'single') return [['single', plan.single]];
-    const skipRays = !frame.geometry && raysQuery.needed(`${geometryKey}|${plan.rays.header}`) === false;
+    const skipRays = !frame.geometry && raysQuery.needed(`${geometryCount}|${plan.rays.header}`) === false;
     const shading = skipRays ? [['shade', plan.shade]] : [['shade', plan.shade], ['rays', plan.rays]];
     return frame.geometry ? [['geometry', plan.geometry], ...shading] : shading;
   }
@@ -92,7 +98,7 @@ export function createFrameDrawer(gl, stats) {
       const across = Math.ceil(width / block);
       const first = Math.floor(y0 / block);
       // A whole pass over geometry not asked about yet asks whether any pixel needed rays.
-      const ask = whole && raysQuery.begin(`${geometryKey}|${entry.header}`);
+      const ask = whole && raysQuery.begin(`${geometryCount}|${entry.header}`);
       gl.bindVertexArray(pointsArray);
       gl.drawArrays(gl.POINTS, first * across, (Math.ceil(y1 / block) - first) * across);
       gl.bindVertexArray(null);
@@ -105,6 +111,8 @@ export function createFrameDrawer(gl, stats) {
     if (y1 !== height) return;
     if (kind === 'geometry') {
       geometryKey = frame.geometry;
+      geometryCamera = frame.camera;
+      geometryCount += 1;
       stats.geometryPasses += 1;
     }
     if (kind === 'shade' || kind === 'single') stats.shadingPasses += 1;

@@ -52,7 +52,7 @@ export function createBlackHole(canvas, options = {}) {
   // geometryPasses / shadingPasses / raysPasses: passes run so far; slices: submissions of the last frame shown.
   const stats = {
     frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false,
-    path: '', pathReason: null, geometryPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
+    path: '', pathReason: null, frameKind: '', geometryPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
   };
   // Everything that lives on the GL context, made again after a context loss.
   let parallel;
@@ -150,7 +150,7 @@ export function createBlackHole(canvas, options = {}) {
     const { width, height } = canvas;
     const { camera } = opts;
     const disk = scene.diskShape;
-    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.position, scene.basis, camera.fov, scene.velocity, disk.inner, disk.outer, scene.spin, scene.kerr !== null]);
+    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity });
     frameStats(frame);
     return frame;
   }
@@ -161,7 +161,7 @@ export function createBlackHole(canvas, options = {}) {
     const key = plan.path === 'split' ? plan.rays.key : plan.single.key;
     Object.assign(stats, {
       programKey: currentDefines().key, compileMs: plan.entries.reduce((sum, entry) => sum + (entry.compileMs ?? 0), 0), width, height,
-      quality: scene.quality.name, cameraModel: scene.cameraModel, path: plan.path, pathReason: plan.reason, antialias: key.endsWith('+aa'),
+      quality: scene.quality.name, cameraModel: scene.cameraModel, path: plan.path, pathReason: plan.reason, antialias: key.endsWith('+aa'), frameKind: frame.kind,
     });
   }
 

@@ -13,12 +13,12 @@ export const GEOMETRY_TARGETS = 4;
 export const RAYS_BLOCK = 2;
 
 /**
- * The effects the geometry pass depends on (the march, and the sky, looked up
- * there once per ray); every other switch acts in the shading pass alone. A
- * moving camera's sky is shifted, and its shift obeys three more switches.
+ * The effects the geometry pass depends on: the march alone. Every other
+ * switch acts in the shading pass, the sky's included (looked up there from
+ * the stored direction at infinity, so that a camera turned about the spin
+ * axis keeps the marched geometry: symmetry.js).
  */
-export const GEOMETRY_EFFECTS = Object.freeze(['lensing', 'disk', 'stars', 'galaxy']);
-export const MOVING_SKY_EFFECTS = Object.freeze(['skyShift', 'doppler', 'beaming', 'gravitationalRedshift']);
+export const GEOMETRY_EFFECTS = Object.freeze(['lensing', 'disk']);
 
 /**
  * Why a scene draws in one pass (a string), or null when it can split:
@@ -40,9 +40,8 @@ export function singlePassReason(scene, capabilities) {
 export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
   const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving };
   const effects = scene.options.effects;
-  const inGeometry = (name) => GEOMETRY_EFFECTS.includes(name) || (scene.moving && MOVING_SKY_EFFECTS.includes(name));
-  const geometryEffects = Object.fromEntries(Object.keys(effects).map((name) => [name, inGeometry(name) && effects[name]]));
-  const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry', galaxyBaked: scene.options.textures === 'baked' });
+  const geometryEffects = Object.fromEntries(Object.keys(effects).map((name) => [name, GEOMETRY_EFFECTS.includes(name) && effects[name]]));
+  const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry' });
   const shade = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'shade' });
   const rays = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'rays', antialias: scene.options.antialias, raysBlock });
   return { geometry, shade, rays };
