@@ -1,14 +1,16 @@
 // The split frame's geometry targets (src/gl/split.js): what the shading pass
 // needs of each pixel's ray, written by the geometry pass into four RGBA32F
 // render targets:
-//   0: an escaped ray's direction at infinity (xyz, unit; the shading pass
-//      looks the sky up there, through the camera's turn) and, in w, a code, fate + 4 ×
+//   0: the sky's light behind an escaped ray (rgb: a function of its direction
+//      at infinity alone, so looked up here once) and, in w, a code, fate + 4 ×
 //      crossings (counted up to GBUFFER_CROSSINGS + 1, which means "more"; fate
 //      3 marks a ray whose state went NaN or infinite), plus in its fraction
 //      the azimuth the ray swept in its plane over SWEEP_RANGE (antialiasing's
 //      edges: neighbours whose sweeps differ much may hide a thin image between them);
 //   1…GBUFFER_CROSSINGS: each crossing of the disk's annulus, in order, as
 //      (point.x, point.z, the unit direction octahedrally encoded).
+//   4 (with GEOMETRY_TURNS, an RG32F target): an escaped ray's direction at
+//      infinity, octahedrally encoded, for a camera turned about the spin axis.
 // A ray that crosses more often than the targets hold is re-marched by the
 // shading pass if the stored crossings leave it transparent (the photon
 // ring's third and later images: a thin ring of pixels).
@@ -56,6 +58,9 @@ uniform highp sampler2D uGeometry0;
 uniform highp sampler2D uGeometry1;
 uniform highp sampler2D uGeometry2;
 uniform highp sampler2D uGeometry3;
+#ifdef GEOMETRY_TURNS
+uniform highp sampler2D uGeometry4;
+#endif
 
 float geometryWord(ivec2 texel) {
   return texelFetch(uGeometry0, clamp(texel, ivec2(0), ivec2(uResolution) - 1), 0).w;

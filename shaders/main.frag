@@ -63,17 +63,23 @@ layout(location = 0) out vec4 geometry0;
 layout(location = 1) out vec4 geometry1;
 layout(location = 2) out vec4 geometry2;
 layout(location = 3) out vec4 geometry3;
+#ifdef GEOMETRY_TURNS
+layout(location = 4) out vec4 geometry4;
+#endif
 
 void main() {
   March m = tracePixel(vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y));
   int fate = brokenMarch(m) ? FATE_BROKEN : m.fate;
-  // The direction at infinity, not the sky's light there: the shading pass looks the sky up
-  // through the camera's turn (turn.glsl), so a turned camera keeps this geometry.
-  vec3 direction = m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? normalize(m.direction) : vec3(0.0);
-  geometry0 = vec4(direction, geometryWord(fate));
+  // The sky behind the ray is a function of its direction alone: looked up once here, not every frame.
+  vec3 skyLight = m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? sky(normalize(m.direction)) : vec3(0.0);
+  geometry0 = vec4(skyLight, geometryWord(fate));
   geometry1 = gCrossings > 0 ? gCrossing[0] : vec4(0.0);
   geometry2 = gCrossings > 1 ? gCrossing[1] : vec4(0.0);
   geometry3 = gCrossings > 2 ? gCrossing[2] : vec4(0.0);
+#ifdef GEOMETRY_TURNS
+  // The direction too, for a camera turned about the spin axis (turn.glsl), which looks the sky up again.
+  geometry4 = vec4(m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? octEncode(normalize(m.direction)) : vec2(0.0), 0.0, 0.0);
+#endif
 }
 
 #elif defined(PASS_SHADE)

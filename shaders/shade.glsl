@@ -1,12 +1,12 @@
 // The shading pass: each pixel's colour from its geometry (gbuffer.glsl), so
-// that a frame where only the time, a shading option or the camera's turn
-// about the spin axis changed costs no march: the stored directions and
-// crossings are read turned (turn.glsl), and the sky is looked up here.
+// that a frame where only the time or a shading option changed costs no march;
+// nor one whose camera turned about the spin axis (turn.glsl): its stored
+// crossings are read turned and, with GEOMETRY_TURNS, its sky looked up again
+// from the stored direction (a uniform branch: only turned frames pay for it).
 // The crossings are lit in the order the ray met them, exactly as the single
 // pass lights them. Nothing here marches or looks up the sky: on a GPU that
 // runs both sides of a branch (a CPU rasteriser does) code that is almost never
-// taken still costs every pixel, so what needs rays is the rays pass's. The
-// sky's lookup is the exception: most pixels see the sky.
+// taken still costs every pixel, so what needs rays is the rays pass's.
 
 #if defined(PASS_SHADE) || defined(PASS_RAYS)
 
@@ -36,7 +36,11 @@ vec3 shadeCentre(ivec2 texel, vec2 pixel) {
     if (m.transmittance < OPAQUE_TRANSMITTANCE) return finishColor(m.radiance, false);
   }
 #endif
-  return finishColor(m.radiance + (fate == FATE_ESCAPED ? m.transmittance * sky(turnAbout(g0.xyz)) : vec3(0.0)), false);
+  vec3 skyLight = g0.rgb;
+#ifdef GEOMETRY_TURNS
+  if (uGeometryTurn != vec2(1.0, 0.0) && fate == FATE_ESCAPED) skyLight = sky(turnAbout(octDecode(texelFetch(uGeometry4, texel, 0).xy)));
+#endif
+  return finishColor(m.radiance + (fate == FATE_ESCAPED ? m.transmittance * skyLight : vec3(0.0)), false);
 }
 
 #endif  // PASS_SHADE || PASS_RAYS

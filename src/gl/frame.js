@@ -36,7 +36,7 @@ export function createFrameDrawer(gl, stats) {
   const diskNoise = createDiskTexture(gl, drawTriangle);
   const galaxyDust = createGalaxyTexture(gl, drawTriangle);
   const capabilities = splitCapabilities(gl);
-  const geometryTargets = createGeometryTargets(gl);
+  const geometryTargets = createGeometryTargets(gl, capabilities.turns);
   const frameTarget = createFrameTarget(gl); // where a sliced frame is drawn before it is shown
   const slices = createSliceScheduler(gl);
   // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
@@ -44,6 +44,7 @@ export function createFrameDrawer(gl, stats) {
   let geometryKey = null; // what the geometry targets hold now
   let geometryCamera = null; // the camera they were marched for
   let geometryCount = 0; // counts the geometry passes: the rays query's answers are per marched geometry
+  let lastCamera = null; // the camera of the last frame prepared
   let pending = null; // a sliced frame under way
 
   /**
@@ -52,7 +53,9 @@ export function createFrameDrawer(gl, stats) {
    * height }. `geometryInputs`: what, besides the program, the size and the
    * camera, the geometry depends on; `camera` ({ position, basis, velocity }):
    * a camera that is the stored one turned about the spin axis keeps the
-   * geometry, read turned (symmetry.js). `kind`: how the frame is made,
+   * geometry, read turned (symmetry.js), where the browser has the direction
+   * target (split.js); the sky is then looked up again each frame, until the
+   * camera rests and is marched once more. `kind`: how the frame is made,
    * 'march' (every ray marched), 'rotated' (the stored rays turned) or 'reshade'.
    */
   function prepare(plan, uniforms, width, height, disk, geometryInputs, camera) {
@@ -65,7 +68,12 @@ export function createFrameDrawer(gl, stats) {
     if (plan.path !== 'split') return { plan, uniforms, geometry: null, camera, kind: 'march', width, height };
     if (geometryTargets.ensure(width, height)) geometryKey = null;
     const key = JSON.stringify([plan.geometry.header, width, height, ...geometryInputs]);
-    const turn = key === geometryKey ? axialTurn(geometryCamera, camera) : null;
+    let turn = key === geometryKey ? axialTurn(geometryCamera, camera) : null;
+    if (turn !== null && turn.angle !== 0 && !capabilities.turns) turn = null; // no direction target: only the same camera keeps its rays
+    // A turned camera that has come to rest is marched once more, so that its frames
+    // re-shade with the sky's light cached again instead of looking it up every frame.
+    if (turn !== null && turn.angle !== 0 && lastCamera !== null && axialTurn(lastCamera, camera)?.angle === 0) turn = null;
+    lastCamera = camera;
     Object.assign(uniforms, geometryTargets.uniforms, { uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin] });
     const kind = turn === null ? 'march' : turn.angle === 0 ? 'reshade' : 'rotated';
     return { plan, uniforms, geometry: turn === null ? key : null, camera, kind, width, height };

@@ -99,7 +99,7 @@ export function createBlackHole(canvas, options = {}) {
     const reason = singlePassReason(scene, drawer.capabilities);
     let plan;
     if (reason === null) {
-      const defines = splitDefines(scene, drawer.capabilities.raysBlock);
+      const defines = splitDefines(scene, drawer.capabilities.raysBlock, drawer.capabilities.turns);
       const geometry = entryFor(defines.geometry);
       const shade = entryFor(defines.shade);
       const rays = entryFor(defines.rays, raysVertexSource(defines.rays.header));

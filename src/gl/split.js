@@ -9,16 +9,22 @@ import { buildDefines } from './defines.js';
 
 /** Render targets of the geometry pass; GBUFFER_CROSSINGS = this − 1 disk crossings each. */
 export const GEOMETRY_TARGETS = 4;
+/**
+ * One more where the browser draws to that many (most do; WebGL2 promises 4):
+ * each escaped ray's direction at infinity, so that a camera turned about the
+ * spin axis keeps the marched rays (src/physics/symmetry.js) and looks the sky up again.
+ */
+export const TURN_TARGETS = GEOMETRY_TARGETS + 1;
 /** Pixels across a block of the rays pass (one point each), where the GPU draws points that large. */
 export const RAYS_BLOCK = 2;
 
 /**
- * The effects the geometry pass depends on: the march alone. Every other
- * switch acts in the shading pass, the sky's included (looked up there from
- * the stored direction at infinity, so that a camera turned about the spin
- * axis keeps the marched geometry: symmetry.js).
+ * The effects the geometry pass depends on (the march, and the sky, looked up
+ * there once per ray); every other switch acts in the shading pass alone. A
+ * moving camera's sky is shifted, and its shift obeys three more switches.
  */
-export const GEOMETRY_EFFECTS = Object.freeze(['lensing', 'disk']);
+export const GEOMETRY_EFFECTS = Object.freeze(['lensing', 'disk', 'stars', 'galaxy']);
+export const MOVING_SKY_EFFECTS = Object.freeze(['skyShift', 'doppler', 'beaming', 'gravitationalRedshift']);
 
 /**
  * Why a scene draws in one pass (a string), or null when it can split:
@@ -36,12 +42,13 @@ export function singlePassReason(scene, capabilities) {
   return null;
 }
 
-/** The defines of the split's three programs: { geometry, shade, rays }, each { header, key }. */
-export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
-  const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving };
+/** The defines of the split's three programs: { geometry, shade, rays }, each { header, key }; `turns`: with the direction target. */
+export function splitDefines(scene, raysBlock = RAYS_BLOCK, turns = false) {
+  const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving, turns };
   const effects = scene.options.effects;
-  const geometryEffects = Object.fromEntries(Object.keys(effects).map((name) => [name, GEOMETRY_EFFECTS.includes(name) && effects[name]]));
-  const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry' });
+  const inGeometry = (name) => GEOMETRY_EFFECTS.includes(name) || (scene.moving && MOVING_SKY_EFFECTS.includes(name));
+  const geometryEffects = Object.fromEntries(Object.keys(effects).map((name) => [name, inGeometry(name) && effects[name]]));
+  const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry', galaxyBaked: scene.options.textures === 'baked' });
   const shade = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'shade' });
   const rays = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'rays', antialias: scene.options.antialias, raysBlock });
   return { geometry, shade, rays };
@@ -52,11 +59,11 @@ export function splitCapabilities(gl) {
   const floatTargets = Boolean(gl.getExtension('EXT_color_buffer_float'));
   const drawBuffers = Math.min(gl.getParameter(gl.MAX_DRAW_BUFFERS), gl.getParameter(gl.MAX_COLOR_ATTACHMENTS));
   const maxPoint = gl.getParameter(gl.ALIASED_POINT_SIZE_RANGE)[1];
-  return { floatTargets, drawBuffers, raysBlock: maxPoint >= RAYS_BLOCK ? RAYS_BLOCK : 1 };
+  return { floatTargets, drawBuffers, raysBlock: maxPoint >= RAYS_BLOCK ? RAYS_BLOCK : 1, turns: drawBuffers >= TURN_TARGETS };
 }
 
-/** The geometry targets, (re)allocated at the drawing buffer's size. */
-export function createGeometryTargets(gl) {
+/** The geometry targets, (re)allocated at the drawing buffer's size; with `turns` the direction target too (RG32F: octahedral). */
+export function createGeometryTargets(gl, turns = false) {
   let framebuffer = null;
   let textures = [];
   let width = 0;
@@ -68,10 +75,10 @@ export function createGeometryTargets(gl) {
       this.dispose();
       framebuffer = gl.createFramebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-      textures = Array.from({ length: GEOMETRY_TARGETS }, (_, i) => {
+      textures = Array.from({ length: turns ? TURN_TARGETS : GEOMETRY_TARGETS }, (_, i) => {
         const texture = gl.createTexture();
         gl.bindTexture(gl.TEXTURE_2D, texture);
-        gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, w, h);
+        gl.texStorage2D(gl.TEXTURE_2D, 1, i < GEOMETRY_TARGETS ? gl.RGBA32F : gl.RG32F, w, h);
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
         gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, texture, 0);
@@ -91,7 +98,7 @@ export function createGeometryTargets(gl) {
     get framebuffer() {
       return framebuffer;
     },
-    /** { uGeometry0 … uGeometry3 } for setUniforms. */
+    /** { uGeometry0 … uGeometry3 (… uGeometry4) } for setUniforms. */
     get uniforms() {
       return Object.fromEntries(textures.map((texture, i) => [`uGeometry${i}`, texture]));
     },

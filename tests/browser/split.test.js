@@ -50,12 +50,12 @@ describe('the split frame', () => {
     }
   });
 
-  it('runs its geometry pass once for a hundred frames with the camera at rest, again when the camera moves', async () => {
+  it('runs its geometry pass once for a hundred frames with the camera at rest, again when the camera or the sky changes', async () => {
     const result = await context.page.evaluate(() => window.stillCamera());
     expect(result.still).toEqual({ geometry: 1, shading: 100 });
     expect(result.moved).toEqual({ geometry: 2, shading: 102 });
-    expect(result.sky).toBe(2); // the stars are looked up in the shading pass
-    expect(result.shading).toBe(2); // beaming acts in the shading pass alone
+    expect(result.sky).toBe(3); // the stars are looked up in the geometry pass
+    expect(result.shading).toBe(3); // beaming acts in the shading pass alone
     // The rays pass: drawn while its query has not answered, then skipped (no ray here crosses
     // the disk more than three times); with antialiasing the edges need it every frame.
     expect(result.rays.during).toBeGreaterThan(0);

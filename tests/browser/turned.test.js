@@ -31,9 +31,10 @@ describe('a camera turned about the spin axis', () => {
   const context = usePage('/tests/pages/split.html');
 
   it.each(Object.keys(SCENES))('%s: drawn from the stored rays turned, as if marched afresh', async (name) => {
-    const results = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a), WIDTH, HEIGHT, SCENES[name], ANGLES);
+    const { frames, resting } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a), WIDTH, HEIGHT, SCENES[name], ANGLES);
     expect(context.errors).toEqual([]);
-    for (const result of results) {
+    expect(resting).toEqual(['march', 'reshade']); // at rest after a turn: one march, and the sky cached again
+    for (const result of frames) {
       expect(result.frameKind, `${result.angle}`).toBe('rotated');
       expect(result.geometryPasses, 'no march after the first').toBe(1);
       expect(result.freshKind).toBe('march');
@@ -45,7 +46,7 @@ describe('a camera turned about the spin axis', () => {
 
   it('marches again when the velocity, given in world axes, does not turn with the camera', async () => {
     const scene = { time: 4, camera: { position: orbitPosition(10, 80), velocity: [0.2, 0, -0.1], fov: 60 } };
-    const [result] = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a, { turnVelocity: false }), WIDTH, HEIGHT, scene, [0.3]);
+    const { frames: [result] } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a, { turnVelocity: false }), WIDTH, HEIGHT, scene, [0.3]);
     expect(result.frameKind).toBe('march');
     expect(result.geometryPasses).toBe(2);
     expect(result.difference.max).toBeLessThanOrEqual(MAX);

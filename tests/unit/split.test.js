@@ -44,13 +44,11 @@ describe('the split programs', () => {
     expect(headers({ exposure: 3, time: 2, disk: { temperature: 9000, halfThickness: 0.3 } })).toEqual(base);
   });
 
-  it('keep the sky, and a moving camera’s shift of it, out of the geometry pass: it marches alone', () => {
+  it('put the sky’s shift in the geometry pass for a moving camera', () => {
     const moving = { camera: { position: [0, 2, 10], motion: 'fall' } };
-    for (const name of ['stars', 'galaxy', 'skyShift', 'doppler', 'beaming', 'gravitationalRedshift']) {
-      expect(headers({ ...moving, effects: { [name]: false } }).geometry.header, name).toBe(headers(moving).geometry.header);
-      expect(headers({ ...moving, effects: { [name]: false } }).shade.header, name).not.toBe(headers(moving).shade.header);
+    for (const name of ['skyShift', 'doppler', 'beaming', 'gravitationalRedshift']) {
+      expect(headers({ ...moving, effects: { [name]: false } }).geometry.header, name).not.toBe(headers(moving).geometry.header);
     }
-    expect(headers(moving).geometry.header).not.toMatch(/EFFECT_STARS|EFFECT_GALAXY|TEXTURE_BAKED/);
   });
 
   it('mark each pass, and antialiasing in the rays pass alone', () => {
