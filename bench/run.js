@@ -131,7 +131,7 @@ for (let round = 0; round < 2 * FRAMES + 1; round++) {
     const one = variant.floor ? await page.evaluate(() => window.timeFloor()) : await page.evaluate((n, m) => window.timeVariant(n, m), name, variant.mode);
     const entry = results.frameCost.variants[name];
     entry.frameTimes.push(one.ms);
-    if (one.geometryPasses !== undefined) Object.assign(entry, { geometryPasses: one.geometryPasses, shadingPasses: one.shadingPasses });
+    if (one.geometryPasses !== undefined) Object.assign(entry, { geometryPasses: one.geometryPasses, shadingPasses: one.shadingPasses, frameKind: one.frameKind });
   }
 }
 await page.evaluate(() => window.disposeVariants());
@@ -185,12 +185,12 @@ lines.push(
   '',
   `What a frame costs, the full scene at 'default', ${cw}×${ch} (one frame of each in turn, median of ${2 * FRAMES + 1}; ratios to the single pass with the procedural textures, the frame before the split):`,
   '',
-  '| frame | ms/frame | × before | × floor | passes per frame (geometry / shading) |',
-  '| --- | ---: | ---: | ---: | --- |',
+  '| frame | ms/frame | × before | × floor | passes per frame (geometry / shading) | made by (stats.frameKind) |',
+  '| --- | ---: | ---: | ---: | --- | --- |',
   ...Object.entries(results.frameCost.variants).map(([name, m]) => {
     const rounds = m.frameTimes.length + 1; // and the first, untimed frame
     const passes = m.geometryPasses === undefined ? '' : `${(m.geometryPasses / rounds).toFixed(2)} / ${(m.shadingPasses / rounds).toFixed(2)}`;
-    return `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(3)} | ${m.floorRatio.toFixed(1)} | ${passes} |`;
+    return `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(3)} | ${m.floorRatio.toFixed(1)} | ${passes} | ${m.frameKind ?? ''} |`;
   }),
 );
 lines.push(

@@ -58,7 +58,7 @@ uniform highp sampler2D uGeometry0;
 uniform highp sampler2D uGeometry1;
 uniform highp sampler2D uGeometry2;
 uniform highp sampler2D uGeometry3;
-#ifdef GEOMETRY_TURNS
+#ifdef GEOMETRY_TURNED
 uniform highp sampler2D uGeometry4;
 #endif
 

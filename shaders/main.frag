@@ -41,9 +41,7 @@ struct March {
 #include "sky.glsl"
 #include "encode.glsl"
 #include "gbuffer.glsl"
-#if defined(PASS_SHADE) || defined(PASS_RAYS)
 #include "turn.glsl"
-#endif
 #include "crossing.glsl"
 #if !defined(EFFECT_LENSING)
 #include "straight.glsl"

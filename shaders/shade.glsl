@@ -1,8 +1,9 @@
 // The shading pass: each pixel's colour from its geometry (gbuffer.glsl), so
 // that a frame where only the time or a shading option changed costs no march;
-// nor one whose camera turned about the spin axis (turn.glsl): its stored
-// crossings are read turned and, with GEOMETRY_TURNS, its sky looked up again
-// from the stored direction (a uniform branch: only turned frames pay for it).
+// nor one whose camera turned about the spin axis (turn.glsl): with
+// GEOMETRY_TURNED (a program of its own, so that other frames pay nothing for
+// it) the stored crossings are read turned and the sky looked up again from
+// the stored direction, turned.
 // The crossings are lit in the order the ray met them, exactly as the single
 // pass lights them. Nothing here marches or looks up the sky: on a GPU that
 // runs both sides of a branch (a CPU rasteriser does) code that is almost never
@@ -36,9 +37,10 @@ vec3 shadeCentre(ivec2 texel, vec2 pixel) {
     if (m.transmittance < OPAQUE_TRANSMITTANCE) return finishColor(m.radiance, false);
   }
 #endif
+#ifdef GEOMETRY_TURNED
+  vec3 skyLight = fate == FATE_ESCAPED ? sky(turnAbout(octDecode(texelFetch(uGeometry4, texel, 0).xy))) : vec3(0.0);
+#else
   vec3 skyLight = g0.rgb;
-#ifdef GEOMETRY_TURNS
-  if (uGeometryTurn != vec2(1.0, 0.0) && fate == FATE_ESCAPED) skyLight = sky(turnAbout(octDecode(texelFetch(uGeometry4, texel, 0).xy)));
 #endif
   return finishColor(m.radiance + (fate == FATE_ESCAPED ? m.transmittance * skyLight : vec3(0.0)), false);
 }

@@ -15,7 +15,7 @@ uniform float uDiskHalfThickness;
 uniform float uDiskTemperature;  // K at the inner edge
 uniform vec2 uShearTime;         // two shear clocks (rs/c), wrapped on the CPU in double precision
 uniform vec2 uShearWeight;       // their cross-fade weights
-#if defined(PASS_SHADE) || defined(PASS_RAYS)
+#ifdef GEOMETRY_TURNED
 uniform vec2 uGeometryTurn;      // (cos Δ, sin Δ): the stored geometry turned about +y for this camera (turn.glsl)
 #endif
 #ifdef CAMERA_MOVING

@@ -47,7 +47,7 @@ export const ANTIALIAS_GENERATOR = 8;
  * { quality (resolved step rule), cameraModel, kerr, effects, output, moving, … } → { header, key }.
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked', turns = false }) {
+export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked', turns = false, turned = false }) {
   const lines = [preamble().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -69,13 +69,14 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
   if (effects.disk && textures === 'baked') lines.push('#define DISK_TEXTURE_BAKED');
   if (effects.galaxy && galaxyBaked) lines.push('#define GALAXY_TEXTURE_BAKED');
-  if (pass !== 'single' && turns) lines.push('#define GEOMETRY_TURNS'); // the direction target: src/gl/split.js
+  if (pass === 'geometry' && turns) lines.push('#define GEOMETRY_TURNS'); // it writes the direction target too: src/gl/split.js
+  if (pass !== 'geometry' && pass !== 'single' && turned) lines.push('#define GEOMETRY_TURNED'); // it reads the geometry turned: turn.glsl
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
   if (pass === 'shade') lines.push('#define PASS_SHADE');
   if (pass === 'rays') lines.push('#define PASS_RAYS', `#define RAYS_BLOCK ${raysBlock}`);
   if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
-  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${!galaxyBaked || (textures !== 'baked' && pass !== 'geometry') ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}`;
+  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${!galaxyBaked || (textures !== 'baked' && pass !== 'geometry') ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
   return { header, key };
 }
 

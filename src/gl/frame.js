@@ -65,26 +65,36 @@ export function createFrameDrawer(gl, stats) {
       uniforms.uDiskNoiseRange = baked.range;
     }
     if (plan.bakedGalaxy) uniforms.uGalaxyDust = galaxyDust.update();
-    if (plan.path !== 'split') return { plan, uniforms, geometry: null, camera, kind: 'march', width, height };
+    if (plan.path !== 'split') return { plan, uniforms, geometry: null, camera, kind: 'march', entries: plan.entries, width, height };
     if (geometryTargets.ensure(width, height)) geometryKey = null;
     const key = JSON.stringify([plan.geometry.header, width, height, ...geometryInputs]);
     let turn = key === geometryKey ? axialTurn(geometryCamera, camera) : null;
-    if (turn !== null && turn.angle !== 0 && !capabilities.turns) turn = null; // no direction target: only the same camera keeps its rays
+    // A turn needs the direction target and its two programs, compiled the first time (till then: marched).
+    const turned = turn !== null && turn.angle !== 0 ? plan.turned?.() : null;
+    if (turn !== null && turn.angle !== 0 && !(turned && turnedReady(turned))) turn = null;
     // A turned camera that has come to rest is marched once more, so that its frames
     // re-shade with the sky's light cached again instead of looking it up every frame.
     if (turn !== null && turn.angle !== 0 && lastCamera !== null && axialTurn(lastCamera, camera)?.angle === 0) turn = null;
     lastCamera = camera;
     Object.assign(uniforms, geometryTargets.uniforms, { uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin] });
     const kind = turn === null ? 'march' : turn.angle === 0 ? 'reshade' : 'rotated';
-    return { plan, uniforms, geometry: turn === null ? key : null, camera, kind, width, height };
+    const { shade, rays } = kind === 'rotated' ? turned : plan;
+    return { plan, uniforms, geometry: turn === null ? key : null, camera, kind, shade, rays, entries: [...plan.entries, ...(kind === 'rotated' ? [shade, rays] : [])], width, height };
+  }
+
+  /** Whether a turned camera's programs have compiled; one that failed is an error like any program's. */
+  function turnedReady({ shade, rays }) {
+    if (!shade.poll() || !rays.poll()) return false;
+    for (const entry of [shade, rays]) if (entry.error) throw entry.error;
+    return true;
   }
 
   /** The frame's passes in order: [kind, entry] ('geometry', 'shade', 'rays'; or 'single'). */
   function framePasses(frame) {
     const { plan } = frame;
     if (plan.path === 'single') return [['single', plan.single]];
-    const skipRays = !frame.geometry && raysQuery.needed(`${geometryCount}|${plan.rays.header}`) === false;
-    const shading = skipRays ? [['shade', plan.shade]] : [['shade', plan.shade], ['rays', plan.rays]];
+    const skipRays = !frame.geometry && raysQuery.needed(`${geometryCount}|${frame.rays.header}`) === false;
+    const shading = skipRays ? [['shade', frame.shade]] : [['shade', frame.shade], ['rays', frame.rays]];
     return frame.geometry ? [['geometry', plan.geometry], ...shading] : shading;
   }
 
@@ -159,7 +169,7 @@ export function createFrameDrawer(gl, stats) {
       // A frame under way finishes with the options it started with (so that a drag still shows
       // frames on a slow GPU), unless the canvas changed size or one of its programs was evicted.
       if (pending && (pending.width !== width || pending.height !== height
-        || !pending.frame.plan.entries.every((entry) => gl.isProgram(entry.program)))) abandon();
+        || !pending.frame.entries.every((entry) => gl.isProgram(entry.program)))) abandon();
       if (!pending) {
         const frame = startFrame();
         if (!frame) return { presented: false, pending: true };

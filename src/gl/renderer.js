@@ -104,6 +104,11 @@ export function createBlackHole(canvas, options = {}) {
       const shade = entryFor(defines.shade);
       const rays = entryFor(defines.rays, raysVertexSource(defines.rays.header));
       plan = { path: 'split', reason, geometry, shade, rays, entries: [geometry, shade, rays] };
+      // A turned camera's two programs, compiled the first time a camera turns (frame.js asks).
+      let turned = null;
+      if (defines.shadeTurned) {
+        plan.turned = () => (turned ??= { shade: entryFor(defines.shadeTurned), rays: entryFor(defines.raysTurned, raysVertexSource(defines.raysTurned.header)) });
+      }
     } else {
       const single = entryFor(currentDefines());
       plan = { path: 'single', reason, single, entries: [single] };

@@ -42,7 +42,12 @@ export function singlePassReason(scene, capabilities) {
   return null;
 }
 
-/** The defines of the split's three programs: { geometry, shade, rays }, each { header, key }; `turns`: with the direction target. */
+/**
+ * The defines of the split's three programs: { geometry, shade, rays }, each
+ * { header, key }; with `turns` (the direction target) the geometry pass
+ * writes each ray's direction too, and two more, { shadeTurned, raysTurned },
+ * draw a camera turned about the spin axis from it (compiled when a camera first turns).
+ */
 export function splitDefines(scene, raysBlock = RAYS_BLOCK, turns = false) {
   const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving, turns };
   const effects = scene.options.effects;
@@ -51,7 +56,10 @@ export function splitDefines(scene, raysBlock = RAYS_BLOCK, turns = false) {
   const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry', galaxyBaked: scene.options.textures === 'baked' });
   const shade = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'shade' });
   const rays = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'rays', antialias: scene.options.antialias, raysBlock });
-  return { geometry, shade, rays };
+  if (!turns) return { geometry, shade, rays };
+  const shadeTurned = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'shade', turned: true });
+  const raysTurned = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'rays', antialias: scene.options.antialias, raysBlock, turned: true });
+  return { geometry, shade, rays, shadeTurned, raysTurned };
 }
 
 /** What the browser offers the split: { floatTargets, drawBuffers, raysBlock }. */

@@ -36,7 +36,7 @@ describe('a camera turned about the spin axis', () => {
     expect(resting).toEqual(['march', 'reshade']); // at rest after a turn: one march, and the sky cached again
     for (const result of frames) {
       expect(result.frameKind, `${result.angle}`).toBe('rotated');
-      expect(result.geometryPasses, 'no march after the first').toBe(1);
+      expect(result.marches, 'no march after the first').toBe(0);
       expect(result.freshKind).toBe('march');
       expect(result.difference.over2 / (WIDTH * HEIGHT), `turned by ${result.angle} rad`).toBeLessThanOrEqual(NEAR_EDGE.share);
       expect(result.difference.max, `turned by ${result.angle} rad`).toBeLessThanOrEqual(result.difference.over2 ? NEAR_EDGE.max : MAX);
@@ -48,7 +48,16 @@ describe('a camera turned about the spin axis', () => {
     const scene = { time: 4, camera: { position: orbitPosition(10, 80), velocity: [0.2, 0, -0.1], fov: 60 } };
     const { frames: [result] } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a, { turnVelocity: false }), WIDTH, HEIGHT, scene, [0.3]);
     expect(result.frameKind).toBe('march');
-    expect(result.geometryPasses).toBe(2);
+    expect(result.marches).toBe(1);
     expect(result.difference.max).toBeLessThanOrEqual(MAX);
+  });
+
+  it('marches a turned camera where the browser has no fifth draw buffer for the directions, and re-shades a still one', async () => {
+    const scene = SCENES['default, the classic view'];
+    const { frames: [result], resting } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a, { drawBuffers: 4 }), WIDTH, HEIGHT, scene, [0.3]);
+    expect(result.frameKind).toBe('march');
+    expect(result.marches).toBe(1);
+    expect(result.difference.max).toBeLessThanOrEqual(MAX);
+    expect(resting).toEqual(['reshade', 'reshade']);
   });
 });

@@ -51,6 +51,23 @@ describe('the split programs', () => {
     }
   });
 
+  it('draw a turned camera with programs of their own, where a fifth buffer holds the directions', () => {
+    const scene = resolveScene({});
+    const without = splitDefines(scene);
+    expect(without.shadeTurned).toBeUndefined();
+    expect(without.geometry.header).not.toContain('GEOMETRY_TURNS');
+    const turns = splitDefines(scene, undefined, true);
+    expect(turns.geometry.header).toContain('#define GEOMETRY_TURNS'); // it writes the directions too
+    // A frame that has not turned draws with the programs it always had, paying nothing for the turn.
+    expect(turns.shade.header).toBe(without.shade.header);
+    expect(turns.rays.header).toBe(without.rays.header);
+    for (const [name, key] of [['shadeTurned', 'shade'], ['raysTurned', 'rays']]) {
+      expect(turns[name].header).toContain('#define GEOMETRY_TURNED');
+      expect(turns[name].header.replace('#define GEOMETRY_TURNED\n', '')).toBe(turns[key].header);
+      expect(turns[name].key).toBe(`${turns[key].key}+turned`);
+    }
+  });
+
   it('mark each pass, and antialiasing in the rays pass alone', () => {
     const aa = headers({ antialias: true });
     expect(aa.geometry.header).toContain('#define PASS_GEOMETRY');
