@@ -80,6 +80,18 @@ function announceDrawn(elements) {
 }
 
 /**
+ * A figure that grew above the reader's place moves what they are reading down. Browsers with
+ * scroll anchoring (overflow-anchor) keep the place themselves; elsewhere (Safari) it is kept
+ * here, by scrolling as far as the figure grew.
+ */
+const ANCHORS_ITSELF = typeof CSS !== 'undefined' && CSS.supports?.('overflow-anchor', 'auto');
+function keepReadingPlace(before, after) {
+  if (ANCHORS_ITSELF || before.top >= 0) return;
+  const grown = after.height - before.height;
+  if (grown !== 0) window.scrollBy(0, grown);
+}
+
+/**
  * Mount `module` into `element` when it comes within a screen's height of the
  * view, so that a reader scrolling down finds it drawn; `then` runs when it is
  * first in view itself (the cost figure's measuring, which takes the GPU).
@@ -97,8 +109,10 @@ function mountWhenVisible(element, module, then) {
   const mount = () => {
     if (figure) return;
     const start = performance.now();
+    const before = element.getBoundingClientRect();
     figure = module.mount(element, state);
     performance.measure(`mount ${element.id}`, { start }); // what the note reports; nothing asserts on it
+    keepReadingPlace(before, element.getBoundingClientRect());
     mounted.push({ element, figure });
     scaleSvgText(element);
     announceDrawn([element]);
