@@ -33,7 +33,8 @@ export default defineConfig(({ mode }) => {
     // The article's own fonts, subset to its characters (scripts/page-fonts.mjs), and the
     // figures' fixed numbers, computed at build time (scripts/figure-data.mjs).
     plugins: [pageFonts(), figureData()],
-    build: { outDir: 'dist', emptyOutDir: true },
+    // Fonts as files, never inlined as data: URLs, which a page's policy (font-src 'self') refuses.
+    build: { outDir: 'dist', emptyOutDir: true, assetsInlineLimit: (file) => (/\.(woff2?|ttf)$/.test(file) ? false : undefined) },
     test: {
       testTimeout: 120000,
       hookTimeout: 120000,

@@ -24,6 +24,17 @@ const propertyOf = Object.fromEntries(ATTRIBUTE_TABLE.map((a) => [a.attribute, a
 export function defineBlackHoleView(name = 'black-hole-view') {
   if (typeof customElements === 'undefined' || customElements.get(name)) return;
 
+  let sheet;
+  /** The element's style as one constructable stylesheet, or null where the browser has none (then an inline <style>). */
+  const elementSheet = () => {
+    if (sheet === undefined) {
+      const constructable = typeof CSSStyleSheet === 'function' && 'replaceSync' in CSSStyleSheet.prototype && 'adoptedStyleSheets' in ShadowRoot.prototype;
+      sheet = constructable ? new CSSStyleSheet() : null;
+      sheet?.replaceSync(ELEMENT_STYLE);
+    }
+    return sheet;
+  };
+
   class BlackHoleView extends HTMLElement {
     static get observedAttributes() {
       return ATTRIBUTE_TABLE.map((a) => a.attribute);
@@ -33,7 +44,11 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       super();
       // delegatesFocus: focusing the element (or clicking it) focuses the view inside.
       const root = this.attachShadow({ mode: 'open', delegatesFocus: true });
-      root.innerHTML = `<style>${ELEMENT_STYLE}</style>
+      // The style as a constructed sheet, shared by every view of the page: a page's
+      // Content-Security-Policy that refuses inline <style> does not refuse it.
+      const sheet = elementSheet();
+      if (sheet) root.adoptedStyleSheets = [sheet];
+      root.innerHTML = `${sheet ? '' : `<style>${ELEMENT_STYLE}</style>`}
         <div class="view" part="view" role="img"><canvas part="canvas"></canvas></div>
         <div class="hint" part="hint" aria-hidden="true"></div>
         <div class="message" part="message" role="alert"></div>
