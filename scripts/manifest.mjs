@@ -1,12 +1,12 @@
 // custom-elements.json (the Custom Elements Manifest, schema 2.0) for editors
-// and docs tools, made from the element's own tables in src/gl/attributes.js.
+// and docs tools, made from the element's own tables in src/gl/element/attributes.js.
 // `npm run manifest` writes it; prepack runs that; a unit test keeps the
 // committed file equal to what this makes.
 
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { ATTRIBUTE_TABLE, ELEMENT_EVENTS, ELEMENT_PARTS } from '../src/gl/attributes.js';
+import { ATTRIBUTE_TABLE, ELEMENT_EVENTS, ELEMENT_PARTS } from '../src/gl/element/attributes.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const MODULE = 'dist/lib/black-hole.js';

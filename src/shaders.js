@@ -4,9 +4,9 @@
 // for those options (the generated define header, then main.frag with its
 // includes). The uniforms it reads are listed in shaders/uniforms.glsl.
 
-import { sceneDefines } from './gl/defines.js';
+import { sceneDefines } from './gl/program/defines.js';
 import { resolveScene } from './physics/scene.js';
-import { SHADER_FILES, fragmentSource, resolveIncludes, vertexSource } from './gl/shaderSource.js';
+import { SHADER_FILES, fragmentSource, resolveIncludes, vertexSource } from './gl/program/shaderSource.js';
 
 export { SHADER_FILES, resolveIncludes };
 

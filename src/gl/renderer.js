@@ -1,21 +1,22 @@
 // createBlackHole(canvas, options): the embeddable renderer. Full-screen
 // passes of shaders/main.frag, specialised by a define header per scene, with
 // compiled programs cached by that header. Uniform changes redraw; define
-// changes recompile (or hit the cache). Where it can (src/gl/split.js) a frame
+// changes recompile (or hit the cache). Where it can (src/gl/frame/split.js) a frame
 // is a geometry pass into float targets, redone only when the geometry
 // changes, and a shading pass; with a frame budget (advance(), the element)
 // the work is cut into slices that each fit it. The passes themselves and
-// what they draw with are src/gl/frame.js's.
+// what they draw with are src/gl/frame/frame.js's.
 
-import { sceneDefines } from './defines.js';
+import { sceneDefines } from './program/defines.js';
 import { resolveScene } from '../physics/scene.js';
-import { PROGRAM_CACHE_SIZE, createProgramCache } from './program.js';
-import { createProgramEntry } from './programEntry.js';
-import { fragmentSource, raysVertexSource, vertexSource } from './shaderSource.js';
-import { sceneUniforms } from './uniforms.js';
-import { createGpuTimer } from './gpuTimer.js';
-import { singlePassReason, splitDefines } from './split.js';
-import { createFrameDrawer } from './frame.js';
+import { PROGRAM_CACHE_SIZE, createProgramCache } from './program/program.js';
+import { createProgramEntry } from './program/programEntry.js';
+import { fragmentSource, vertexSource } from './program/shaderSource.js';
+import { sceneUniforms } from './frame/uniforms.js';
+import { createGpuTimer } from './frame/gpuTimer.js';
+import { createFrameDrawer } from './frame/frame.js';
+import { encodeCanvas, readCanvasPixels } from './frame/readback.js';
+import { planScene } from './program/plan.js';
 
 /** Thrown when the browser offers no WebGL2 context. */
 export class WebGLUnavailableError extends Error {
@@ -94,28 +95,9 @@ export function createBlackHole(canvas, options = {}) {
 
   const currentDefines = () => sceneDefines(scene);
 
-  /** The passes of a frame of the current scene: { path, reason, entries, geometry?, shade?, single?, ready }. */
+  /** The passes of a frame of the current scene (program/plan.js), and `ready` for all of them. */
   function planFor() {
-    const reason = singlePassReason(scene, drawer.capabilities);
-    let plan;
-    if (reason === null) {
-      const defines = splitDefines(scene, drawer.capabilities.raysBlock, drawer.capabilities.turns);
-      const geometry = entryFor(defines.geometry);
-      const shade = entryFor(defines.shade);
-      const rays = entryFor(defines.rays, raysVertexSource(defines.rays.header));
-      plan = { path: 'split', reason, geometry, shade, rays, entries: [geometry, shade, rays] };
-      // A turned camera's two programs, compiled the first time a camera turns (frame.js asks).
-      let turned = null;
-      if (defines.shadeTurned) {
-        plan.turned = () => (turned ??= { shade: entryFor(defines.shadeTurned), rays: entryFor(defines.raysTurned, raysVertexSource(defines.raysTurned.header)) });
-      }
-    } else {
-      const single = entryFor(currentDefines());
-      plan = { path: 'single', reason, single, entries: [single] };
-    }
-    // Which baked textures the plan's programs read, said once rather than looked up every frame.
-    plan.bakedDisk = (plan.shade ?? plan.single).header.includes('#define DISK_TEXTURE_BAKED');
-    plan.bakedGalaxy = plan.entries.some((entry) => entry.header.includes('#define GALAXY_TEXTURE_BAKED'));
+    const plan = planScene(scene, drawer.capabilities, entryFor);
     plan.ready = Promise.all(plan.entries.map((entry) => entry.ready)).then(() => renderer);
     plan.ready.catch(() => {});
     return plan;
@@ -217,13 +199,6 @@ export function createBlackHole(canvas, options = {}) {
     return { presented: result.presented, pending: result.pending };
   }
 
-  function encode(type, quality) {
-    if (typeof canvas.convertToBlob === 'function') return canvas.convertToBlob({ type, quality });
-    return new Promise((resolve, reject) => {
-      canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error(`createBlackHole: the canvas could not encode "${type}"`))), type, quality);
-    });
-  }
-
   /** Draws the current options with antialiasing, hands the canvas to `read`, and puts the options back. */
   async function refined(read) {
     const before = opts.antialias;
@@ -273,13 +248,7 @@ export function createBlackHole(canvas, options = {}) {
      */
     readPixels(request) {
       if (request?.antialias) return refined(() => renderer.readPixels());
-      const { width, height } = canvas;
-      const data = new Uint8Array(width * height * 4);
-      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
-      const row = width * 4;
-      const flipped = new Uint8Array(data.length); // GL rows run bottom to top
-      for (let y = 0; y < height; y++) flipped.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
-      return { width, height, data: flipped };
+      return readCanvasPixels(gl, canvas);
     },
     /**
      * The current options drawn now and encoded by the canvas (PNG unless
@@ -289,10 +258,10 @@ export function createBlackHole(canvas, options = {}) {
      * cannot encode.
      */
     async toBlob(type = 'image/png', quality, request) {
-      if (request?.antialias) return refined(() => encode(type, quality));
+      if (request?.antialias) return refined(() => encodeCanvas(canvas, type, quality));
       await renderer.ready;
       if (!render()) throw new Error('createBlackHole: toBlob() could not draw a frame (the WebGL context is lost)');
-      return encode(type, quality);
+      return encodeCanvas(canvas, type, quality);
     },
     start() {
       if (loop || disposed) return renderer;

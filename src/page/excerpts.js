@@ -2,7 +2,7 @@
 // (Vite inlines them), so it cannot drift from what runs:
 // <code data-excerpt="plane.glsl#rk4Step"> receives that function, whole.
 
-import { SHADER_FILES } from '../gl/shaderSource.js';
+import { SHADER_FILES } from '../gl/program/shaderSource.js';
 
 /** The text of function `name` in `source`: its signature line through its closing brace. */
 export function extractFunction(source, name) {

@@ -1,7 +1,7 @@
 // Frame time per preset, measured in the reader's own browser: each preset
 // renders a few frames of the classic scene offscreen, twice: with the camera
 // moving (every ray marched again) and at rest (the disk turns: the split
-// frame only re-shades, src/gl/split.js). The GPU's own time where the
+// frame only re-shades, src/gl/frame/split.js). The GPU's own time where the
 // browser offers a timer query, otherwise the frame's time to completion.
 
 import { createBlackHole } from '../gl/renderer.js';

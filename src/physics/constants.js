@@ -1,7 +1,7 @@
 // Every physical and numerical constant of the project, defined once.
 // Units: rs = 2M = 1, G = c = 1 (so M = 1/2); u = 1/r.
 // The shader receives these through the generated define header
-// (src/gl/defines.js); nothing in shaders/ restates a number defined here.
+// (src/gl/program/defines.js); nothing in shaders/ restates a number defined here.
 
 /** Schwarzschild radius: the event horizon. */
 export const R_HORIZON = 1;
@@ -33,7 +33,7 @@ export const DISK_TIME_SCALE = 4.6;
 
 /**
  * Restart period of each of the disk texture's two clocks, in rs/c (about
- * 52 s of wall time; see src/gl/shear.js). A still disk (diskAnimation off)
+ * 52 s of wall time; see src/gl/frame/shear.js). A still disk (diskAnimation off)
  * shows the texture as it is half a period into a clock.
  */
 export const SHEAR_PERIOD = 240;
@@ -44,7 +44,7 @@ export const DISK_AXIS = Object.freeze([0, 1, 0]);
 /**
  * The disk's noise (shaders/diskNoise.glsl): cells around the orbit (long
  * streaks along φ), cells per unit of ln r (narrower across), octaves (each
- * halves the cell). The baked texture's size follows from them (src/gl/diskTexture.js).
+ * halves the cell). The baked texture's size follows from them (src/gl/textures/diskTexture.js).
  */
 export const DISK_STREAK_CELLS = 24;
 export const DISK_RING_CELLS = 10;

@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import {
   B_CRIT, PRESET_NAMES, QUALITY_PRESETS, exactFate, exactRay, orbitPosition, resolveScene, shadowAngularRadius, tracePixel, traceRay,
 } from '../../src/physics/index.js';
-import { shearClocks, SHEAR_PERIOD } from '../../src/gl/shear.js';
+import { shearClocks, SHEAR_PERIOD } from '../../src/gl/frame/shear.js';
 import { DISK_TIME_SCALE } from '../../src/physics/constants.js';
 import { allFinite } from './scan.js';
 

@@ -4,11 +4,11 @@
 
 import { describe, expect, it } from 'vitest';
 import { DISK_TIME_SCALE } from '../../src/physics/constants.js';
-import { SHEAR_PERIOD } from '../../src/gl/shear.js';
-import { PROGRAM_CACHE_SIZE } from '../../src/gl/program.js';
+import { SHEAR_PERIOD } from '../../src/gl/frame/shear.js';
+import { PROGRAM_CACHE_SIZE } from '../../src/gl/program/program.js';
 import { usePage } from '../browser/harness.js';
 import { DEFAULT_OPTIONS, resolveScene } from '../../src/physics/scene.js';
-import { splitDefines } from '../../src/gl/split.js';
+import { splitDefines } from '../../src/gl/frame/split.js';
 
 /**
  * The programs a renderer compiles for a sequence of option changes, counted

@@ -4,9 +4,9 @@
 // (tests/browser/effects.test.js checks the compiled program shrinks too.)
 
 import { describe, expect, it } from 'vitest';
-import { buildDefines } from '../../src/gl/defines.js';
+import { buildDefines } from '../../src/gl/program/defines.js';
 import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/physics/scene.js';
-import { fragmentSource } from '../../src/gl/shaderSource.js';
+import { fragmentSource } from '../../src/gl/program/shaderSource.js';
 import { resolveQuality } from '../../src/physics/presets.js';
 import { preprocess } from './preprocess.js';
 

@@ -1,7 +1,7 @@
 // Shader excerpts on the page are cut from the real sources.
 import { describe, expect, it } from 'vitest';
 import { extractFunction } from '../../src/page/excerpts.js';
-import { SHADER_FILES } from '../../src/gl/shaderSource.js';
+import { SHADER_FILES } from '../../src/gl/program/shaderSource.js';
 
 describe('shader excerpts', () => {
   it('cut a whole function, signature to closing brace', () => {

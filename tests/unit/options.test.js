@@ -2,7 +2,7 @@
 // what it accepts. (The browser tests check the same through createBlackHole.)
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_OPTIONS, mergeOptions, resolveScene, validateOptions } from '../../src/physics/scene.js';
-import { ATTRIBUTE_TABLE, parseAttributes, parseEffects, readAttribute } from '../../src/gl/attributes.js';
+import { ATTRIBUTE_TABLE, parseAttributes, parseEffects, readAttribute } from '../../src/gl/element/attributes.js';
 
 const check = (partial) => validateOptions(mergeOptions(DEFAULT_OPTIONS, partial));
 

@@ -7,7 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { ATTRIBUTE_TABLE, ELEMENT_EVENTS, VIEW_ATTRIBUTES, parseAttributes } from '../../src/gl/attributes.js';
+import { ATTRIBUTE_TABLE, ELEMENT_EVENTS, VIEW_ATTRIBUTES, parseAttributes } from '../../src/gl/element/attributes.js';
 import { DEFAULT_OPTIONS } from '../../src/physics/scene.js';
 import { CAMERA_DEFAULTS } from '../../src/physics/camera.js';
 import { ORBIT_DEFAULTS, clampOrbit, orbitPosition } from '../../src/physics/orbit.js';

@@ -3,7 +3,7 @@
 
 import { describe, expect, it } from 'vitest';
 import oracle from '../fixtures/kerr-oracle.json';
-import { sceneDefines } from '../../src/gl/defines.js';
+import { sceneDefines } from '../../src/gl/program/defines.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { resolveScene } from '../../src/physics/scene.js';
 

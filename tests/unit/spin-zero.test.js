@@ -7,9 +7,9 @@
 // tests/browser/spin-zero.test.js.
 
 import { describe, expect, it } from 'vitest';
-import { sceneDefines } from '../../src/gl/defines.js';
-import { splitDefines } from '../../src/gl/split.js';
-import { SHADER_FILES, fragmentSource, raysVertexSource } from '../../src/gl/shaderSource.js';
+import { sceneDefines } from '../../src/gl/program/defines.js';
+import { splitDefines } from '../../src/gl/frame/split.js';
+import { SHADER_FILES, fragmentSource, raysVertexSource } from '../../src/gl/program/shaderSource.js';
 import { resolveScene } from '../../src/physics/scene.js';
 import { preprocess } from './preprocess.js';
 

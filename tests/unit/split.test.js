@@ -4,8 +4,8 @@
 
 import { describe, expect, it } from 'vitest';
 import { resolveScene } from '../../src/physics/scene.js';
-import { GEOMETRY_EFFECTS, singlePassReason, splitDefines } from '../../src/gl/split.js';
-import { DISK_TEXELS_PER_CELL, diskTextureSize } from '../../src/gl/diskTexture.js';
+import { GEOMETRY_EFFECTS, singlePassReason, splitDefines } from '../../src/gl/frame/split.js';
+import { DISK_TEXELS_PER_CELL, diskTextureSize } from '../../src/gl/textures/diskTexture.js';
 import { DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS } from '../../src/physics/constants.js';
 import { EFFECT_NAMES } from '../../src/physics/scene.js';
 

@@ -2,8 +2,8 @@
 // per pixel (estimated by the CPU twin on a coarse grid, redone only when what
 // decides them changes and the view has settled), the frame and GPU time.
 
-import { estimateSceneSteps } from '../physics/estimate.js';
-import { resolveScene } from '../physics/scene.js';
+import { estimateSceneSteps } from '../../physics/estimate.js';
+import { resolveScene } from '../../physics/scene.js';
 
 /** The readout's markup, inside the element's shadow root. */
 export const READOUT_HTML = `<details class="readout" part="readout"><summary>renderer</summary><dl>

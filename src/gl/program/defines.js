@@ -4,9 +4,9 @@
 // switched-on effect. Code for a switched-off effect is removed by the
 // preprocessor, not skipped at run time. The header is also the program's cache key.
 
-import { B_CRIT, DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS, ESCAPE_RADIUS, MASS, R_HORIZON, R_ISCO, R_PHOTON, SHEAR_PERIOD } from '../physics/constants.js';
-import { PLANCK_T_MAX, PLANCK_T_MIN } from '../physics/color.js';
-import { EFFECT_NAMES } from '../physics/scene.js';
+import { B_CRIT, DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS, ESCAPE_RADIUS, MASS, R_HORIZON, R_ISCO, R_PHOTON, SHEAR_PERIOD } from '../../physics/constants.js';
+import { PLANCK_T_MAX, PLANCK_T_MIN } from '../../physics/color.js';
+import { EFFECT_NAMES } from '../../physics/scene.js';
 
 /** A JS number as a GLSL float literal (always with a decimal point or exponent). */
 export function glslFloat(x) {
@@ -40,7 +40,7 @@ export const ANTIALIAS_GENERATOR = 8;
 
 /**
  * textures 'baked': the disk's noise and the galactic band's are fetched from
- * textures baked once (src/gl/diskTexture.js, galaxyTexture.js); the geometry
+ * textures baked once (src/gl/textures/diskTexture.js, galaxyTexture.js); the geometry
  * pass reads the band's (galaxyBaked) but not the disk's.
  */
 /**
@@ -69,7 +69,7 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
   if (effects.disk && textures === 'baked') lines.push('#define DISK_TEXTURE_BAKED');
   if (effects.galaxy && galaxyBaked) lines.push('#define GALAXY_TEXTURE_BAKED');
-  if (pass === 'geometry' && turns) lines.push('#define GEOMETRY_TURNS'); // it writes the direction target too: src/gl/split.js
+  if (pass === 'geometry' && turns) lines.push('#define GEOMETRY_TURNS'); // it writes the direction target too: src/gl/frame/split.js
   if (pass !== 'geometry' && pass !== 'single' && turned) lines.push('#define GEOMETRY_TURNED'); // it reads the geometry turned: turn.glsl
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
   if (pass === 'shade') lines.push('#define PASS_SHADE');

@@ -3,8 +3,8 @@
 // of wall time times the element's time-scale, so that the camera and the
 // disk's gas keep one clock.
 
-import { DISK_TIME_SCALE } from '../physics/constants.js';
-import { motionPath } from '../physics/motion.js';
+import { DISK_TIME_SCALE } from '../../physics/constants.js';
+import { motionPath } from '../../physics/motion.js';
 
 /** A clock at the start of `motion`'s path from `start`. */
 export const createMotionClock = (motion, start) => ({ motion, start, tau: 0, last: null, camera: null });

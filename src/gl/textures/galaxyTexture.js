@@ -5,8 +5,8 @@
 // with about 15 texels each (chosen by measurement, README).
 
 import { createProgramInfoFromProgram, setUniforms } from 'twgl.js';
-import { startProgram } from './program.js';
-import { bakeSource, vertexSource } from './shaderSource.js';
+import { startProgram } from '../program/program.js';
+import { bakeSource, vertexSource } from '../program/shaderSource.js';
 
 /** Texels across each face of the cube map. */
 export const GALAXY_FACE_TEXELS = 256;

@@ -4,7 +4,7 @@
 // apart, and cross-fade with weights sin² and cos²: each copy restarts while
 // its weight is zero. The wrapping is done here, in double precision.
 
-import { DISK_TIME_SCALE, SHEAR_PERIOD } from '../physics/constants.js';
+import { DISK_TIME_SCALE, SHEAR_PERIOD } from '../../physics/constants.js';
 
 export { SHEAR_PERIOD };
 

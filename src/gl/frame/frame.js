@@ -6,12 +6,12 @@
 // after a lost context.
 
 import { createBufferInfoFromArrays, setUniforms } from 'twgl.js';
-import { createDiskTexture } from './diskTexture.js';
-import { createGalaxyTexture } from './galaxyTexture.js';
+import { createDiskTexture } from '../textures/diskTexture.js';
+import { createGalaxyTexture } from '../textures/galaxyTexture.js';
 import { createGeometryTargets, splitCapabilities } from './split.js';
 import { createSliceScheduler } from './slices.js';
 import { createFrameTarget, createRaysQuery } from './targets.js';
-import { NO_TURN, axialTurn } from '../physics/symmetry.js';
+import { NO_TURN, axialTurn } from '../../physics/symmetry.js';
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 

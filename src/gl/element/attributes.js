@@ -4,13 +4,13 @@
 // Attribute strings become renderer options with errors that name the
 // attribute and what it accepts.
 
-import { DISK_DEFAULTS } from '../physics/constants.js';
-import { CAMERA_DEFAULTS, CAMERA_MODELS } from '../physics/camera.js';
-import { ORBIT_DEFAULTS } from '../physics/orbit.js';
-import { PRESET_NAMES } from '../physics/presets.js';
-import { CAMERA_MOTIONS } from '../physics/motion.js';
-import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS } from '../physics/scene.js';
-import { DEFAULT_FRAME_BUDGET_MS } from './slices.js';
+import { DISK_DEFAULTS } from '../../physics/constants.js';
+import { CAMERA_DEFAULTS, CAMERA_MODELS } from '../../physics/camera.js';
+import { ORBIT_DEFAULTS } from '../../physics/orbit.js';
+import { PRESET_NAMES } from '../../physics/presets.js';
+import { CAMERA_MOTIONS } from '../../physics/motion.js';
+import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS } from '../../physics/scene.js';
+import { DEFAULT_FRAME_BUDGET_MS } from '../frame/slices.js';
 
 /** How the element treats gestures: see README, "Gestures". */
 export const CONTROLS = Object.freeze(['cooperative', 'greedy', 'none']);
@@ -158,3 +158,38 @@ export const ELEMENT_PARTS = Object.freeze([
   { name: 'message', description: 'The error message box.' },
   { name: 'readout', description: 'The renderer readout (with the readout attribute).' },
 ]);
+
+/**
+ * Every attribute a property of `prototype` too (the element's): numbers read
+ * back as numbers (the orbit's as the reader leaves them), strings as
+ * strings, booleans by presence. Setting an orbit attribute to the text it
+ * already holds, after the reader has moved on, goes back to it.
+ */
+export function defineAttributeProperties(prototype) {
+  for (const a of ATTRIBUTE_TABLE) {
+    Object.defineProperty(prototype, a.property, {
+      configurable: true,
+      enumerable: true,
+      get() {
+        if (a.type === 'boolean') return this.hasAttribute(a.attribute);
+        if (a.orbit && this.view) return this.view[a.property];
+        const text = this.getAttribute(a.attribute);
+        if (text === null) return a.default;
+        return a.type === 'number' ? Number(text) : text;
+      },
+      set(value) {
+        if (a.type === 'boolean') {
+          this.toggleAttribute(a.attribute, Boolean(value));
+          return;
+        }
+        if (value === null || value === undefined) this.removeAttribute(a.attribute);
+        else this.setAttribute(a.attribute, String(value));
+        // The attribute may already hold this text while the reader has moved on: go back to it.
+        const wanted = value === null || value === undefined ? a.default : Number(value);
+        if (a.orbit && this.view && this.isConnected && Number.isFinite(wanted) && this.view[a.property] !== wanted) {
+          this.configure(new Set([a.attribute]));
+        }
+      },
+    });
+  }
+}

@@ -5,9 +5,9 @@
 // DISK_TEXELS_PER_CELL texels across each (chosen by measurement, README).
 
 import { createProgramInfoFromProgram, setUniforms } from 'twgl.js';
-import { DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS } from '../physics/constants.js';
-import { startProgram } from './program.js';
-import { bakeSource, vertexSource } from './shaderSource.js';
+import { DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS } from '../../physics/constants.js';
+import { startProgram } from '../program/program.js';
+import { bakeSource, vertexSource } from '../program/shaderSource.js';
 
 /** Texels per cell of the finest octave, along both axes. */
 export const DISK_TEXELS_PER_CELL = 3;

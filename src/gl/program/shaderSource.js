@@ -4,7 +4,7 @@
 
 import { preamble } from './defines.js';
 
-const files = import.meta.glob('../../shaders/*.{glsl,frag,vert}', { query: '?raw', import: 'default', eager: true });
+const files = import.meta.glob('../../../shaders/*.{glsl,frag,vert}', { query: '?raw', import: 'default', eager: true });
 
 /** The shader sources by file name ('main.frag', 'disk.glsl', …). */
 export const SHADER_FILES = Object.freeze(

@@ -7,33 +7,19 @@
 // the view renders at half resolution and refines when it stops; off screen
 // it stops rendering.
 
-import { ORBIT_LIMITS, clampOrbit, orbitOf, orbitPosition } from '../physics/orbit.js';
-import { ATTRIBUTE_TABLE, ORBIT_ATTRIBUTES, VIEW_ATTRIBUTES, parseAttributes, parseControls } from './attributes.js';
-import { createBlackHole } from './renderer.js';
+import { ORBIT_LIMITS, orbitOf, orbitPosition } from '../../physics/orbit.js';
+import { ATTRIBUTE_TABLE, ORBIT_ATTRIBUTES, VIEW_ATTRIBUTES, defineAttributeProperties, parseAttributes } from './attributes.js';
+import { createBlackHole } from '../renderer.js';
 import { READOUT_HTML, createReadout } from './readout.js';
 import { createMotionClock, tickMotionClock } from './motionClock.js';
-import { ELEMENT_STYLE } from './elementStyle.js';
-import { isMac, listenForGestures } from './gestures.js';
+import { ELEMENT_STYLE, elementStyleSheet } from './elementStyle.js';
+import { CONTROLS_METHODS, MOTION_SCALE } from './controls.js';
 
-const MOTION_SCALE = 0.5;   // resolution while the camera moves
-const REFINE_AFTER_MS = 180;
-const HINT_MS = 1500;
 const clamp = (x, lo, hi) => Math.min(hi, Math.max(lo, x));
 const propertyOf = Object.fromEntries(ATTRIBUTE_TABLE.map((a) => [a.attribute, a.property]));
 
 export function defineBlackHoleView(name = 'black-hole-view') {
   if (typeof customElements === 'undefined' || customElements.get(name)) return;
-
-  let sheet;
-  /** The element's style as one constructable stylesheet, or null where the browser has none (then an inline <style>). */
-  const elementSheet = () => {
-    if (sheet === undefined) {
-      const constructable = typeof CSSStyleSheet === 'function' && 'replaceSync' in CSSStyleSheet.prototype && 'adoptedStyleSheets' in ShadowRoot.prototype;
-      sheet = constructable ? new CSSStyleSheet() : null;
-      sheet?.replaceSync(ELEMENT_STYLE);
-    }
-    return sheet;
-  };
 
   class BlackHoleView extends HTMLElement {
     static get observedAttributes() {
@@ -46,7 +32,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       const root = this.attachShadow({ mode: 'open', delegatesFocus: true });
       // The style as a constructed sheet, shared by every view of the page: a page's
       // Content-Security-Policy that refuses inline <style> does not refuse it.
-      const sheet = elementSheet();
+      const sheet = elementStyleSheet();
       if (sheet) root.adoptedStyleSheets = [sheet];
       root.innerHTML = `${sheet ? '' : `<style>${ELEMENT_STYLE}</style>`}
         <div class="view" part="view" role="img"><canvas part="canvas"></canvas></div>
@@ -287,101 +273,9 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       if (source === 'user-interaction') this.dispatchEvent(new CustomEvent('black-hole-camera', { detail }));
       this.dispatchEvent(new CustomEvent('camera-change', { detail: { ...detail, source } }));
     }
-
-    /** A step of the reader's orbit: { azimuth, inclination } in degrees, zoom as a factor on the distance. */
-    moveCamera(change) {
-      if (!this.renderer || !this.view || this.dataset.state === 'error') return;
-      if (this.clock) this.pause(); // the reader takes over
-      const v = this.view;
-      this.view = clampOrbit({
-        distance: v.distance * (change.zoom ?? 1),
-        inclination: v.inclination + (change.inclination ?? 0),
-        azimuth: v.azimuth + (change.azimuth ?? 0),
-      });
-      if (!this.moving) this.renderer.set({ pixelRatio: this.basePixelRatio * MOTION_SCALE });
-      this.moving = true;
-      clearTimeout(this.refine);
-      this.refine = setTimeout(() => {
-        this.moving = false;
-        this.renderer?.set({ pixelRatio: this.basePixelRatio });
-        this.updateReadout();
-        this.schedule();
-      }, REFINE_AFTER_MS);
-      this.renderer.set({ camera: this.cameraFor(this.view) });
-      this.announceCamera('user-interaction');
-      this.schedule();
-    }
-
-    setLabel() {
-      const controls = this.controlsPolicy;
-      const how = controls === 'none' ? ''
-        : `; drag${controls === 'cooperative' ? ' sideways' : ''} to orbit, ${controls === 'cooperative' ? `${isMac() ? '⌘' : 'Ctrl'} + scroll` : 'scroll'} or pinch to zoom, arrow keys when focused`;
-      const label = this.getAttribute('alt') ?? this.getAttribute('aria-label') ?? `A black hole rendered live${how}`;
-      this.viewBox.setAttribute('aria-label', label);
-    }
-
-    showHint(text) {
-      this.hintBox.textContent = text;
-      this.hintBox.classList.add('shown');
-      clearTimeout(this.hintTimer);
-      this.hintTimer = setTimeout(() => this.hintBox.classList.remove('shown'), HINT_MS);
-    }
-
-    /** (Re)attaches the gesture listeners the `controls` policy asks for; 'none' attaches none. */
-    setControls() {
-      this.controlsAbort?.abort();
-      this.pointers.clear();
-      let policy;
-      try {
-        policy = parseControls(this.getAttribute('controls'));
-      } catch (error) {
-        this.fail(error);
-        policy = 'none';
-      }
-      this.controlsPolicy = policy;
-      this.viewBox.dataset.controls = policy;
-      if (policy === 'none') {
-        this.viewBox.removeAttribute('tabindex');
-        return;
-      }
-      this.viewBox.tabIndex = 0;
-      this.controlsAbort = new AbortController();
-      listenForGestures(this.viewBox, policy, this.controlsAbort.signal, {
-        pointers: this.pointers,
-        move: (change) => this.moveCamera(change),
-        hint: (text) => this.showHint(text),
-      });
-    }
   }
 
-  // Every attribute is a property too: numbers read back as numbers (the
-  // orbit's as the reader leaves them), strings as strings, booleans by presence.
-  for (const a of ATTRIBUTE_TABLE) {
-    Object.defineProperty(BlackHoleView.prototype, a.property, {
-      configurable: true,
-      enumerable: true,
-      get() {
-        if (a.type === 'boolean') return this.hasAttribute(a.attribute);
-        if (a.orbit && this.view) return this.view[a.property];
-        const text = this.getAttribute(a.attribute);
-        if (text === null) return a.default;
-        return a.type === 'number' ? Number(text) : text;
-      },
-      set(value) {
-        if (a.type === 'boolean') {
-          this.toggleAttribute(a.attribute, Boolean(value));
-          return;
-        }
-        if (value === null || value === undefined) this.removeAttribute(a.attribute);
-        else this.setAttribute(a.attribute, String(value));
-        // The attribute may already hold this text while the reader has moved on: go back to it.
-        const wanted = value === null || value === undefined ? a.default : Number(value);
-        if (a.orbit && this.view && this.isConnected && Number.isFinite(wanted) && this.view[a.property] !== wanted) {
-          this.configure(new Set([a.attribute]));
-        }
-      },
-    });
-  }
-
+  defineAttributeProperties(BlackHoleView.prototype);
+  Object.assign(BlackHoleView.prototype, CONTROLS_METHODS);
   customElements.define(name, BlackHoleView);
 }

@@ -27,3 +27,14 @@ canvas { display: block; width: 100%; height: 100%; }
 .readout dl { display: grid; grid-template-columns: auto auto; gap: 0 0.8em; margin: 0.3em 0 0; }
 .readout dd { margin: 0; text-align: right; }
 `;
+
+let sheet;
+/** The style as one constructable stylesheet shared by every view, or null where the browser has none (then an inline <style>). */
+export function elementStyleSheet() {
+  if (sheet === undefined) {
+    const constructable = typeof CSSStyleSheet === 'function' && 'replaceSync' in CSSStyleSheet.prototype && typeof ShadowRoot === 'function' && 'adoptedStyleSheets' in ShadowRoot.prototype;
+    sheet = constructable ? new CSSStyleSheet() : null;
+    sheet?.replaceSync(ELEMENT_STYLE);
+  }
+  return sheet;
+}

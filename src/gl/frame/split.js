@@ -5,7 +5,7 @@
 // the shading pass alone. Here: which scenes and browsers can split, the two
 // programs' defines, and the render targets.
 
-import { buildDefines } from './defines.js';
+import { buildDefines } from '../program/defines.js';
 
 /** Render targets of the geometry pass; GBUFFER_CROSSINGS = this − 1 disk crossings each. */
 export const GEOMETRY_TARGETS = 4;

@@ -1,0 +1,35 @@
+// A scene's plan: the programs a frame of it draws with, in the split frame's
+// three passes (and a turned camera's two, compiled the first time a camera
+// turns: frame/frame.js asks) or in one pass, and which baked textures they read.
+
+import { singlePassReason, splitDefines } from '../frame/split.js';
+import { sceneDefines } from './defines.js';
+import { raysVertexSource } from './shaderSource.js';
+
+/**
+ * { path, reason, entries, geometry?, shade?, rays?, turned?(), single?,
+ * bakedDisk, bakedGalaxy } for `scene` on a context offering `capabilities`
+ * (split.js); `entryFor(defines, vertex?)` gives the cached program entry.
+ */
+export function planScene(scene, capabilities, entryFor) {
+  const reason = singlePassReason(scene, capabilities);
+  let plan;
+  if (reason === null) {
+    const defines = splitDefines(scene, capabilities.raysBlock, capabilities.turns);
+    const geometry = entryFor(defines.geometry);
+    const shade = entryFor(defines.shade);
+    const rays = entryFor(defines.rays, raysVertexSource(defines.rays.header));
+    plan = { path: 'split', reason, geometry, shade, rays, entries: [geometry, shade, rays] };
+    let turned = null;
+    if (defines.shadeTurned) {
+      plan.turned = () => (turned ??= { shade: entryFor(defines.shadeTurned), rays: entryFor(defines.raysTurned, raysVertexSource(defines.raysTurned.header)) });
+    }
+  } else {
+    const single = entryFor(sceneDefines(scene));
+    plan = { path: 'single', reason, single, entries: [single] };
+  }
+  // Which baked textures the plan's programs read, said once rather than looked up every frame.
+  plan.bakedDisk = (plan.shade ?? plan.single).header.includes('#define DISK_TEXTURE_BAKED');
+  plan.bakedGalaxy = plan.entries.some((entry) => entry.header.includes('#define GALAXY_TEXTURE_BAKED'));
+  return plan;
+}
