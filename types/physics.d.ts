@@ -294,6 +294,10 @@ export function zamo(r: number, theta: number, spin: number): { omega: number; v
 export function keplerOmega(r: number, spin: number): number;
 /** The circular orbit's speed through the ZAMO's frame at r, in c. */
 export function circularOrbitSpeed(r: number, spin: number): number;
+/** Energy per unit rest mass of gas on the circular equatorial orbit at r (BPT 1972): 1 − E is what gas radiates by the time it gets there. */
+export function circularOrbitEnergy(r: number, spin: number): number;
+/** Proper radial distance in the disk's plane from r1 out to r2 (both outside the outer horizon), in rs. */
+export function properRadialDistance(r1: number, r2: number, spin?: number): number;
 export function visiblePhotonShell(spin: number, thetaO: number): [number, number];
 /** Bardeen's critical curve (the shadow's edge) seen from infinity at inclination θo: screen points in rs. */
 export function criticalCurve(spin: number, thetaO: number, points?: number): { alpha: number; beta: number; r: number; psi: number }[];
@@ -343,3 +347,20 @@ export function traceKerrRay(spin: number, r0: number, theta0: number, n: Readon
   Ecam: number;
   steps: number;
 };
+
+// The symmetry about the spin axis the split frame reuses (src/physics/symmetry.js).
+export interface AxialTurn { angle: number; cos: number; sin: number }
+export interface TurnedCamera { position: ReadonlyVec3; basis: { forward: ReadonlyVec3; right: ReadonlyVec3; up: ReadonlyVec3 }; velocity: ReadonlyVec3 }
+export const NO_TURN: Readonly<AxialTurn>;
+/** The turn about +y that takes camera `from` to camera `to`, or null when none does (to `tolerance`, relative). */
+export function axialTurn(from: TurnedCamera, to: TurnedCamera, tolerance?: number): AxialTurn | null;
+/** v turned about +y by `turn`. */
+export function turnAbout(v: ReadonlyVec3, turn: { cos: number; sin: number }): Vec3;
+
+// The disk's g seen from far away with the light bent (src/physics/bentShift.js).
+/** The direct image of a point of the disk plane seen from far away along `toCamera`: its b, branch and the photon's direction there. */
+export function directImage(point: ReadonlyVec3, toCamera: ReadonlyVec3): { b: number; outward: boolean; n: Vec3 };
+/** g at azimuth φ (rad) on the ring of radius r seen at `inclination` (degrees), and its parts. */
+export function bentRingShift(r: number, inclination: number, phi: number): { phi: number; b: number; g: number; gravitational: number; doppler: number };
+/** (g_max/g_min)^power on the ring of radius r, with where the extremes sit (φ in degrees). */
+export function bentBeamingContrast(r: number, inclination: number, power?: number, samples?: number): { contrast: number; max: { phi: number; g: number }; min: { phi: number; g: number } };
