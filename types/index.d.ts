@@ -87,6 +87,12 @@ export interface RendererStats {
    * 'reshade' (the stored rays as they are).
    */
   frameKind: 'march' | 'rotated' | 'reshade' | '';
+  /**
+   * GPU memory, in bytes, held by the renderer's own render targets and textures when the last frame
+   * was shown (the split frame's geometry targets, a sliced frame's offscreen picture, the baked
+   * textures); the canvas's drawing buffer and the programs are not counted.
+   */
+  bytesHeld: number;
   /** Geometry, shading and rays passes completed so far (the rays pass is skipped where no pixel needs rays). */
   geometryPasses: number;
   shadingPasses: number;

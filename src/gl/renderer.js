@@ -53,7 +53,7 @@ export function createBlackHole(canvas, options = {}) {
   // geometryPasses / shadingPasses / raysPasses: passes run so far; slices: submissions of the last frame shown.
   const stats = {
     frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false,
-    path: '', pathReason: null, frameKind: '', geometryPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
+    path: '', pathReason: null, frameKind: '', bytesHeld: 0, geometryPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
   };
   // Everything that lives on the GL context, made again after a context loss.
   let parallel;
@@ -154,7 +154,7 @@ export function createBlackHole(canvas, options = {}) {
 
   /** A frame is on the canvas. */
   function shownStats(slicesShown) {
-    Object.assign(stats, { frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown });
+    Object.assign(stats, { frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown, bytesHeld: drawer.bytes });
   }
 
   /** A whole frame now, straight to the canvas. */

@@ -5,6 +5,9 @@
 
 import { describe, expect, it } from 'vitest';
 import { usePage } from './harness.js';
+import { diskTextureSize } from '../../src/gl/textures/diskTexture.js';
+import { GALAXY_FACE_TEXELS } from '../../src/gl/textures/galaxyTexture.js';
+import { resolveScene } from '../../src/physics/scene.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 
 const FULL = { time: 4, camera: { position: orbitPosition(20, 85), fov: 45 } };
@@ -61,6 +64,18 @@ describe('the split frame', () => {
     expect(result.rays.during).toBeGreaterThan(0);
     expect(result.rays.after - result.rays.during).toBeLessThanOrEqual(3);
     expect(result.rays.antialiased).toBe(5);
+  });
+
+  it('says how much GPU memory it holds: the geometry targets, the baked textures', async () => {
+    const [w, h] = [64, 36];
+    const result = await context.page.evaluate((width, height, o) => window.bytesHeld(width, height, o), w, h, FULL);
+    const disk = diskTextureSize(resolveScene(FULL).diskShape, result.maxTextureSize);
+    const textures = disk.width * disk.height * 4 + 6 * GALAXY_FACE_TEXELS ** 2 * 4; // both RGBA8
+    // Four RGBA32F targets, and the RG32F directions where the browser draws to five buffers.
+    const perPixel = 4 * 16 + (result.drawBuffers >= 5 ? 8 : 0);
+    expect(result.split).toBe(w * h * perPixel + textures);
+    expect(result.doubled).toBe(4 * w * h * perPixel + textures);
+    expect(result.single).toBe(textures); // one pass: no geometry targets
   });
 
   it('falls back to the single pass without EXT_color_buffer_float, with the same picture', async () => {

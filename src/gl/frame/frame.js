@@ -147,6 +147,10 @@ export function createFrameDrawer(gl, stats) {
     get capabilities() {
       return capabilities;
     },
+    /** GPU memory held by what this draws with: the geometry targets, the sliced frame's picture, the baked textures. */
+    get bytes() {
+      return geometryTargets.bytes + frameTarget.bytes + diskNoise.bytes + galaxyDust.bytes;
+    },
     prepare,
     /** Every pass of `frame`, whole, straight to the canvas (a sliced frame under way is dropped). */
     drawWhole(frame) {

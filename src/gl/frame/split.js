@@ -106,6 +106,10 @@ export function createGeometryTargets(gl, turns = false) {
     get framebuffer() {
       return framebuffer;
     },
+    /** GPU memory the targets hold: 16 bytes a pixel for each RGBA32F one, 8 for the RG32F direction target. */
+    get bytes() {
+      return width * height * (16 * Math.min(textures.length, GEOMETRY_TARGETS) + 8 * Math.max(0, textures.length - GEOMETRY_TARGETS));
+    },
     /** { uGeometry0 … uGeometry3 (… uGeometry4) } for setUniforms. */
     get uniforms() {
       return Object.fromEntries(textures.map((texture, i) => [`uGeometry${i}`, texture]));

@@ -34,6 +34,10 @@ export function createFrameTarget(gl) {
       gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     },
+    /** GPU memory the picture holds (RGBA8), while it is allocated. */
+    get bytes() {
+      return target ? target.width * target.height * 4 : 0;
+    },
     dispose: free,
   };
 }

@@ -71,6 +71,10 @@ export function createDiskTexture(gl, drawTriangle, texelsPerCell = DISK_TEXELS_
     get bakes() {
       return bakes;
     },
+    /** GPU memory the texture holds (RGBA8). */
+    get bytes() {
+      return texture ? size.width * size.height * 4 : 0;
+    },
     dispose() {
       if (program) gl.deleteProgram(program);
       if (texture) gl.deleteTexture(texture);

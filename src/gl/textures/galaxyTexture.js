@@ -45,6 +45,10 @@ export function createGalaxyTexture(gl, drawTriangle, size = GALAXY_FACE_TEXELS)
     get bakes() {
       return bakes;
     },
+    /** GPU memory the cube map holds (six RGBA8 faces). */
+    get bytes() {
+      return texture ? 6 * size * size * 4 : 0;
+    },
     dispose() {
       if (texture) gl.deleteTexture(texture);
       texture = null;
