@@ -144,7 +144,7 @@ export interface Camera {
 export const CAMERA_MODELS: readonly CameraModel[];
 export const CAMERA_DEFAULTS: Readonly<{ position: ReadonlyVec3; target: ReadonlyVec3; up: ReadonlyVec3; fov: number }>;
 export function cameraBasis(camera: Camera): { forward: Vec3; right: Vec3; up: Vec3 };
-export type CameraMotion = 'static' | 'orbit' | 'orbit-retrograde' | 'fall';
+export type CameraMotion = 'static' | 'orbit' | 'orbit-retrograde' | 'fall' | 'drop';
 /** A camera that may move (the renderer's and the CPU twin's). */
 export interface MovingCamera extends Camera {
   /** β measured by the static observer at the camera, |β| < 1. */
@@ -157,6 +157,8 @@ export function cameraRay(camera: MovingCamera, width: number, height: number, p
 export const CAMERA_MOTIONS: readonly CameraMotion[];
 export function motionVelocity(motion: CameraMotion, position: ReadonlyVec3): Vec3;
 export function fallSpeed(r: number): number;
+/** Speed at r of a fall from rest at r0, as the static observer at r measures it. */
+export function dropSpeed(r: number, r0: number): number;
 export function checkVelocity(velocity: ReadonlyVec3): ReadonlyVec3;
 export function aberrateToStatic(n: ReadonlyVec3, velocity: ReadonlyVec3): Vec3;
 export function observerShift(n: ReadonlyVec3, velocity: ReadonlyVec3): number;

@@ -176,7 +176,7 @@ button.addEventListener('click', () => measure(button));
 mountWhenVisible(document.getElementById('figure-cost-plot'), costFigure, () => measure(button));
 
 // The moving camera's view: each button sets the motion and its start, then plays it.
-const MOTION_STARTS = { fall: { motion: 'fall', distance: 20, inclination: 84 }, orbit: { motion: 'orbit', distance: 3, inclination: 85 } };
+const MOTION_STARTS = { fall: { motion: 'fall', distance: 20, inclination: 84 }, drop: { motion: 'drop', distance: 20, inclination: 84 }, orbit: { motion: 'orbit', distance: 3, inclination: 85 } };
 const motionView = document.getElementById('motion-view');
 document.getElementById('motion-controls').addEventListener('click', (event) => {
   const choice = event.target.closest('button')?.dataset.motion;

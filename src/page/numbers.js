@@ -6,7 +6,7 @@ import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/cons
 import { bentBeamingContrast } from '../physics/bentShift.js';
 import { beamingContrast, dopplerSwingInclination, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
-import { fallSpeed, fallingShadowAtHorizon, motionVelocity, movingShadowCircle, movingShadowRadius } from '../physics/motion.js';
+import { dropSpeed, fallSpeed, fallingShadowAtHorizon, motionVelocity, movingShadowCircle, movingShadowRadius } from '../physics/motion.js';
 import { coordinateExcess, coordinateExcessPeak } from '../../figures/shadowSizeData.js';
 import { orbitalSpeed } from '../physics/redshift.js';
 import { circularOrbitEnergy, circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii, properRadialDistance } from '../physics/kerr.js';
@@ -78,6 +78,7 @@ export const NUMBERS = {
   'flat-curved-deflection': once(() => (flatAndCurved().deflection * DEG).toFixed(0)),
   'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),
   'fall-speed-20': () => fallSpeed(HERO_R0).toFixed(2),
+  'drop-speed-3': () => dropSpeed(DISK_DEFAULTS.inner, HERO_R0).toFixed(2),
   'fall-shadow-3-rest': () => (shadowAngularRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),
   'fall-shadow-3': () => (fallingShadow(DISK_DEFAULTS.inner) * DEG).toFixed(0),
   'fall-shadow-12-rest': () => (shadowAngularRadius(1.2) * DEG).toFixed(0),

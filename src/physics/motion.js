@@ -15,8 +15,12 @@ import { B_CRIT, MASS, R_HORIZON, R_PHOTON } from './constants.js';
 import { orbitalSpeed } from './orbit.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, scale } from './vec3.js';
 
-/** Named motions: 'static' (hovering), circular geodesic orbits either way round +y, and radial free fall from rest at infinity. */
-export const CAMERA_MOTIONS = Object.freeze(['static', 'orbit', 'orbit-retrograde', 'fall']);
+/**
+ * Named motions: 'static' (hovering), circular geodesic orbits either way
+ * round +y, radial free fall from rest at infinity ('fall'), and radial free
+ * fall from rest at the camera's own radius ('drop').
+ */
+export const CAMERA_MOTIONS = Object.freeze(['static', 'orbit', 'orbit-retrograde', 'fall', 'drop']);
 
 const AXIS = [0, 1, 0];
 
@@ -24,9 +28,20 @@ const AXIS = [0, 1, 0];
 export const fallSpeed = (r) => Math.sqrt(R_HORIZON / r);
 
 /**
+ * Speed at radius r of a fall from rest at r0 (energy E = √(1 − rs/r0) per
+ * unit mass), as the static observer there measures it:
+ * v = √(1 − (1 − rs/r)/E²) = √((rs/r − rs/r0)/(1 − rs/r0)); fallSpeed as r0 → ∞.
+ */
+export function dropSpeed(r, r0) {
+  if (!(r0 > R_HORIZON && r > R_HORIZON && r <= r0)) throw new RangeError(`dropSpeed: needs rs < r ≤ r0, got r = ${r}, r0 = ${r0}`);
+  return Math.sqrt(Math.max(0, R_HORIZON / r - R_HORIZON / r0) / (1 - R_HORIZON / r0));
+}
+
+/**
  * β of a named motion at `position`: 'orbit' moves along ŷ × r̂ (as the disk's
  * gas does) at √(M/(r0 − 2M)), only outside the photon sphere and off the
- * axis; 'orbit-retrograde' the other way; 'fall' inwards at √(rs/r0).
+ * axis; 'orbit-retrograde' the other way; 'fall' inwards at √(rs/r0);
+ * 'drop' at rest: it starts its fall from there (motionPath runs it).
  */
 export function motionVelocity(motion, position) {
   if (!CAMERA_MOTIONS.includes(motion)) {
@@ -34,7 +49,7 @@ export function motionVelocity(motion, position) {
   }
   const r0 = length(position);
   if (!(r0 > R_HORIZON)) throw new RangeError(`camera.motion: the camera at r = ${r0} is not outside the horizon`);
-  if (motion === 'static') return [0, 0, 0];
+  if (motion === 'static' || motion === 'drop') return [0, 0, 0];
   const rhat = scale(position, 1 / r0);
   if (motion === 'fall') return scale(rhat, -fallSpeed(r0));
   if (!(r0 > R_PHOTON)) {
@@ -129,12 +144,19 @@ export const fallingShadowAtHorizon = () => 2 * Math.atan(R_HORIZON / B_CRIT);
  * start whose velocity there is motionVelocity's, at the angular speed
  * Ω = √(M/r³) seen from far away (τ is then the far observer's time);
  * 'fall' drops radially, r(τ) = (r0^{3/2} − (3/2)√rs τ)^{2/3} in the
- * camera's own time (dr/dτ = −√(rs/r)), until `floor`. Returns
+ * camera's own time (dr/dτ = −√(rs/r)), until `floor`; 'drop' falls from
+ * rest at r0 on the cycloid r = (r0/2)(1 + cos η), τ = √(r0³/(4 rs)) (η + sin η)
+ * (dr/dτ = −√(rs/r − rs/r0)), also in the camera's own time, until `floor`. Returns
  * { position, velocity (β, as motionVelocity would measure it there), done }.
  */
 export function motionPath(motion, start, tau, floor = 1.05) {
   const r0 = length(start);
   if (motion === 'static') return { position: [...start], velocity: [0, 0, 0], done: false };
+  if (motion === 'drop') {
+    const r = Math.max(floor, dropRadius(r0, tau));
+    const position = scale(start, r / r0);
+    return { position, velocity: scale(normalize(start), -dropSpeed(r, r0)), done: r <= floor };
+  }
   if (motion === 'fall') {
     const base = r0 ** 1.5 - 1.5 * Math.sqrt(R_HORIZON) * tau;
     const r = base > 0 ? Math.max(floor, base ** (2 / 3)) : floor;
@@ -149,4 +171,18 @@ export function motionPath(motion, start, tau, floor = 1.05) {
   const position = addScaled(scale(rhat, r0 * Math.cos(angle)), tangent, r0 * Math.sin(angle));
   const along = addScaled(scale(rhat, -Math.sin(angle)), tangent, Math.cos(angle));
   return { position, velocity: scale(along, speed), done: false };
+}
+
+/** The radius after proper time τ of a fall from rest at r0: η from η + sin η = τ/√(r0³/(4 rs)) by bisection (monotonic on [0, π]). */
+function dropRadius(r0, tau) {
+  const target = tau / Math.sqrt(r0 ** 3 / (4 * R_HORIZON));
+  if (!(target > 0)) return r0;
+  if (target >= Math.PI) return 0;
+  let [lo, hi] = [0, Math.PI];
+  for (let i = 0; i < 80; i++) {
+    const mid = (lo + hi) / 2;
+    if (mid + Math.sin(mid) < target) lo = mid;
+    else hi = mid;
+  }
+  return (r0 / 2) * (1 + Math.cos((lo + hi) / 2));
 }

@@ -72,6 +72,10 @@ describe('the page’s figures', () => {
       await page.click('#motion-controls [data-motion="fall"]');
       await page.waitForFunction(() => document.getElementById('motion-view').distance < 19.9, {});
       expect(await page.$eval('#motion-view', (el) => [el.playing, el.getAttribute('motion'), el.renderer.stats.programKey.includes('+moving')])).toEqual([true, 'fall', true]);
+      // The drop from rest at r = 20: it starts at rest, and plays inwards.
+      await page.click('#motion-controls [data-motion="drop"]');
+      await page.waitForFunction(() => document.getElementById('motion-view').distance < 19.99, {});
+      expect(await page.$eval('#motion-view', (el) => [el.playing, el.getAttribute('motion')])).toEqual([true, 'drop']);
       await page.click('#motion-controls [data-motion="pause"]');
       expect(await page.$eval('#motion-view', (el) => el.playing)).toBe(false);
       expect(problems).toEqual([]);

@@ -158,6 +158,8 @@ describe('the numbers the article quotes', () => {
     expect(NUMBERS['contrast-map'](state)).toBe('20.3');
     expect(NUMBERS['contrast-map-bolometric'](state)).toBe('55');
     expect(NUMBERS['contrast-edge-on-bent-offset'](state)).toBe('29');
+    // A drop from rest at 20 passes the ISCO at √((1/3 − 1/20)/(1 − 1/20)).
+    expect(NUMBERS['drop-speed-3'](state)).toBe(Math.sqrt((1 / 3 - 1 / 20) / (1 - 1 / 20)).toFixed(2));
     expect(NUMBERS['peak-radius'](state)).toBe(((49 / 36) * DISK_DEFAULTS.inner).toFixed(1));
     expect(NUMBERS['map-inclination']({ inclination: 45 })).toBe('45');
     expect(NUMBERS['bc-over-horizon'](state)).toBe(((3 * Math.sqrt(3)) / 2).toFixed(1));

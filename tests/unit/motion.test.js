@@ -7,7 +7,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { cameraRay, coordinateToLocal, localToCoordinate } from '../../src/physics/camera.js';
-import { aberrateToStatic, motionPath, motionVelocity, movingShadowCircle, movingShadowRadius, observerShift } from '../../src/physics/motion.js';
+import { aberrateToStatic, dropSpeed, fallSpeed, motionPath, motionVelocity, movingShadowCircle, movingShadowRadius, observerShift } from '../../src/physics/motion.js';
 import { exactFate, impactParameter } from '../../src/physics/integrator.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 import { diskRedshift } from '../../src/physics/redshift.js';
@@ -136,6 +136,32 @@ describe('a moving camera', () => {
     const end = motionPath('fall', fallStart, (2 / 3) * 20 ** 1.5);
     expect(end.done).toBe(true);
     expect(length(end.position)).toBe(1.05);
+  });
+
+  it('drops from rest at its own radius: dr/dτ = −√(rs/r − rs/r0), its energy E = √(1 − rs/r0) kept, the floor at τ short of π r0^{3/2}/2', () => {
+    const r0 = 20;
+    const start = orbitPosition(r0, 84);
+    expect(motionVelocity('drop', start)).toEqual([0, 0, 0]); // at rest where it starts
+    expect(motionPath('drop', start, 0).position.map((c, i) => c - start[i]).every((d) => Math.abs(d) < 1e-12)).toBe(true);
+    const E = Math.sqrt(1 - 1 / r0);
+    const r = (t) => length(motionPath('drop', start, t).position);
+    for (const tau of [5, 40, 100, 130]) {
+      const h = 1e-4;
+      expect((r(tau + h) - r(tau - h)) / (2 * h)).toBeCloseTo(-Math.sqrt(1 / r(tau) - 1 / r0), 6);
+      // The static observer's speed and the conserved energy: γ √(1 − rs/r) = E.
+      const v = length(motionPath('drop', start, tau).velocity);
+      expect(v).toBeCloseTo(dropSpeed(r(tau), r0), 12);
+      expect(Math.sqrt(1 - 1 / r(tau)) / Math.sqrt(1 - v * v)).toBeCloseTo(E, 12);
+      // Along the camera's own direction, inwards.
+      const along = normalize(motionPath('drop', start, tau).velocity);
+      normalize(start).forEach((c, i) => expect(along[i]).toBeCloseTo(-c, 12));
+    }
+    // Far out it is the fall from infinity; it reaches the floor before the centre's τ = π r0^{3/2}/2.
+    expect(dropSpeed(3, 1e12)).toBeCloseTo(fallSpeed(3), 10);
+    const end = motionPath('drop', start, (Math.PI / 2) * r0 ** 1.5);
+    expect(end.done).toBe(true);
+    expect(length(end.position)).toBeCloseTo(1.05, 12);
+    expect(() => dropSpeed(0.9, 20)).toThrow(/rs < r ≤ r0/);
   });
 });
 

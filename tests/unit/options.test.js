@@ -35,7 +35,7 @@ describe('renderer options', () => {
     [{ colour: 'red' }, /options: unknown option "colour"/],
     [{ camera: { velocity: [0.8, 0.8, 0] } }, /camera.velocity: \|β\| must be below 1/],
     [{ camera: { velocity: [0, NaN, 0] } }, /camera.velocity: expected three finite numbers/],
-    [{ camera: { motion: 'warp' } }, /camera.motion: unknown motion "warp"; expected one of 'static', 'orbit', 'orbit-retrograde', 'fall'/],
+    [{ camera: { motion: 'warp' } }, /camera.motion: unknown motion "warp"; expected one of 'static', 'orbit', 'orbit-retrograde', 'fall', 'drop'/],
     [{ camera: { motion: 'orbit', position: [0, 0, 1.4] } }, /no circular orbit at r = 1.4/],
     [{ camera: { motion: 'orbit', position: [0, 20, 0], up: [0, 0, 1] } }, /axis/],
     [{ camera: { motion: 'fall', velocity: [0, 0, -0.1] } }, /camera.velocity or camera.motion, not both/],

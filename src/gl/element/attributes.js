@@ -28,7 +28,7 @@ export const ATTRIBUTE_TABLE = Object.freeze([
   { attribute: 'azimuth', property: 'azimuth', type: 'number', default: ORBIT_DEFAULTS.azimuth, orbit: true, description: 'Camera angle about the axis in degrees. The property follows the reader’s orbit.' },
   { attribute: 'fov', property: 'fov', type: 'number', default: CAMERA_DEFAULTS.fov, description: 'Vertical field of view in degrees, in (0, 180).' },
   { attribute: 'quality', property: 'quality', type: 'string', default: DEFAULT_OPTIONS.quality, values: PRESET_NAMES, description: 'Quality preset.' },
-  { attribute: 'motion', property: 'motion', type: 'string', default: 'static', values: CAMERA_MOTIONS, description: 'How the camera moves: hovering (static), on a circular orbit either way, or falling in; play() runs it along its path.' },
+  { attribute: 'motion', property: 'motion', type: 'string', default: 'static', values: CAMERA_MOTIONS, description: 'How the camera moves: hovering (static), on a circular orbit either way, falling in from far away (fall) or from rest where it is (drop); play() runs it along its path.' },
   { attribute: 'time-scale', property: 'timeScale', type: 'number', default: 1, description: 'How fast play() runs the camera along its path, relative to the disk’s own clock.' },
   { attribute: 'camera-model', property: 'cameraModel', type: 'string', default: null, values: CAMERA_MODELS, description: 'Camera model; unset: the preset’s own (static, except for seed), and the ZAMO with a spin.' },
   { attribute: 'spin', property: 'spin', type: 'number', default: DEFAULT_OPTIONS.spin, description: 'The hole’s spin a/M in (−1, 1); negative: it turns against the disk. 0 is a hole at rest (and compiles none of the Kerr code).' },
