@@ -16,9 +16,11 @@ const COLORS = { 1.2: '#ff8a5c', 3: '#ffd27a', 20: '#7cc7ff' };
 
 export function mount(element) {
   const data = shadowMotionCurves();
-  const svg = svgEl('svg', { viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-labelledby': 'shadow-motion-title', class: 'figure-svg shadow-motion' });
-  svgEl('title', { id: 'shadow-motion-title' }, svg).textContent =
-    `Shadow radius against speed towards the hole: ${Object.entries(data).map(([r0, d]) => `from r0 = ${r0}, ${d.rest.toFixed(1)}° hovering and ${d.fall.degrees.toFixed(1)}° falling at ${d.fall.beta.toFixed(2)} c`).join('; ')}`;
+  // One SVG for both panels, the lower one moved down by a panel's height: two SVGs would sit on
+  // two line boxes, and the gap between them would follow the page's font metrics.
+  const svg = svgEl('svg', { viewBox: `0 0 ${W} ${2 * H}`, role: 'img', 'aria-labelledby': 'shadow-motion-title', class: 'figure-svg shadow-motion' });
+  const title = svgEl('title', { id: 'shadow-motion-title' }, svg);
+  const upper = `Shadow radius against speed towards the hole: ${Object.entries(data).map(([r0, d]) => `from r0 = ${r0}, ${d.rest.toFixed(1)}° hovering and ${d.fall.degrees.toFixed(1)}° falling at ${d.fall.beta.toFixed(2)} c`).join('; ')}`;
   const x = (beta) => M.left + ((beta + 1) / 2) * (W - M.left - M.right);
   const y = (deg) => H - M.bottom - (deg / 180) * (H - M.top - M.bottom);
   const axes = svgEl('g', { class: 'axes' }, svg);
@@ -38,8 +40,9 @@ export function mount(element) {
     svgEl('circle', { cx: x(d.fall.beta), cy: y(d.fall.degrees), r: 4.5, fill: COLORS[r0] }, svg);
     svgEl('tspan', { x: W - M.right - 8, dy: '1.3em', fill: COLORS[r0] }, legend).textContent = `r₀ = ${r0}`;
   }
-  const along = alongPanel(shadowAlongFall());
-  element.replaceChildren(svg, along.svg);
+  const along = alongPanel(shadowAlongFall(), svgEl('g', { class: 'shadow-along', transform: `translate(0, ${H})` }, svg));
+  title.textContent = `${upper}. Below: ${along.description}`;
+  element.replaceChildren(svg);
   return {
     update() {}, // fixed: the physics alone
     destroy() {
@@ -51,12 +54,10 @@ export function mount(element) {
 
 const ALONG_COLORS = { hovering: '#c9a3ff', falling: '#ffd27a' };
 
-/** The second panel: the shadow's radius against r, hovering and falling, down to the horizon. */
-function alongPanel(data) {
-  const svg = svgEl('svg', { viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-labelledby': 'shadow-along-title', class: 'figure-svg shadow-along' });
+/** The second panel, drawn into `svg` (a group moved below the first): the shadow's radius against r, hovering and falling, down to the horizon. */
+function alongPanel(data, svg) {
   const at = (curve, r) => curve.reduce((a, p) => (Math.abs(p.r - r) < Math.abs(a.r - r) ? p : a)).degrees;
-  svgEl('title', { id: 'shadow-along-title' }, svg).textContent =
-    `Shadow radius along the fall, against the radius: hovering ${at(data.hovering, 1.5).toFixed(0)}° at 1.5 rs, tending to 180° at the horizon; ` +
+  const description = `the shadow's radius along the fall, against the radius: hovering ${at(data.hovering, 1.5).toFixed(0)}° at 1.5 rs, tending to 180° at the horizon; ` +
     `falling from rest far away ${at(data.falling, 1.5).toFixed(1)}° at 1.5 rs, tending to ${data.horizon.toFixed(1)}° at the horizon`;
   const x = logScale(1, ALONG_RANGE.max, W - M.right, M.left); // the fall runs left to right, inwards
   const y = (deg) => H - M.bottom - (deg / 180) * (H - M.top - M.bottom);
@@ -77,5 +78,5 @@ function alongPanel(data) {
     svgEl('path', { d: pathData(data[kind].map((p) => [x(p.r), y(p.degrees)])), class: 'curve', stroke: ALONG_COLORS[kind], 'data-camera': kind }, svg);
     svgEl('tspan', { x: M.left + 8, dy: '1.3em', fill: ALONG_COLORS[kind] }, legend).textContent = kind === 'hovering' ? 'hovering' : 'falling from rest far away';
   }
-  return { svg, data };
+  return { data, description };
 }

@@ -85,7 +85,7 @@ describe('the article’s accessibility', () => {
         expect(view.message).toMatch(/WebGL2 is not available/);
       }
       // The SVG figures are drawn from the CPU physics and still follow their controls.
-      // Every figure body holds its drawing (one SVG, or two panels), none of them empty.
+      // Every figure body holds its drawing, none of them empty.
       const figures = await page.evaluate(() => [...document.querySelectorAll('figure .figure-body')].map((body) => [...body.querySelectorAll('svg')].map((svg) => svg.outerHTML).join('')));
       expect(figures.filter((svg) => svg === '')).toEqual([]);
       expect(figures.length).toBeGreaterThanOrEqual(12);
