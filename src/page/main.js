@@ -85,10 +85,13 @@ function announceDrawn(elements) {
  * here, by scrolling as far as the figure grew.
  */
 const ANCHORS_ITSELF = typeof CSS !== 'undefined' && CSS.supports?.('overflow-anchor', 'auto');
-function keepReadingPlace(before, after) {
-  if (ANCHORS_ITSELF || before.top >= 0) return;
-  const grown = after.height - before.height;
-  if (grown !== 0) window.scrollBy(0, grown);
+function keepingReadingPlace(element, change) {
+  if (ANCHORS_ITSELF) return change(); // no layout read where the browser anchors itself
+  const before = element.getBoundingClientRect();
+  const result = change();
+  const grown = element.getBoundingClientRect().height - before.height;
+  if (before.top < 0 && grown !== 0) window.scrollBy(0, grown);
+  return result;
 }
 
 /**
@@ -109,10 +112,8 @@ function mountWhenVisible(element, module, then) {
   const mount = () => {
     if (figure) return;
     const start = performance.now();
-    const before = element.getBoundingClientRect();
-    figure = module.mount(element, state);
+    figure = keepingReadingPlace(element, () => module.mount(element, state));
     performance.measure(`mount ${element.id}`, { start }); // what the note reports; nothing asserts on it
-    keepReadingPlace(before, element.getBoundingClientRect());
     mounted.push({ element, figure });
     scaleSvgText(element);
     announceDrawn([element]);

@@ -10,10 +10,11 @@
 // with the one parameter that runs b from 0 up to the tangential ray's
 // b_t = r/√(1 − 1/r) and back down towards bc, so ψ's image is found by bisection.
 
+import { localToCoordinate } from './camera.js';
 import { B_CRIT, DISK_AXIS, R_HORIZON } from './constants.js';
 import { sweep, turningRoots } from './exact.js';
-import { orbitalSpeed } from './orbit.js';
 import { towardsCamera } from './diskShift.js';
+import { diskRedshiftParts } from './redshift.js';
 import { addScaled, cross, dot, length, normalize, scale } from './vec3.js';
 
 /** The angle swept on the way to infinity from radius r by the ray of parameter s ∈ [0, 2] (see above). */
@@ -59,18 +60,14 @@ export function directImage(point, toCamera) {
 
 /**
  * g at azimuth φ on the ring of radius r seen from far away at `inclination`
- * (degrees from the disk's axis), the light's path bent: the gravitational
- * factor √(1 − 1/r) and the Doppler factor 1/[γ(1 − β φ̂·n̂)] with n̂ the
- * photon's direction as it leaves the gas (redshift.js's formula).
+ * (degrees from the disk's axis), the light's path bent: the renderer's own
+ * formula (redshift.js's diskRedshiftParts) for the traced ray that leaves
+ * the gas against n̂, the photon's direction there.
  */
 export function bentRingShift(r, inclination, phi) {
   const point = [r * Math.cos(phi), 0, r * Math.sin(phi)];
   const { n, b } = directImage(point, towardsCamera(inclination));
-  const beta = orbitalSpeed(r);
-  const gamma = 1 / Math.sqrt(1 - beta * beta);
-  const phiHat = normalize(cross(DISK_AXIS, point));
-  const gravitational = Math.sqrt(1 - R_HORIZON / r);
-  const doppler = 1 / (gamma * (1 - beta * dot(phiHat, n)));
+  const { gravitational, doppler } = diskRedshiftParts(point, localToCoordinate(point, scale(n, -1)));
   return { phi, b, g: gravitational * doppler, gravitational, doppler };
 }
 

@@ -34,6 +34,7 @@
 
 import { MASS } from './constants.js';
 import { boyerLindquist, keplerOmega, kerrHorizons, kerrMetricFunctions, kerrPhotonOrbitRadii, toTetrad, zamo, zamoAxes } from './kerr.js';
+import { turnAboutY } from './vec3.js';
 
 const M = MASS;
 
@@ -147,11 +148,7 @@ export function kerrLand(s, h, k, index, rate, iterations = 1) {
 }
 
 /** v turned by φ about ŷ in the sense of growing φ (x̂ towards −ẑ). */
-export function turnAboutAxis([x, y, z], phi) {
-  const c = Math.cos(phi);
-  const sn = Math.sin(phi);
-  return [c * x + sn * z, y, c * z - sn * x];
-}
+export const turnAboutAxis = (v, phi) => turnAboutY(v, Math.cos(phi), Math.sin(phi));
 
 /**
  * g = ν_camera/ν_gas for gas on the circular orbit at BL radius r, as the

@@ -10,10 +10,10 @@
 // the disk's plane): exact, for Schwarzschild and Kerr alike. A velocity that
 // does not turn with the camera breaks the symmetry: no turn, march again.
 
-import { cross, dot, length } from './vec3.js';
+import { cross, dot, length, turnAboutY } from './vec3.js';
 
-/** v turned by the angle whose cosine and sine are `turn`'s about +y: (x cos + z sin, y, −x sin + z cos). */
-export const turnAbout = (v, { cos, sin }) => [v[0] * cos + v[2] * sin, v[1], -v[0] * sin + v[2] * cos];
+/** v turned about +y by `turn` (its cosine and sine). */
+export const turnAbout = (v, { cos, sin }) => turnAboutY(v, cos, sin);
 
 /** No turn. */
 export const NO_TURN = Object.freeze({ angle: 0, cos: 1, sin: 0 });

@@ -29,5 +29,8 @@ export function normalize(a) {
 }
 
 /** True when every component is a finite number. */
+/** v turned about ŷ by the angle of cosine c and sine s, x̂ towards −ẑ: (c x + s z, y, c z − s x). */
+export const turnAboutY = ([x, y, z], c, s) => [c * x + s * z, y, c * z - s * x];
+
 export const isFiniteVec3 = (a) =>
   Array.isArray(a) && a.length === 3 && a.every((x) => typeof x === 'number' && Number.isFinite(x));

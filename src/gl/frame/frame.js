@@ -68,18 +68,30 @@ export function createFrameDrawer(gl, stats) {
     if (plan.path !== 'split') return { plan, uniforms, geometry: null, camera, kind: 'march', entries: plan.entries, width, height };
     if (geometryTargets.ensure(width, height)) geometryKey = null;
     const key = JSON.stringify([plan.geometry.header, width, height, ...geometryInputs]);
-    let turn = key === geometryKey ? axialTurn(geometryCamera, camera) : null;
-    // A turn needs the direction target and its two programs, compiled the first time (till then: marched).
-    const turned = turn !== null && turn.angle !== 0 ? plan.turned?.() : null;
-    if (turn !== null && turn.angle !== 0 && !(turned && turnedReady(turned))) turn = null;
-    // A turned camera that has come to rest is marched once more, so that its frames
-    // re-shade with the sky's light cached again instead of looking it up every frame.
-    if (turn !== null && turn.angle !== 0 && lastCamera !== null && axialTurn(lastCamera, camera)?.angle === 0) turn = null;
-    lastCamera = camera;
+    const { turn, programs } = keptTurn(key, plan, camera);
     Object.assign(uniforms, geometryTargets.uniforms, { uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin] });
     const kind = turn === null ? 'march' : turn.angle === 0 ? 'reshade' : 'rotated';
-    const { shade, rays } = kind === 'rotated' ? turned : plan;
-    return { plan, uniforms, geometry: turn === null ? key : null, camera, kind, shade, rays, entries: [...plan.entries, ...(kind === 'rotated' ? [shade, rays] : [])], width, height };
+    const { shade, rays } = programs;
+    return { plan, uniforms, geometry: turn === null ? key : null, camera, kind, shade, rays, entries: [...new Set([...plan.entries, shade, rays])], width, height };
+  }
+
+  /**
+   * The turn that takes the camera the stored geometry was marched for to
+   * `camera` (NO_TURN's angle, 0, for the same camera), or null: march. A turn
+   * needs the direction target and its two programs, compiled the first time
+   * (till then, marched); a turned camera that has come to rest is marched
+   * once more, so that its frames re-shade with the sky's light cached again
+   * instead of looking it up every frame. `programs`: the shade and rays
+   * programs the frame draws with.
+   */
+  function keptTurn(key, plan, camera) {
+    const resting = lastCamera !== null && axialTurn(lastCamera, camera)?.angle === 0;
+    lastCamera = camera;
+    const turn = key === geometryKey ? axialTurn(geometryCamera, camera) : null;
+    if (turn === null || turn.angle === 0) return { turn, programs: plan };
+    const turned = plan.turned?.();
+    if (!turned || !turnedReady(turned) || resting) return { turn: null, programs: plan };
+    return { turn, programs: turned };
   }
 
   /** Whether a turned camera's programs have compiled; one that failed is an error like any program's. */
