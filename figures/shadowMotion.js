@@ -13,6 +13,22 @@ const W = 560;
 const H = 320;
 const M = { left: 56, right: 16, top: 16, bottom: 44 };
 const COLORS = { 1.2: '#ff8a5c', 3: '#ffd27a', 20: '#7cc7ff' };
+/** Both panels' vertical scale: the shadow's radius, 0° to 180°. */
+const y = (deg) => H - M.bottom - (deg / 180) * (H - M.top - M.bottom);
+
+/** A panel's axes in `parent`: the radius's grid up the side, `ticks` at x(t) along the bottom labelled `label(t)`, and `title` under them. */
+function drawAxes(parent, x, ticks, label, title) {
+  const axes = svgEl('g', { class: 'axes' }, parent);
+  for (const d of [0, 45, 90, 135, 180]) {
+    svgEl('line', { x1: M.left, x2: W - M.right, y1: y(d), y2: y(d), class: 'grid' }, axes);
+    svgEl('text', { x: M.left - 8, y: y(d) + 4, 'text-anchor': 'end' }, axes).textContent = `${d}°`;
+  }
+  for (const t of ticks) {
+    svgEl('line', { x1: x(t), x2: x(t), y1: M.top, y2: H - M.bottom, class: 'grid' }, axes);
+    svgEl('text', { x: x(t), y: H - M.bottom + 16, 'text-anchor': 'middle' }, axes).textContent = label(t);
+  }
+  svgEl('text', { x: (M.left + W - M.right) / 2, y: H - 8, 'text-anchor': 'middle' }, axes).textContent = title;
+}
 
 export function mount(element) {
   const data = shadowMotionCurves();
@@ -22,17 +38,7 @@ export function mount(element) {
   const title = svgEl('title', { id: 'shadow-motion-title' }, svg);
   const upper = `Shadow radius against speed towards the hole: ${Object.entries(data).map(([r0, d]) => `from r0 = ${r0}, ${d.rest.toFixed(1)}° hovering and ${d.fall.degrees.toFixed(1)}° falling at ${d.fall.beta.toFixed(2)} c`).join('; ')}`;
   const x = (beta) => M.left + ((beta + 1) / 2) * (W - M.left - M.right);
-  const y = (deg) => H - M.bottom - (deg / 180) * (H - M.top - M.bottom);
-  const axes = svgEl('g', { class: 'axes' }, svg);
-  for (const d of [0, 45, 90, 135, 180]) {
-    svgEl('line', { x1: M.left, x2: W - M.right, y1: y(d), y2: y(d), class: 'grid' }, axes);
-    svgEl('text', { x: M.left - 8, y: y(d) + 4, 'text-anchor': 'end' }, axes).textContent = `${d}°`;
-  }
-  for (const b of [-1, -0.5, 0, 0.5, 1]) {
-    svgEl('line', { x1: x(b), x2: x(b), y1: M.top, y2: H - M.bottom, class: 'grid' }, axes);
-    svgEl('text', { x: x(b), y: H - M.bottom + 16, 'text-anchor': 'middle' }, axes).textContent = b.toFixed(1);
-  }
-  svgEl('text', { x: (M.left + W - M.right) / 2, y: H - 8, 'text-anchor': 'middle' }, axes).textContent = 'speed towards the hole, β (away < 0 < towards)';
+  drawAxes(svg, x, [-1, -0.5, 0, 0.5, 1], (b) => b.toFixed(1), 'speed towards the hole, β (away < 0 < towards)');
   const legend = svgEl('text', { x: W - M.right - 8, y: M.top + 4, 'text-anchor': 'end', class: 'curve-label' }, svg);
   for (const [r0, d] of Object.entries(data)) {
     svgEl('path', { d: pathData(d.curve.map((p) => [x(p.beta), y(p.degrees)])), class: 'curve', stroke: COLORS[r0], 'data-r0': r0 }, svg);
@@ -60,17 +66,7 @@ function alongPanel(data, svg) {
   const description = `the shadow's radius along the fall, against the radius: hovering ${at(data.hovering, 1.5).toFixed(0)}° at 1.5 rs, tending to 180° at the horizon; ` +
     `falling from rest far away ${at(data.falling, 1.5).toFixed(1)}° at 1.5 rs, tending to ${data.horizon.toFixed(1)}° at the horizon`;
   const x = logScale(1, ALONG_RANGE.max, W - M.right, M.left); // the fall runs left to right, inwards
-  const y = (deg) => H - M.bottom - (deg / 180) * (H - M.top - M.bottom);
-  const axes = svgEl('g', { class: 'axes' }, svg);
-  for (const d of [0, 45, 90, 135, 180]) {
-    svgEl('line', { x1: M.left, x2: W - M.right, y1: y(d), y2: y(d), class: 'grid' }, axes);
-    svgEl('text', { x: M.left - 8, y: y(d) + 4, 'text-anchor': 'end' }, axes).textContent = `${d}°`;
-  }
-  for (const r of [1, 1.5, 3, 10, 30]) {
-    svgEl('line', { x1: x(r), x2: x(r), y1: M.top, y2: H - M.bottom, class: 'grid' }, axes);
-    svgEl('text', { x: x(r), y: H - M.bottom + 16, 'text-anchor': 'middle' }, axes).textContent = String(r);
-  }
-  svgEl('text', { x: (M.left + W - M.right) / 2, y: H - 8, 'text-anchor': 'middle' }, axes).textContent = 'radius r (rs), falling inwards to the right';
+  drawAxes(svg, x, [1, 1.5, 3, 10, 30], String, 'radius r (rs), falling inwards to the right');
   svgEl('line', { x1: M.left, x2: W - M.right, y1: y(data.horizon), y2: y(data.horizon), class: 'limit' }, svg);
   svgEl('text', { x: M.left + 8, y: y(data.horizon) - 6, class: 'curve-label' }, svg).textContent = `falling camera's limit at the horizon, ${data.horizon.toFixed(1)}°`;
   const legend = svgEl('text', { x: M.left + 8, y: M.top + 4, class: 'curve-label' }, svg);

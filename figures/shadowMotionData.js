@@ -5,7 +5,7 @@
 // from rest at infinity puts each radius (β = √(rs/r0)); and the two
 // cameras side by side all the way down, hovering and falling.
 
-import { fallSpeed, fallingShadowAtHorizon, movingShadowRadius } from '../src/physics/motion.js';
+import { fallSpeed, fallingShadowAtHorizon, fallingShadowRadius, movingShadowRadius } from '../src/physics/motion.js';
 import { shadowAngularRadius } from '../src/physics/shadow.js';
 
 export const MOTION_RADII = Object.freeze([1.2, 3, 20]);
@@ -36,7 +36,7 @@ export function shadowAlongFall(count = 121) {
   const radii = Array.from({ length: count }, (_, k) => ALONG_RANGE.min * (ALONG_RANGE.max / ALONG_RANGE.min) ** (k / (count - 1)));
   return {
     hovering: radii.map((r) => ({ r, degrees: shadowAngularRadius(r) * DEG })),
-    falling: radii.map((r) => ({ r, degrees: movingShadowRadius(shadowAngularRadius(r), fallSpeed(r)) * DEG })),
+    falling: radii.map((r) => ({ r, degrees: fallingShadowRadius(r) * DEG })),
     horizon: fallingShadowAtHorizon() * DEG,
   };
 }

@@ -167,6 +167,8 @@ export function movingShadowRadius(psiStatic: number, beta: number): number;
 /** The shadow of a camera at `position` moving at β: still a circle, { radius, centre (camera frame), hole (the hole's static direction as the camera sees it), rest }. */
 export function movingShadowCircle(position: ReadonlyVec3, velocity: ReadonlyVec3, psiStatic: number): { radius: number; centre: Vec3; hole: Vec3; rest: number };
 export function fallingShadowAtHorizon(): number;
+/** The shadow's angular radius (rad) seen by a camera falling from rest at infinity as it passes r. */
+export function fallingShadowRadius(r: number): number;
 export function motionPath(motion: CameraMotion, start: ReadonlyVec3, tau: number, floor?: number): { position: Vec3; velocity: Vec3; done: boolean };
 export function localToCoordinate(position: ReadonlyVec3, n: ReadonlyVec3): Vec3;
 export function coordinateToLocal(position: ReadonlyVec3, d: ReadonlyVec3): Vec3;

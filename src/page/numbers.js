@@ -6,7 +6,7 @@ import { B_CRIT, DISK_DEFAULTS, ESCAPE_RADIUS, R_HORIZON } from '../physics/cons
 import { bentBeamingContrast } from '../physics/bentShift.js';
 import { beamingContrast, dopplerSwingInclination, thinDiskPeakRadius } from '../physics/diskShift.js';
 import { shadowAngularRadius } from '../physics/shadow.js';
-import { dropSpeed, fallSpeed, fallingShadowAtHorizon, motionVelocity, movingShadowCircle, movingShadowRadius } from '../physics/motion.js';
+import { dropSpeed, fallSpeed, fallingShadowAtHorizon, fallingShadowRadius, motionVelocity, movingShadowCircle } from '../physics/motion.js';
 import { coordinateExcess, coordinateExcessPeak } from '../../figures/shadowSizeData.js';
 import { orbitalSpeed } from '../physics/redshift.js';
 import { circularOrbitEnergy, circularOrbitSpeed, kerrDiskIsco, kerrHorizons, kerrPhotonOrbitRadii, properRadialDistance } from '../physics/kerr.js';
@@ -18,8 +18,6 @@ import { angleBetween } from '../physics/vec3.js';
 
 const DEG = 180 / Math.PI;
 const HERO_R0 = 20;
-/** The shadow's radius seen falling past r0 from rest at infinity. */
-const fallingShadow = (r0) => movingShadowRadius(shadowAngularRadius(r0), fallSpeed(r0));
 
 /** A value computed on first use and kept (numbers that no parameter changes, refilled at every slider step). */
 const once = (compute) => {
@@ -80,10 +78,10 @@ export const NUMBERS = {
   'fall-speed-20': () => fallSpeed(HERO_R0).toFixed(2),
   'drop-speed-3': () => dropSpeed(DISK_DEFAULTS.inner, HERO_R0).toFixed(2),
   'fall-shadow-3-rest': () => (shadowAngularRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),
-  'fall-shadow-3': () => (fallingShadow(DISK_DEFAULTS.inner) * DEG).toFixed(0),
+  'fall-shadow-3': () => (fallingShadowRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),
   'fall-shadow-12-rest': () => (shadowAngularRadius(1.2) * DEG).toFixed(0),
-  'fall-shadow-12': () => (fallingShadow(1.2) * DEG).toFixed(0),
-  'fall-shadow-20': () => (fallingShadow(HERO_R0) * DEG).toFixed(1),
+  'fall-shadow-12': () => (fallingShadowRadius(1.2) * DEG).toFixed(0),
+  'fall-shadow-20': () => (fallingShadowRadius(HERO_R0) * DEG).toFixed(1),
   'fall-shadow-20-rest': () => (shadowAngularRadius(HERO_R0) * DEG).toFixed(1),
   'fall-shadow-horizon': () => (fallingShadowAtHorizon() * DEG).toFixed(1),
   // With the renderer's bent rays (bentShift.js), and along straight paths as Figure 15 draws them.

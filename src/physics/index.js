@@ -17,7 +17,7 @@ export { tracePixel, traceDirection, traceImage, crossingShift, fateBytes } from
 export { wavefronts, aberrate } from './doppler.js';
 export { ringShift, ringShifts, beamingContrast, beamingContrastClosedForm, thinDiskPeakRadius, thinDiskTemperature, towardsCamera, dopplerSwingInclination } from './diskShift.js';
 export { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS, mergeOptions, validateOptions, resolveScene } from './scene.js';
-export { CAMERA_MOTIONS, fallSpeed, dropSpeed, motionPath, motionVelocity, checkVelocity, aberrateToStatic, observerShift, movingShadowRadius, movingShadowCircle, fallingShadowAtHorizon } from './motion.js';
+export { CAMERA_MOTIONS, fallSpeed, dropSpeed, motionPath, motionVelocity, checkVelocity, aberrateToStatic, observerShift, movingShadowRadius, movingShadowCircle, fallingShadowAtHorizon, fallingShadowRadius } from './motion.js';
 export { kerrHorizons, kerrIscoRadii, kerrDiskIsco, kerrPhotonOrbitRadii, zamo, keplerOmega, circularOrbitSpeed, circularOrbitEnergy, properRadialDistance, visiblePhotonShell, criticalCurve, boyerLindquist, renderPoint } from './kerr.js';
 export { NO_TURN, axialTurn, turnAbout } from './symmetry.js';
 export { bentBeamingContrast, bentRingShift, directImage } from './bentShift.js';

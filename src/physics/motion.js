@@ -13,6 +13,7 @@
 
 import { B_CRIT, MASS, R_HORIZON, R_PHOTON } from './constants.js';
 import { orbitalSpeed } from './orbit.js';
+import { shadowAngularRadius } from './shadow.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, scale } from './vec3.js';
 
 /**
@@ -137,6 +138,9 @@ export function movingShadowCircle(position, velocity, psiStatic) {
  * ψ = 2 arctan(rs/bc) (42.1° at rest: cos ψ = 23/31).
  */
 export const fallingShadowAtHorizon = () => 2 * Math.atan(R_HORIZON / B_CRIT);
+
+/** The shadow's angular radius seen by a camera falling from rest at infinity as it passes r: the static one aberrated at √(rs/r). */
+export const fallingShadowRadius = (r) => movingShadowRadius(shadowAngularRadius(r), fallSpeed(r));
 
 /**
  * Where a moving camera is after τ (rs/c) on its path from `start`:
