@@ -1,10 +1,12 @@
 // The figures' numbers that no reader's input changes, computed once at build
 // time and shipped as data (scripts/figure-data.mjs turns this table into the
 // module `virtual:figure-data`), so that no figure integrates a ray on the
-// page's main thread when it mounts. What a slider changes is still computed
-// in the page: the impact figure's highlighted ray, the side view's rays.
+// page's main thread when it mounts, nor the page as it loads. What a slider
+// changes is still computed in the page: the impact figure's highlighted ray,
+// the side view's rays, the bent-ray contrast at the slider's inclination.
 
-import { B_CRIT } from '../src/physics/constants.js';
+import { bentBeamingContrast } from '../src/physics/bentShift.js';
+import { B_CRIT, DISK_DEFAULTS } from '../src/physics/constants.js';
 import { accuracyCurves } from './accuracyData.js';
 import { flatAndCurved } from './flatCurvedData.js';
 import { FAN, photonPath } from './impactParameterData.js';
@@ -16,6 +18,8 @@ export const BAKED = Object.freeze({
   flatCurved: flatAndCurved,
   impactFan: () => FAN.map((ratio) => photonPath(ratio * B_CRIT)),
   rayPlane: () => rayInPlane(),
+  // The page's numbers that no slider changes and that cost rays or root-finding (src/page/numbers.js).
+  edgeOnBent: () => bentBeamingContrast(DISK_DEFAULTS.inner, 90),
 });
 
 /**

@@ -13,7 +13,8 @@ import { circularOrbitEnergy, circularOrbitSpeed, kerrDiskIsco, kerrHorizons, ke
 import { kerrForwardShift } from '../physics/kerrMarch.js';
 import { shadowEdge } from '../../figures/kerrShadowData.js';
 import { orbitPosition } from '../physics/orbit.js';
-import { IMPACT, flatAndCurved } from '../../figures/flatCurvedData.js';
+import baked from 'virtual:figure-data';
+import { IMPACT } from '../../figures/flatCurvedData.js';
 import { angleBetween } from '../physics/vec3.js';
 
 const DEG = 180 / Math.PI;
@@ -44,7 +45,6 @@ const bentRingAt = (inclination) => {
   return bentRing;
 };
 const bentContrast = (inclination, power) => (bentRingAt(inclination).max.g / bentRingAt(inclination).min.g) ** power;
-const edgeOnBent = once(() => bentBeamingContrast(DISK_DEFAULTS.inner, 90));
 
 /** 1 − E at the disk's inner edge, in percent: what gas has radiated by the time it gets there. */
 const bindingAtIsco = (spin) => (100 * (1 - circularOrbitEnergy(kerrDiskIsco(spin), spin))).toFixed(1);
@@ -73,7 +73,7 @@ export const NUMBERS = {
   'orbit-hole-ahead': () => iscoShadow().hole.toFixed(0),
   'flat-curved-b': () => IMPACT.toFixed(1),
   'flat-curved-b-over-bc': () => (IMPACT / B_CRIT).toFixed(2),
-  'flat-curved-deflection': once(() => (flatAndCurved().deflection * DEG).toFixed(0)),
+  'flat-curved-deflection': () => (baked.flatCurved.deflection * DEG).toFixed(0), // both computed at build time (figures/baked.js)
   'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),
   'fall-speed-20': () => fallSpeed(HERO_R0).toFixed(2),
   'drop-speed-3': () => dropSpeed(DISK_DEFAULTS.inner, HERO_R0).toFixed(2),
@@ -89,7 +89,7 @@ export const NUMBERS = {
   'contrast-map-bolometric': (state) => bentContrast(state.inclination, 4).toFixed(0),
   'contrast-map-straight': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination).toFixed(1),
   'contrast-map-bolometric-straight': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination, 4).toFixed(0),
-  'contrast-edge-on-bent-offset': () => (edgeOnBent().max.phi - 180).toFixed(0),
+  'contrast-edge-on-bent-offset': () => (baked.edgeOnBent.max.phi - 180).toFixed(0),
   // A spinning hole (§8), at the spins the text names.
   'kerr-horizon-0998': () => kerrHorizons(0.998).outer.toFixed(2),
   'kerr-isco-09': () => kerrDiskIsco(0.9).toFixed(2),
