@@ -4,13 +4,16 @@
 //                                    self-contained ES module (twgl and the shaders inlined)
 //   vite build --mode lib-physics  → dist/lib/physics.js: the CPU twin, for Node or a browser
 //   vite build --mode lib-shaders  → dist/lib/shaders.js: the GLSL sources, for porters
-// `npm run build:lib` runs the three library builds; each file stands alone.
+// `npm run build:lib` runs the three library builds; each file stands alone but
+// for the baked sky (scripts/sky-data.mjs), which the renderer loads from beside itself.
 import { defineConfig } from 'vite';
 import { figureData } from './scripts/figure-data.mjs';
 import { pageFonts } from './scripts/page-fonts.mjs';
+import { skyData } from './scripts/sky-data.mjs';
 
 const LIBRARIES = {
-  lib: { entry: 'src/index.js', fileName: 'black-hole.js', empty: true },
+  // The renderer finds the baked sky beside itself (new URL('./sky.bin', import.meta.url)): emitted there, not inlined.
+  lib: { entry: 'src/index.js', fileName: 'black-hole.js', empty: true, plugins: [skyData()] },
   'lib-physics': { entry: 'src/physics/index.js', fileName: 'physics.js', empty: false },
   'lib-shaders': { entry: 'src/shaders.js', fileName: 'shaders.js', empty: false },
 };
@@ -20,6 +23,7 @@ export default defineConfig(({ mode }) => {
   if (library) {
     return {
       publicDir: false,
+      plugins: library.plugins ?? [],
       build: {
         outDir: 'dist/lib',
         emptyOutDir: library.empty,
@@ -32,7 +36,7 @@ export default defineConfig(({ mode }) => {
     base: './',
     // The article's own fonts, subset to its characters (scripts/page-fonts.mjs), and the
     // figures' fixed numbers, computed at build time (scripts/figure-data.mjs).
-    plugins: [pageFonts(), figureData()],
+    plugins: [pageFonts(), figureData(), skyData({ into: 'assets' })],
     // Fonts as files, never inlined as data: URLs, which a page's policy (font-src 'self') refuses.
     build: { outDir: 'dist', emptyOutDir: true, assetsInlineLimit: (file) => (/\.(woff2?|ttf)$/.test(file) ? false : undefined) },
     test: {

@@ -14,9 +14,10 @@ vec3 finishColor(vec3 radiance, bool broken) {
   return broken ? BROKEN_COLOR : clamp(color, 0.0, 1.0);
 }
 
-vec3 linearColor(March m, bool broken) {
+// `footprint`, `pixelOmega`: the pixel's cone on the sky (footprint.glsl), for the sky behind an escaped ray.
+vec3 linearColor(March m, bool broken, Footprint footprint, float pixelOmega) {
   vec3 radiance = m.radiance;
-  if (m.fate == FATE_ESCAPED) radiance += m.transmittance * sky(normalize(m.direction));
+  if (m.fate == FATE_ESCAPED) radiance += m.transmittance * sky(normalize(m.direction), footprint, pixelOmega);
   return finishColor(radiance, broken);
 }
 

@@ -1,16 +1,17 @@
 // The split frame's geometry targets (src/gl/split.js): what the shading pass
 // needs of each pixel's ray, written by the geometry pass into four RGBA32F
 // render targets:
-//   0: the sky's light behind an escaped ray (rgb: a function of its direction
-//      at infinity alone, so looked up here once) and, in w, a code, fate + 4 ×
+//   0: an escaped ray's direction at infinity, octahedrally encoded at float32
+//      (xy: ≤ 1e-6 rad; z unused) and, in w, a code, fate + 4 ×
 //      crossings (counted up to GBUFFER_CROSSINGS + 1, which means "more"; fate
 //      3 marks a ray whose state went NaN or infinite), plus in its fraction
 //      the azimuth the ray swept in its plane over SWEEP_RANGE (antialiasing's
 //      edges: neighbours whose sweeps differ much may hide a thin image between them);
 //   1…GBUFFER_CROSSINGS: each crossing of the disk's annulus, in order, as
 //      (point.x, point.z, the unit direction octahedrally encoded).
-//   4 (with GEOMETRY_TURNS, an RG32F target): an escaped ray's direction at
-//      infinity, octahedrally encoded, for a camera turned about the spin axis.
+// The sky pass (PASS_SKY) then writes the sky's light behind each escaped ray
+// into a target of its own (RGBA16F), from the ray's direction and its
+// neighbours' (footprint.glsl), so that a re-shaded frame reads it.
 // A ray that crosses more often than the targets hold is re-marched by the
 // shading pass if the stored crossings leave it transparent (the photon
 // ring's third and later images: a thin ring of pixels).
@@ -53,13 +54,13 @@ bool crossingsFull() {
 }
 #endif
 
-#if defined(PASS_SHADE) || defined(PASS_RAYS)
+#if defined(PASS_SHADE) || defined(PASS_RAYS) || defined(PASS_SKY)
 uniform highp sampler2D uGeometry0;
 uniform highp sampler2D uGeometry1;
 uniform highp sampler2D uGeometry2;
 uniform highp sampler2D uGeometry3;
-#ifdef GEOMETRY_TURNED
-uniform highp sampler2D uGeometry4;
+#ifndef PASS_SKY
+uniform mediump sampler2D uSkyLight;  // the sky pass's target
 #endif
 
 float geometryWord(ivec2 texel) {

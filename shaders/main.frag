@@ -5,6 +5,8 @@
 // effect, and which pass this program is:
 //   (none)        the single pass: march and shade;
 //   PASS_GEOMETRY march only, into the geometry targets (gbuffer.glsl);
+//   PASS_SKY      the sky's light behind each escaped ray, from its stored
+//                 direction and its neighbours' (its footprint), into the sky target;
 //   PASS_SHADE    colour from those targets;
 //   PASS_RAYS     the pixels that need rays of their own (rays.vert): extra
 //                 rays at edges (ANTIALIAS), rays the targets could not hold.
@@ -38,10 +40,11 @@ struct March {
 #include "color.glsl"
 #include "redshift.glsl"
 #include "disk.glsl"
-#include "sky.glsl"
 #include "encode.glsl"
 #include "gbuffer.glsl"
 #include "turn.glsl"
+#include "footprint.glsl"
+#include "sky.glsl"
 #include "crossing.glsl"
 #if !defined(EFFECT_LENSING)
 #include "straight.glsl"
@@ -61,23 +64,30 @@ layout(location = 0) out vec4 geometry0;
 layout(location = 1) out vec4 geometry1;
 layout(location = 2) out vec4 geometry2;
 layout(location = 3) out vec4 geometry3;
-#ifdef GEOMETRY_TURNS
-layout(location = 4) out vec4 geometry4;
-#endif
 
 void main() {
   March m = tracePixel(vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y));
   int fate = brokenMarch(m) ? FATE_BROKEN : m.fate;
-  // The sky behind the ray is a function of its direction alone: looked up once here, not every frame.
-  vec3 skyLight = m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? sky(normalize(m.direction)) : vec3(0.0);
-  geometry0 = vec4(skyLight, geometryWord(fate));
+  // The direction at infinity at float32 (≤ 1e-6 rad): the sky pass finds each pixel's footprint from its neighbours'.
+  geometry0 = vec4(m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? octEncode(normalize(m.direction)) : vec2(0.0), 0.0, geometryWord(fate));
   geometry1 = gCrossings > 0 ? gCrossing[0] : vec4(0.0);
   geometry2 = gCrossings > 1 ? gCrossing[1] : vec4(0.0);
   geometry3 = gCrossings > 2 ? gCrossing[2] : vec4(0.0);
-#ifdef GEOMETRY_TURNS
-  // The direction too, for a camera turned about the spin axis (turn.glsl), which looks the sky up again.
-  geometry4 = vec4(m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? octEncode(normalize(m.direction)) : vec2(0.0), 0.0, 0.0);
-#endif
+}
+
+#elif defined(PASS_SKY)
+out vec4 skyLight;
+
+void main() {
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  vec4 g0 = texelFetch(uGeometry0, texel, 0);
+  skyLight = vec4(0.0, 0.0, 0.0, 1.0);
+  if (int(g0.w) % 4 != FATE_ESCAPED) return;
+  vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
+  cameraRay(pixel, gObserverShift);  // the moving camera's share of the sky's g, as the geometry pass had it
+  vec3 d = turnAbout(octDecode(g0.xy));
+  // Half-float range: a star's peak on a caustic may exceed it.
+  skyLight.rgb = min(sky(d, skyFootprint(texel, d, g0.w), pixelSolidAngle(pixel)), vec3(60000.0));
 }
 
 #elif defined(PASS_SHADE)
@@ -93,10 +103,18 @@ void main() {
 // spread over it, shaded and averaged in linear light.
 out vec4 fragColor;
 
+// The footprint the pixel's rays take: its own where it escaped (from its neighbours), else the camera's pixel.
+Footprint raysFootprint(ivec2 texel, vec3 d) {
+  vec4 g0 = texelFetch(uGeometry0, texel, 0);
+  if (int(g0.w) % 4 != FATE_ESCAPED) return roundFootprint(d);
+  vec3 stored = turnAbout(octDecode(g0.xy));
+  return skyFootprint(texel, stored, g0.w);
+}
+
 vec3 centreColor(ivec2 texel, vec2 pixel) {
   if (geometryCode(texel) / 4 <= GBUFFER_CROSSINGS) return shadeCentre(texel, pixel);
   March m = tracePixel(pixel);
-  return linearColor(m, brokenMarch(m));
+  return linearColor(m, brokenMarch(m), raysFootprint(texel, normalize(m.direction)), pixelSolidAngle(pixel));
 }
 
 void main() {
@@ -104,6 +122,7 @@ void main() {
   if (!needsRays(texel)) discard;  // another pixel of the block
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
   vec3 color = centreColor(texel, pixel);
+  float omega = pixelSolidAngle(pixel);
 #ifdef ANTIALIAS
   // ANTIALIAS_RAYS rays on a rank-1 lattice (Fibonacci: n = F_k, generator
   // F_(k−1)): n distinct rows and n distinct columns, so an image thinner
@@ -112,7 +131,7 @@ void main() {
   for (int i = 0; i < ANTIALIAS_RAYS; i++) {
     vec2 offset = vec2((float(i) + 0.5) / float(ANTIALIAS_RAYS), fract((float(i) + 0.5) * float(ANTIALIAS_GENERATOR) / float(ANTIALIAS_RAYS))) - 0.5;
     March m = tracePixel(pixel + offset);
-    sum += linearColor(m, brokenMarch(m));
+    sum += linearColor(m, brokenMarch(m), raysFootprint(texel, normalize(m.direction)), omega);
   }
   color = sum / float(ANTIALIAS_RAYS);
 #endif
@@ -123,7 +142,8 @@ void main() {
 out vec4 fragColor;
 
 void main() {
-  March m = tracePixel(vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y));
+  vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
+  March m = tracePixel(pixel);
   bool broken = brokenMarch(m);
 #if defined(OUTPUT_FATE)
   fragColor = broken ? vec4(1.0)
@@ -133,7 +153,14 @@ void main() {
 #elif defined(OUTPUT_SHIFT)
   fragColor = encodeShift(m.diskShift, m.crossedDisk);
 #else
-  fragColor = displayColor(linearColor(m, broken));
+  // One pass sees its neighbours only through the 2×2 quad's derivatives, which cannot skip a
+  // neighbour of another fate: an axis whose quad neighbour differs is not measured (footprint.glsl).
+  vec3 d = normalize(m.direction);
+  vec3 ddx = dFdx(d);
+  vec3 ddy = dFdy(d);
+  bool sameX = dFdx(float(m.fate)) == 0.0 && !any(isnan(ddx));
+  bool sameY = dFdy(float(m.fate)) == 0.0 && !any(isnan(ddy));
+  fragColor = displayColor(linearColor(m, broken, completeFootprint(d, ddx, sameX, ddy, sameY), pixelSolidAngle(pixel)));
 #endif
 }
 #endif

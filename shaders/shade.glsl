@@ -2,8 +2,8 @@
 // that a frame where only the time or a shading option changed costs no march;
 // nor one whose camera turned about the spin axis (turn.glsl): with
 // GEOMETRY_TURNED (a program of its own, so that other frames pay nothing for
-// it) the stored crossings are read turned and the sky looked up again from
-// the stored direction, turned.
+// it) the stored crossings are read turned; the sky's light behind each ray is
+// the sky pass's (main.frag, PASS_SKY), made for the camera drawn now.
 // The crossings are lit in the order the ray met them, exactly as the single
 // pass lights them. Nothing here marches or looks up the sky: on a GPU that
 // runs both sides of a branch (a CPU rasteriser does) code that is almost never
@@ -37,11 +37,7 @@ vec3 shadeCentre(ivec2 texel, vec2 pixel) {
     if (m.transmittance < OPAQUE_TRANSMITTANCE) return finishColor(m.radiance, false);
   }
 #endif
-#ifdef GEOMETRY_TURNED
-  vec3 skyLight = fate == FATE_ESCAPED ? sky(turnAbout(octDecode(texelFetch(uGeometry4, texel, 0).xy))) : vec3(0.0);
-#else
-  vec3 skyLight = g0.rgb;
-#endif
+  vec3 skyLight = texelFetch(uSkyLight, texel, 0).rgb;  // the sky pass's, for this camera (turned too)
   return finishColor(m.radiance + (fate == FATE_ESCAPED ? m.transmittance * skyLight : vec3(0.0)), false);
 }
 

@@ -44,8 +44,29 @@ export interface BlackHoleOptions {
   antialias?: boolean;
   /** ms: advance() and start() cut a frame into slices of about this much GPU work; null: whole frames. */
   frameBudget?: number | null;
+  /** The sky behind the hole: which stars, which Milky Way, and how the catalogue sits on the renderer's axes. */
+  sky?: Partial<SkyOptions>;
 }
 export type Textures = 'baked' | 'procedural';
+
+/** A star of a user's own sky, in the renderer's axes (y the disk's axis); the orientation never turns it. */
+export interface SkyStar {
+  /** Towards the star; any length but zero. */
+  direction: readonly [number, number, number];
+  /** V magnitude: the flux is 10^(−0.4 (m − 4)) in the renderer's linear units. */
+  magnitude: number;
+  /** Kelvin, > 0: its colour, through the Planck code the disk's gas uses. */
+  temperature: number;
+}
+export type SkyOrientation = 'galactic' | 'equatorial' | readonly (readonly number[])[];
+export interface SkyOptions {
+  /** 'catalog' (default): Hipparcos to magnitude 8 (d3-celestial), loaded lazily from beside the renderer; 'procedural'; or a list. */
+  stars: 'catalog' | 'procedural' | readonly SkyStar[];
+  /** 'catalog' (default): the Milky Way's contours (d3-celestial); 'procedural': the invented band. */
+  galaxy: 'catalog' | 'procedural';
+  /** 'galactic' (default): the galactic plane on the disk's, the galactic centre behind the hole; 'equatorial': +y the north celestial pole, +x right ascension 0h; or a 3×3 rotation (rows), renderer = M · equatorial. */
+  orientation: SkyOrientation;
+}
 export type Passes = 'auto' | 'single';
 
 export interface ResolvedOptions {
@@ -62,6 +83,7 @@ export interface ResolvedOptions {
   passes: Passes;
   antialias: boolean;
   frameBudget: number | null;
+  sky: Readonly<SkyOptions>;
 }
 
 export interface RendererStats {
@@ -93,14 +115,21 @@ export interface RendererStats {
    * textures); the canvas's drawing buffer and the programs are not counted.
    */
   bytesHeld: number;
-  /** Geometry, shading and rays passes completed so far (the rays pass is skipped where no pixel needs rays). */
+  /** Geometry, sky, shading and rays passes completed so far (the rays pass is skipped where no pixel needs rays). */
   geometryPasses: number;
+  skyPasses: number;
   shadingPasses: number;
   raysPasses: number;
   /** Submissions that made the last frame shown (1 unless it was sliced to fit the frame budget). */
   slices: number;
   /** Whether the last frame had antialiased edges. */
   antialias: boolean;
+  /** What the stars are: the catalogue, 'loading' while it loads (the frames draw without it), 'unavailable' if it could not be loaded, or the procedural field or a list. */
+  sky: 'catalog' | 'loading' | 'unavailable' | 'procedural' | 'list' | '';
+  /** Why the catalogue is unavailable, or null. */
+  skyError: string | null;
+  /** How many stars the last frame drew from. */
+  stars: number;
 }
 
 export interface Pixels {
@@ -207,6 +236,11 @@ export interface BlackHoleViewElement extends HTMLElement {
   frameBudget: number;
   /** Extra rays at the image's edges. */
   antialias: boolean;
+  /** 'catalog' | 'procedural', or (by property only) a list of stars of your own. */
+  skyStars: 'catalog' | 'procedural' | readonly SkyStar[];
+  skyGalaxy: 'catalog' | 'procedural';
+  /** 'galactic' | 'equatorial', or (by property only) a 3×3 rotation. */
+  skyOrientation: SkyOrientation;
   controls: Controls;
   motion: CameraMotion;
   timeScale: number;

@@ -17,6 +17,7 @@ import { createGpuTimer } from './frame/gpuTimer.js';
 import { createFrameDrawer } from './frame/frame.js';
 import { encodeCanvas, readCanvasPixels } from './frame/readback.js';
 import { planScene } from './program/plan.js';
+import { createSkyState } from './frame/skyState.js';
 
 /** Thrown when the browser offers no WebGL2 context. */
 export class WebGLUnavailableError extends Error {
@@ -50,10 +51,13 @@ export function createBlackHole(canvas, options = {}) {
   // under advance() a sliced frame's time from its first slice to the canvas;
   // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null;
   // path: 'split' (geometry + shading passes) or 'single', pathReason why single;
-  // geometryPasses / shadingPasses / raysPasses: passes run so far; slices: submissions of the last frame shown.
+  // geometryPasses / skyPasses / shadingPasses / raysPasses: passes run so far; slices: submissions of the last frame shown;
+  // sky: what the stars are ('catalog', 'loading' while the catalogue loads, 'unavailable' if it could not,
+  // 'procedural', 'list'), skyError why it is unavailable, stars how many are drawn.
   const stats = {
     frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false,
-    path: '', pathReason: null, frameKind: '', bytesHeld: 0, geometryPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
+    path: '', pathReason: null, frameKind: '', bytesHeld: 0, geometryPasses: 0, skyPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
+    sky: '', skyError: null, stars: 0,
   };
   // Everything that lives on the GL context, made again after a context loss.
   let parallel;
@@ -95,10 +99,15 @@ export function createBlackHole(canvas, options = {}) {
 
   const currentDefines = () => sceneDefines(scene);
 
-  /** The passes of a frame of the current scene (program/plan.js), and `ready` for all of them. */
+  // The real sky's stars and catalogue (loaded when a scene first asks for it: skyState.js).
+  const sky = createSkyState(stats, () => {
+    version += 1;
+  });
+
+  /** The passes of a frame of the current scene (program/plan.js), and `ready` for all of them and the sky's catalogue. */
   function planFor() {
     const plan = planScene(scene, drawer.capabilities, entryFor);
-    plan.ready = Promise.all(plan.entries.map((entry) => entry.ready)).then(() => renderer);
+    plan.ready = Promise.all([...plan.entries.map((entry) => entry.ready), sky.ready(scene)]).then(() => renderer);
     plan.ready.catch(() => {});
     return plan;
   }
@@ -137,7 +146,7 @@ export function createBlackHole(canvas, options = {}) {
     const { width, height } = canvas;
     const { camera } = opts;
     const disk = scene.diskShape;
-    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity });
+    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity }, sky.input(scene));
     frameStats(frame);
     return frame;
   }

@@ -18,31 +18,28 @@ export function encodeShift(g, crossed) {
 /** The 'shift' output's bytes → { g, crossed }. */
 export const decodeShift = (r, g, b) => ({ g: ((r * 256 + g) / 65535) * SHIFT_RANGE, crossed: b === 255 });
 
-/** RGBA bytes → the unit direction they encode. */
-export function decodeDirection(r, g, b, a) {
-  const ex = ((r * 256 + g) / 65535) * 2 - 1;
-  const ey = ((b * 256 + a) / 65535) * 2 - 1;
-  let x = ex;
-  let y = ey;
-  const z = 1 - Math.abs(ex) - Math.abs(ey);
-  if (z < 0) {
-    x = (1 - Math.abs(ey)) * (ex >= 0 ? 1 : -1);
-    y = (1 - Math.abs(ex)) * (ey >= 0 ? 1 : -1);
-  }
+/** A unit vector → two numbers in [−1, 1] (the octahedral map; octEncode in shaders/gbuffer.glsl is its twin). */
+export function octEncode([x, y, z]) {
+  const l1 = Math.abs(x) + Math.abs(y) + Math.abs(z);
+  const u = x / l1;
+  const v = y / l1;
+  return z >= 0 ? [u, v] : [(1 - Math.abs(v)) * (u >= 0 ? 1 : -1), (1 - Math.abs(u)) * (v >= 0 ? 1 : -1)];
+}
+
+/** Two numbers in [−1, 1] → the unit vector they encode (octDecode in shaders/gbuffer.glsl). */
+export function octDecode([u, v]) {
+  const z = 1 - Math.abs(u) - Math.abs(v);
+  const [x, y] = z >= 0 ? [u, v] : [(1 - Math.abs(v)) * (u >= 0 ? 1 : -1), (1 - Math.abs(u)) * (v >= 0 ? 1 : -1)];
   const n = Math.hypot(x, y, z);
   return [x / n, y / n, z / n];
 }
 
+/** RGBA bytes → the unit direction they encode. */
+export const decodeDirection = (r, g, b, a) => octDecode([((r * 256 + g) / 65535) * 2 - 1, ((b * 256 + a) / 65535) * 2 - 1]);
+
 /** A unit direction → the RGBA bytes the shader writes for it. */
 export function encodeDirection(d) {
-  const s = Math.abs(d[0]) + Math.abs(d[1]) + Math.abs(d[2]);
-  let ex = d[0] / s;
-  let ey = d[1] / s;
-  if (d[2] < 0) {
-    [ex, ey] = [(1 - Math.abs(ey)) * (ex >= 0 ? 1 : -1), (1 - Math.abs(ex)) * (ey >= 0 ? 1 : -1)];
-  }
   const q = (e) => Math.round(Math.min(1, Math.max(0, e * 0.5 + 0.5)) * 65535);
-  const qx = q(ex);
-  const qy = q(ey);
+  const [qx, qy] = octEncode(d).map(q);
   return [qx >> 8, qx & 255, qy >> 8, qy & 255];
 }

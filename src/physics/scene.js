@@ -12,6 +12,7 @@ import { CAMERA_DEFAULTS, CAMERA_MODELS, cameraBasis, cameraVelocity } from './c
 import { resolveQuality } from './presets.js';
 import { observerFactor } from './redshift.js';
 import { length } from './vec3.js';
+import { SKY_DEFAULTS, resolveSky } from './skyFrame.js';
 
 /**
  * Effect switches; each one becomes an EFFECT_* define when on, and the code
@@ -75,11 +76,13 @@ export const DEFAULT_OPTIONS = Object.freeze({
   passes: 'auto',
   antialias: false,
   frameBudget: null,
+  sky: SKY_DEFAULTS,
 });
 
 const TOP_KEYS = Object.keys(DEFAULT_OPTIONS);
 const CAMERA_KEYS = ['position', 'target', 'up', 'fov', 'model', 'velocity', 'motion'];
 const DISK_KEYS = Object.keys(DISK_DEFAULTS);
+const SKY_KEYS = Object.keys(SKY_DEFAULTS);
 const PLANE_PRESETS = "'draft', 'default', 'high', 'reference'";
 const list = (names) => names.map((n) => `'${n}'`).join(', ');
 
@@ -108,9 +111,10 @@ function checkNumber(value, name, { min = -Infinity, max = Infinity, open = fals
 export function mergeOptions(current, partial = {}) {
   checkKeys(partial, TOP_KEYS, 'options');
   const merged = { ...current, ...partial };
-  for (const group of ['camera', 'effects', 'disk']) {
+  const keys = { camera: CAMERA_KEYS, disk: DISK_KEYS, effects: EFFECT_NAMES, sky: SKY_KEYS };
+  for (const group of ['camera', 'effects', 'disk', 'sky']) {
     if (partial[group] !== undefined) {
-      checkKeys(partial[group], group === 'camera' ? CAMERA_KEYS : group === 'disk' ? DISK_KEYS : EFFECT_NAMES, group);
+      checkKeys(partial[group], keys[group], group);
       merged[group] = { ...current[group], ...partial[group] };
     }
   }
@@ -211,7 +215,8 @@ export function validateOptions(options) {
   if (moving && cameraModel !== 'static' && cameraModel !== 'zamo') {
     throw new RangeError(`camera.velocity: a moving camera needs the 'static' camera model (the ${quality.name} preset implies '${cameraModel}'); set camera.model: 'static'`);
   }
-  return { quality, cameraModel, basis, r0, velocity, moving, disk };
+  const sky = resolveSky(options.sky);
+  return { quality, cameraModel, basis, r0, velocity, moving, disk, sky };
 }
 
 /**
@@ -230,12 +235,13 @@ export const KERR_MARCH_AT_REST = Symbol.for('interstellar-black-hole: the Kerr 
  * r0, spin, kerr (null at spin 0, else the ZAMO camera's constants: kerrCamera
  * in kerrMarch.js; non-null exactly when the Kerr march draws the scene), diskShape (the disk's geometry, its inner edge resolved),
  * disk (diskShape, or null when the disk is off), observerFactorInv
- * (1/√(1 − 1/r0), the static camera's share of every g) }. Throws like
+ * (1/√(1 − 1/r0), the static camera's share of every g), sky (the sky
+ * option checked, with its stars' key: resolveSky in skyFrame.js) }. Throws like
  * validateOptions.
  */
 export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
   const options = mergeOptions(base, partial);
-  const { quality, cameraModel: model, basis, r0, velocity, moving, disk } = validateOptions(options);
+  const { quality, cameraModel: model, basis, r0, velocity, moving, disk, sky } = validateOptions(options);
   const kerrAtRest = options.spin === 0 && options[KERR_MARCH_AT_REST] === true;
   if (kerrAtRest && !takesSpin(quality)) throw new RangeError(`the Kerr march takes the presets ${PLANE_PRESETS}, not ${quality.name}`);
   const cameraModel = kerrAtRest ? 'zamo' : model;
@@ -253,5 +259,6 @@ export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
     diskShape: disk,
     disk: options.effects.disk ? disk : null,
     observerFactorInv: 1 / observerFactor(r0),
+    sky,
   };
 }

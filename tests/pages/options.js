@@ -13,6 +13,7 @@ export function completeOptions({ DEFAULT_OPTIONS }, options) {
     camera: { ...Object.fromEntries(CAMERA_KEYS.map((k) => [k, undefined])), ...DEFAULT_OPTIONS.camera, ...options.camera },
     effects: { ...DEFAULT_OPTIONS.effects, ...options.effects },
     disk: { ...DEFAULT_OPTIONS.disk, ...options.disk },
+    sky: { ...DEFAULT_OPTIONS.sky, ...options.sky },
     [KERR_MARCH_AT_REST]: options[KERR_MARCH_AT_REST] === true,
   };
 }

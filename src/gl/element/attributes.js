@@ -11,6 +11,7 @@ import { PRESET_NAMES } from '../../physics/presets.js';
 import { CAMERA_MOTIONS } from '../../physics/motion.js';
 import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS } from '../../physics/scene.js';
 import { DEFAULT_FRAME_BUDGET_MS } from '../frame/slices.js';
+import { SKY_DEFAULTS, SKY_GALAXIES, SKY_ORIENTATIONS, SKY_STARS } from '../../physics/skyFrame.js';
 
 /** How the element treats gestures: see README, "Gestures". */
 export const CONTROLS = Object.freeze(['cooperative', 'greedy', 'none']);
@@ -20,7 +21,9 @@ const quoted = (names) => names.map((n) => `'${n}'`).join(' | ');
 /**
  * type: how the property reads and writes ('number', 'string', 'boolean'
  * for presence); orbit: a camera coordinate, whose property follows the
- * reader's orbit; values: the allowed strings, for the manifest and types.
+ * reader's orbit; values: the allowed strings, for the manifest and types;
+ * byProperty: what the property takes besides the attribute's strings (an
+ * array, given by property only: it is held as it is, and the attribute removed).
  */
 export const ATTRIBUTE_TABLE = Object.freeze([
   { attribute: 'distance', property: 'distance', type: 'number', default: ORBIT_DEFAULTS.distance, orbit: true, description: 'Camera distance from the hole in rs (= 1). The property follows the reader’s zoom.' },
@@ -40,6 +43,9 @@ export const ATTRIBUTE_TABLE = Object.freeze([
   { attribute: 'pixel-ratio', property: 'pixelRatio', type: 'number', default: null, description: 'Drawing-buffer pixels per CSS pixel; unset: the device’s.' },
   { attribute: 'frame-budget', property: 'frameBudget', type: 'number', default: DEFAULT_FRAME_BUDGET_MS, description: 'Milliseconds of GPU work per submission: a frame that costs more is drawn in slices across animation frames (the page keeps scrolling meanwhile) and shown when complete; 0: whole frames.' },
   { attribute: 'antialias', property: 'antialias', type: 'boolean', default: false, description: 'Extra rays at the image’s edges (the shadow’s rim, the disk’s edges, the photon ring’s thin images).' },
+  { attribute: 'sky-stars', property: 'skyStars', type: 'string', default: SKY_DEFAULTS.stars, values: SKY_STARS, byProperty: 'Array<{ direction: [number, number, number], magnitude: number, temperature: number }>', description: 'The stars: the Hipparcos catalogue (to magnitude 8, loaded beside the renderer), the procedural field, or (by property) a list of your own, in the renderer’s axes.' },
+  { attribute: 'sky-galaxy', property: 'skyGalaxy', type: 'string', default: SKY_DEFAULTS.galaxy, values: SKY_GALAXIES, description: 'The Milky Way: the catalogue’s (d3-celestial’s contours) or the procedural band.' },
+  { attribute: 'sky-orientation', property: 'skyOrientation', type: 'string', default: SKY_DEFAULTS.orientation, values: SKY_ORIENTATIONS, byProperty: 'number[][]', description: 'How the catalogue sits on the renderer’s axes: the galactic plane on the disk’s (the galactic centre behind the hole), the celestial equator on it, or (by property) a 3×3 rotation, renderer = M · equatorial.' },
   { attribute: 'controls', property: 'controls', type: 'string', default: 'cooperative', values: CONTROLS, description: 'cooperative: the page keeps plain wheel and vertical swipes; greedy: the view takes every gesture; none: a still picture with no listeners.' },
   { attribute: 'alt', property: 'alt', type: 'string', default: null, description: 'The view’s accessible name.' },
   { attribute: 'readout', property: 'readout', type: 'boolean', default: false, description: 'Shows the renderer’s readout (preset, steps per pixel, frame and GPU time).' },
@@ -132,6 +138,7 @@ export function parseAttributes(element) {
     pixelRatio: value('pixel-ratio'),
     frameBudget: value('frame-budget'),
     antialias: value('antialias'),
+    sky: { stars: element.byProperty?.skyStars ?? value('sky-stars'), galaxy: value('sky-galaxy'), orientation: element.byProperty?.skyOrientation ?? value('sky-orientation') },
   };
   value('controls');
   const timeScale = value('time-scale');
@@ -171,6 +178,7 @@ export function defineAttributeProperties(prototype) {
       configurable: true,
       enumerable: true,
       get() {
+        if (a.byProperty && this.byProperty?.[a.property] !== undefined) return this.byProperty[a.property];
         if (a.type === 'boolean') return this.hasAttribute(a.attribute);
         if (a.orbit && this.view) return this.view[a.property];
         const text = this.getAttribute(a.attribute);
@@ -178,6 +186,15 @@ export function defineAttributeProperties(prototype) {
         return a.type === 'number' ? Number(text) : text;
       },
       set(value) {
+        if (a.byProperty) {
+          // An array is held as it is (no attribute can say it); a string goes back to the attribute.
+          this.byProperty = { ...this.byProperty, [a.property]: Array.isArray(value) ? value : undefined };
+          if (Array.isArray(value)) {
+            if (this.hasAttribute(a.attribute)) this.removeAttribute(a.attribute);
+            else if (this.isConnected) this.configure(new Set());
+            return;
+          }
+        }
         if (a.type === 'boolean') {
           this.toggleAttribute(a.attribute, Boolean(value));
           return;

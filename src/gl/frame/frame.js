@@ -1,6 +1,6 @@
 // Drawing a frame on the GL context: the full-screen triangle and the rays
 // pass's points, the textures the passes read (baked disk and galaxy noise,
-// the geometry targets), the passes of a frame in order, and frames cut into
+// the sky's stars and Milky Way, the geometry targets), the passes of a frame in order, and frames cut into
 // slices that fit a time budget. The renderer (src/gl/renderer.js) owns the
 // options and the programs; this owns what the passes draw with. Made again
 // after a lost context.
@@ -8,6 +8,7 @@
 import { createBufferInfoFromArrays, setUniforms } from 'twgl.js';
 import { createDiskTexture } from '../textures/diskTexture.js';
 import { createGalaxyTexture } from '../textures/galaxyTexture.js';
+import { createSkyTextures } from '../textures/skyTextures.js';
 import { createGeometryTargets, splitCapabilities } from './split.js';
 import { createSliceScheduler } from './slices.js';
 import { createFrameTarget, createRaysQuery } from './targets.js';
@@ -35,8 +36,9 @@ export function createFrameDrawer(gl, stats) {
   };
   const diskNoise = createDiskTexture(gl, drawTriangle);
   const galaxyDust = createGalaxyTexture(gl, drawTriangle);
+  const skyTextures = createSkyTextures(gl);
   const capabilities = splitCapabilities(gl);
-  const geometryTargets = createGeometryTargets(gl, capabilities.turns);
+  const geometryTargets = createGeometryTargets(gl);
   const frameTarget = createFrameTarget(gl); // where a sliced frame is drawn before it is shown
   const slices = createSliceScheduler(gl);
   // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
@@ -44,6 +46,7 @@ export function createFrameDrawer(gl, stats) {
   let geometryKey = null; // what the geometry targets hold now
   let geometryCamera = null; // the camera they were marched for
   let geometryCount = 0; // counts the geometry passes: the rays query's answers are per marched geometry
+  let skyKey = null; // what the sky target holds now: the geometry, the sky and the turn it was made for
   let lastCamera = null; // the camera of the last frame prepared
   let pending = null; // a sliced frame under way
 
@@ -57,8 +60,10 @@ export function createFrameDrawer(gl, stats) {
    * target (split.js); the sky is then looked up again each frame, until the
    * camera rests and is marched once more. `kind`: how the frame is made,
    * 'march' (every ray marched), 'rotated' (the stored rays turned) or 'reshade'.
+   * `sky`: { sky (the scene's, resolved), stars (its list), catalog (or null) }.
    */
-  function prepare(plan, uniforms, width, height, disk, geometryInputs, camera) {
+  function prepare(plan, uniforms, width, height, disk, geometryInputs, camera, sky) {
+    Object.assign(uniforms, skyTextures.uniforms(sky.sky, sky.stars, sky.catalog));
     if (plan.bakedDisk) {
       const baked = diskNoise.update(disk);
       uniforms.uDiskNoise = baked.texture;
@@ -71,8 +76,10 @@ export function createFrameDrawer(gl, stats) {
     const { turn, programs } = keptTurn(key, plan, camera);
     Object.assign(uniforms, geometryTargets.uniforms, { uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin] });
     const kind = turn === null ? 'march' : turn.angle === 0 ? 'reshade' : 'rotated';
-    const { shade, rays } = programs;
-    return { plan, uniforms, geometry: turn === null ? key : null, camera, kind, shade, rays, entries: [...new Set([...plan.entries, shade, rays])], width, height };
+    const { sky: skyEntry, shade, rays } = programs;
+    // The sky's light is kept while the geometry, the sky and the turn stay.
+    const frameSky = JSON.stringify([key, skyEntry.header, sky.sky.starsKey, sky.sky.galaxy, sky.sky.orientation, sky.catalog !== null, (turn ?? NO_TURN).angle]);
+    return { plan, uniforms, geometry: turn === null ? key : null, skyKey: frameSky, camera, kind, sky: skyEntry, shade, rays, entries: [...new Set([...plan.entries, skyEntry, shade, rays])], width, height };
   }
 
   /**
@@ -95,25 +102,27 @@ export function createFrameDrawer(gl, stats) {
   }
 
   /** Whether a turned camera's programs have compiled; one that failed is an error like any program's. */
-  function turnedReady({ shade, rays }) {
-    if (!shade.poll() || !rays.poll()) return false;
-    for (const entry of [shade, rays]) if (entry.error) throw entry.error;
+  function turnedReady(turned) {
+    const entries = [turned.sky, turned.shade, turned.rays];
+    if (!entries.every((entry) => entry.poll())) return false;
+    for (const entry of entries) if (entry.error) throw entry.error;
     return true;
   }
 
-  /** The frame's passes in order: [kind, entry] ('geometry', 'shade', 'rays'; or 'single'). */
+  /** The frame's passes in order: [kind, entry] ('geometry', 'sky', 'shade', 'rays'; or 'single'). */
   function framePasses(frame) {
     const { plan } = frame;
     if (plan.path === 'single') return [['single', plan.single]];
     const skipRays = !frame.geometry && raysQuery.needed(`${geometryCount}|${frame.rays.header}`) === false;
     const shading = skipRays ? [['shade', frame.shade]] : [['shade', frame.shade], ['rays', frame.rays]];
-    return frame.geometry ? [['geometry', plan.geometry], ...shading] : shading;
+    const sky = frame.geometry || frame.skyKey !== skyKey ? [['sky', frame.sky]] : [];
+    return [...(frame.geometry ? [['geometry', plan.geometry]] : []), ...sky, ...shading];
   }
 
   /** Draws rows [y0, y1) (counted from the bottom) of one pass; the picture goes to `target` (null: the canvas). */
   function drawPass(frame, kind, entry, y0, y1, target) {
     const { width, height } = frame;
-    gl.bindFramebuffer(gl.FRAMEBUFFER, kind === 'geometry' ? geometryTargets.framebuffer : target);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, kind === 'geometry' ? geometryTargets.framebuffer : kind === 'sky' ? geometryTargets.skyFramebuffer : target);
     gl.viewport(0, 0, width, height);
     const whole = y0 === 0 && y1 === height;
     if (!whole) {
@@ -144,6 +153,11 @@ export function createFrameDrawer(gl, stats) {
       geometryCamera = frame.camera;
       geometryCount += 1;
       stats.geometryPasses += 1;
+      skyKey = null;
+    }
+    if (kind === 'sky') {
+      skyKey = frame.skyKey;
+      stats.skyPasses += 1;
     }
     if (kind === 'shade' || kind === 'single') stats.shadingPasses += 1;
     if (kind === 'rays') stats.raysPasses += 1;
@@ -152,6 +166,7 @@ export function createFrameDrawer(gl, stats) {
   /** A sliced frame stopped half-way leaves the geometry targets half-written. */
   function abandon() {
     if (pending?.wroteGeometry) geometryKey = null;
+    if (pending?.wroteSky) skyKey = null;
     pending = null;
   }
 
@@ -159,9 +174,9 @@ export function createFrameDrawer(gl, stats) {
     get capabilities() {
       return capabilities;
     },
-    /** GPU memory held by what this draws with: the geometry targets, the sliced frame's picture, the baked textures. */
+    /** GPU memory held by what this draws with: the geometry and sky targets, the sliced frame's picture, the baked textures, the sky's. */
     get bytes() {
-      return geometryTargets.bytes + frameTarget.bytes + diskNoise.bytes + galaxyDust.bytes;
+      return geometryTargets.bytes + frameTarget.bytes + diskNoise.bytes + galaxyDust.bytes + skyTextures.bytes;
     },
     prepare,
     /** Every pass of `frame`, whole, straight to the canvas (a sliced frame under way is dropped). */
@@ -205,6 +220,7 @@ export function createFrameDrawer(gl, stats) {
       const rows = slices.rows(kind, p.width, budgetMs, p.height - p.y, p.lastRows);
       drawPass(p.frame, kind, entry, p.y, p.y + rows, frameTarget.ensure(p.width, p.height));
       if (kind === 'geometry') p.wroteGeometry = true;
+      if (kind === 'sky') p.wroteSky = true;
       slices.submitted([[kind, rows * p.width]]);
       p.count += 1;
       p.y += rows;
@@ -221,7 +237,7 @@ export function createFrameDrawer(gl, stats) {
       return { presented: true, pending: p.version !== version, slices: p.count, frameMs: now() - p.started };
     },
     dispose() {
-      for (const part of [diskNoise, galaxyDust, geometryTargets, slices, raysQuery, frameTarget]) part.dispose();
+      for (const part of [diskNoise, galaxyDust, skyTextures, geometryTargets, slices, raysQuery, frameTarget]) part.dispose();
       gl.deleteBuffer(bufferInfo.attribs.position.buffer);
       gl.deleteVertexArray(vertexArray);
       gl.deleteVertexArray(pointsArray);

@@ -1,29 +1,26 @@
 // The split frame (shaders/gbuffer.glsl, shade.glsl): a geometry pass that
-// marches every pixel's ray into four RGBA32F render targets, and a shading
-// pass that colours them. While the camera, the size, the preset and the
-// geometry's options stay, a new frame (the disk turning, a new exposure) is
-// the shading pass alone. Here: which scenes and browsers can split, the two
+// marches every pixel's ray into four RGBA32F render targets, a sky pass that
+// finds the sky's light behind each escaped ray from its direction and its
+// neighbours' (its footprint: shaders/footprint.glsl) into a fifth, and a
+// shading pass that colours them. While the camera, the size, the preset and
+// the geometry's options stay, a new frame (the disk turning, a new exposure)
+// is the shading pass alone. Here: which scenes and browsers can split, the
 // programs' defines, and the render targets.
 
 import { buildDefines } from '../program/defines.js';
 
 /** Render targets of the geometry pass; GBUFFER_CROSSINGS = this − 1 disk crossings each. */
 export const GEOMETRY_TARGETS = 4;
-/**
- * One more where the browser draws to that many (most do; WebGL2 promises 4):
- * each escaped ray's direction at infinity, so that a camera turned about the
- * spin axis keeps the marched rays (src/physics/symmetry.js) and looks the sky up again.
- */
-export const TURN_TARGETS = GEOMETRY_TARGETS + 1;
 /** Pixels across a block of the rays pass (one point each), where the GPU draws points that large. */
 export const RAYS_BLOCK = 2;
 
 /**
- * The effects the geometry pass depends on (the march, and the sky, looked up
- * there once per ray); every other switch acts in the shading pass alone. A
- * moving camera's sky is shifted, and its shift obeys three more switches.
+ * The effects the geometry pass depends on (the march); the sky pass's are
+ * the sky's, and for a moving camera its shift, which obeys three more
+ * switches; every other switch acts in the shading pass alone.
  */
-export const GEOMETRY_EFFECTS = Object.freeze(['lensing', 'disk', 'stars', 'galaxy']);
+export const GEOMETRY_EFFECTS = Object.freeze(['lensing', 'disk']);
+export const SKY_EFFECTS = Object.freeze(['stars', 'galaxy']);
 export const MOVING_SKY_EFFECTS = Object.freeze(['skyShift', 'doppler', 'beaming', 'gravitationalRedshift']);
 
 /**
@@ -43,23 +40,26 @@ export function singlePassReason(scene, capabilities) {
 }
 
 /**
- * The defines of the split's three programs: { geometry, shade, rays }, each
- * { header, key }; with `turns` (the direction target) the geometry pass
- * writes each ray's direction too, and two more, { shadeTurned, raysTurned },
- * draw a camera turned about the spin axis from it (compiled when a camera first turns).
+ * The defines of the split's four programs: { geometry, sky, shade, rays },
+ * each { header, key }, and three more, { skyTurned, shadeTurned, raysTurned },
+ * that draw a camera turned about the spin axis from the stored rays (compiled
+ * when a camera first turns).
  */
-export function splitDefines(scene, raysBlock = RAYS_BLOCK, turns = false) {
-  const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving, turns };
+export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
+  const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving, galaxy: scene.sky.galaxy };
   const effects = scene.options.effects;
-  const inGeometry = (name) => GEOMETRY_EFFECTS.includes(name) || (scene.moving && MOVING_SKY_EFFECTS.includes(name));
-  const geometryEffects = Object.fromEntries(Object.keys(effects).map((name) => [name, inGeometry(name) && effects[name]]));
-  const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry', galaxyBaked: scene.options.textures === 'baked' });
-  const shade = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'shade' });
-  const rays = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'rays', antialias: scene.options.antialias, raysBlock });
-  if (!turns) return { geometry, shade, rays };
-  const shadeTurned = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'shade', turned: true });
-  const raysTurned = buildDefines({ ...base, effects, textures: scene.options.textures, pass: 'rays', antialias: scene.options.antialias, raysBlock, turned: true });
-  return { geometry, shade, rays, shadeTurned, raysTurned };
+  const only = (test) => Object.fromEntries(Object.keys(effects).map((name) => [name, test(name) && effects[name]]));
+  const geometryEffects = only((name) => GEOMETRY_EFFECTS.includes(name));
+  const skyEffects = only((name) => SKY_EFFECTS.includes(name) || (scene.moving && MOVING_SKY_EFFECTS.includes(name)));
+  const textures = scene.options.textures;
+  const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry' });
+  const sky = buildDefines({ ...base, effects: skyEffects, textures, pass: 'sky' });
+  const shade = buildDefines({ ...base, effects, textures, pass: 'shade' });
+  const rays = buildDefines({ ...base, effects, textures, pass: 'rays', antialias: scene.options.antialias, raysBlock });
+  const skyTurned = buildDefines({ ...base, effects: skyEffects, textures, pass: 'sky', turned: true });
+  const shadeTurned = buildDefines({ ...base, effects, textures, pass: 'shade', turned: true });
+  const raysTurned = buildDefines({ ...base, effects, textures, pass: 'rays', antialias: scene.options.antialias, raysBlock, turned: true });
+  return { geometry, sky, shade, rays, skyTurned, shadeTurned, raysTurned };
 }
 
 /** What the browser offers the split: { floatTargets, drawBuffers, raysBlock }. */
@@ -67,12 +67,14 @@ export function splitCapabilities(gl) {
   const floatTargets = Boolean(gl.getExtension('EXT_color_buffer_float'));
   const drawBuffers = Math.min(gl.getParameter(gl.MAX_DRAW_BUFFERS), gl.getParameter(gl.MAX_COLOR_ATTACHMENTS));
   const maxPoint = gl.getParameter(gl.ALIASED_POINT_SIZE_RANGE)[1];
-  return { floatTargets, drawBuffers, raysBlock: maxPoint >= RAYS_BLOCK ? RAYS_BLOCK : 1, turns: drawBuffers >= TURN_TARGETS };
+  return { floatTargets, drawBuffers, raysBlock: maxPoint >= RAYS_BLOCK ? RAYS_BLOCK : 1, turns: true };
 }
 
-/** The geometry targets, (re)allocated at the drawing buffer's size; with `turns` the direction target too (RG32F: octahedral). */
-export function createGeometryTargets(gl, turns = false) {
+/** The geometry targets and the sky's, (re)allocated at the drawing buffer's size. */
+export function createGeometryTargets(gl) {
   let framebuffer = null;
+  let skyFramebuffer = null;
+  let skyTexture = null;
   let textures = [];
   let width = 0;
   let height = 0;
@@ -83,17 +85,26 @@ export function createGeometryTargets(gl, turns = false) {
       this.dispose();
       framebuffer = gl.createFramebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-      textures = Array.from({ length: turns ? TURN_TARGETS : GEOMETRY_TARGETS }, (_, i) => {
+      textures = Array.from({ length: GEOMETRY_TARGETS }, (_, i) => {
         const texture = gl.createTexture();
         gl.bindTexture(gl.TEXTURE_2D, texture);
-        gl.texStorage2D(gl.TEXTURE_2D, 1, i < GEOMETRY_TARGETS ? gl.RGBA32F : gl.RG32F, w, h);
+        gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, w, h);
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
         gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, texture, 0);
         return texture;
       });
       gl.drawBuffers(textures.map((_, i) => gl.COLOR_ATTACHMENT0 + i));
-      const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+      let status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+      skyTexture = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_2D, skyTexture);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA16F, w, h);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      skyFramebuffer = gl.createFramebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, skyFramebuffer);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, skyTexture, 0);
+      if (status === gl.FRAMEBUFFER_COMPLETE) status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       if (status !== gl.FRAMEBUFFER_COMPLETE) {
         this.dispose();
@@ -106,18 +117,24 @@ export function createGeometryTargets(gl, turns = false) {
     get framebuffer() {
       return framebuffer;
     },
-    /** GPU memory the targets hold: 16 bytes a pixel for each RGBA32F one, 8 for the RG32F direction target. */
-    get bytes() {
-      return width * height * (16 * Math.min(textures.length, GEOMETRY_TARGETS) + 8 * Math.max(0, textures.length - GEOMETRY_TARGETS));
+    /** The sky pass's target. */
+    get skyFramebuffer() {
+      return skyFramebuffer;
     },
-    /** { uGeometry0 … uGeometry3 (… uGeometry4) } for setUniforms. */
+    /** GPU memory the targets hold: 16 bytes a pixel for each RGBA32F one, 8 for the sky's RGBA16F. */
+    get bytes() {
+      return width * height * (16 * textures.length + (skyTexture ? 8 : 0));
+    },
+    /** { uGeometry0 … uGeometry3, uSkyLight } for setUniforms. */
     get uniforms() {
-      return Object.fromEntries(textures.map((texture, i) => [`uGeometry${i}`, texture]));
+      return { ...Object.fromEntries(textures.map((texture, i) => [`uGeometry${i}`, texture])), uSkyLight: skyTexture };
     },
     dispose() {
       if (framebuffer) gl.deleteFramebuffer(framebuffer);
+      if (skyFramebuffer) gl.deleteFramebuffer(skyFramebuffer);
       for (const texture of textures) gl.deleteTexture(texture);
-      framebuffer = null;
+      if (skyTexture) gl.deleteTexture(skyTexture);
+      framebuffer = skyFramebuffer = skyTexture = null;
       textures = [];
       width = height = 0;
     },

@@ -7,6 +7,9 @@
 import { B_CRIT, DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS, ESCAPE_RADIUS, MASS, R_HORIZON, R_ISCO, R_PHOTON, SHEAR_PERIOD } from '../../physics/constants.js';
 import { PLANCK_T_MAX, PLANCK_T_MIN } from '../../physics/color.js';
 import { EFFECT_NAMES } from '../../physics/scene.js';
+import { POINT_SPREAD_PEAK, POINT_SPREAD_REACH, POINT_SPREAD_SIGMA } from '../../physics/footprint.js';
+import { STAR_CELLS, STAR_MARGIN, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
+import { STAR_DENSITY_SCALE } from '../../sky/starDensity.js';
 
 /** A JS number as a GLSL float literal (always with a decimal point or exponent). */
 export function glslFloat(x) {
@@ -18,12 +21,12 @@ export function glslFloat(x) {
 /** effects.gravitationalRedshift → EFFECT_GRAVITATIONAL_REDSHIFT */
 export const effectDefine = (name) => `EFFECT_${name.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase()}`;
 
-const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEAR_PERIOD, PLANCK_T_MIN, PLANCK_T_MAX, DISK_STREAK_CELLS, DISK_RING_CELLS };
+const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEAR_PERIOD, PLANCK_T_MIN, PLANCK_T_MAX, DISK_STREAK_CELLS, DISK_RING_CELLS, STAR_CELLS, STAR_MARGIN, POINT_SPREAD_SIGMA, POINT_SPREAD_REACH, POINT_SPREAD_PEAK, STAR_DENSITY_SCALE };
 
 /** The #define lines of the constants of src/physics/ that GLSL reads (every program's, the bake's too). */
 export function constantDefines() {
   const lines = Object.entries(PHYSICS).map(([name, value]) => `#define ${name} ${glslFloat(value)}`);
-  lines.push(`#define DISK_NOISE_OCTAVES ${DISK_NOISE_OCTAVES}`);
+  lines.push(`#define DISK_NOISE_OCTAVES ${DISK_NOISE_OCTAVES}`, `#define STAR_TEXTURE_WIDTH ${STAR_TEXTURE_WIDTH}`);
   return `${lines.join('\n')}\n`;
 }
 
@@ -47,7 +50,7 @@ export const ANTIALIAS_GENERATOR = 8;
  * { quality (resolved step rule), cameraModel, kerr, effects, output, moving, … } → { header, key }.
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked', turns = false, turned = false }) {
+export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked', galaxy = 'catalog', turned = false }) {
   const lines = [preamble().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -68,18 +71,21 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   const on = EFFECT_NAMES.filter((name) => effects[name] && (name !== 'skyShift' || moving));
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
   if (effects.disk && textures === 'baked') lines.push('#define DISK_TEXTURE_BAKED');
-  if (effects.galaxy && galaxyBaked) lines.push('#define GALAXY_TEXTURE_BAKED');
-  if (pass === 'geometry' && turns) lines.push('#define GEOMETRY_TURNS'); // it writes the direction target too: src/gl/frame/split.js
+  const catalogGalaxy = effects.galaxy && galaxy === 'catalog';
+  if (catalogGalaxy) lines.push('#define GALAXY_CATALOG'); // the Milky Way's cube map (sky.glsl), not the procedural band
+  if (effects.galaxy && galaxyBaked && !catalogGalaxy) lines.push('#define GALAXY_TEXTURE_BAKED');
   if (pass !== 'geometry' && pass !== 'single' && turned) lines.push('#define GEOMETRY_TURNED'); // it reads the geometry turned: turn.glsl
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
+  if (pass === 'sky') lines.push('#define PASS_SKY');
   if (pass === 'shade') lines.push('#define PASS_SHADE');
   if (pass === 'rays') lines.push('#define PASS_RAYS', `#define RAYS_BLOCK ${raysBlock}`);
   if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
-  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${!galaxyBaked || (textures !== 'baked' && pass !== 'geometry') ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
+  const procedural = (textures !== 'baked' && pass !== 'geometry') || (effects.galaxy && !catalogGalaxy && !galaxyBaked);
+  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
   return { header, key };
 }
 
 /** The defines of a resolved scene (resolveScene in src/physics/scene.js). */
 export const sceneDefines = (scene) =>
-  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures });
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures, galaxy: scene.sky.galaxy });

@@ -1,5 +1,5 @@
 // A scene's plan: the programs a frame of it draws with, in the split frame's
-// three passes (and a turned camera's two, compiled the first time a camera
+// four passes (and a turned camera's three, compiled the first time a camera
 // turns: frame/frame.js asks) or in one pass, and which baked textures they read.
 
 import { singlePassReason, splitDefines } from '../frame/split.js';
@@ -7,7 +7,7 @@ import { sceneDefines } from './defines.js';
 import { raysVertexSource } from './shaderSource.js';
 
 /**
- * { path, reason, entries, geometry?, shade?, rays?, turned?(), single?,
+ * { path, reason, entries, geometry?, sky?, shade?, rays?, turned?(), single?,
  * bakedDisk, bakedGalaxy } for `scene` on a context offering `capabilities`
  * (split.js); `entryFor(defines, vertex?)` gives the cached program entry.
  */
@@ -15,15 +15,18 @@ export function planScene(scene, capabilities, entryFor) {
   const reason = singlePassReason(scene, capabilities);
   let plan;
   if (reason === null) {
-    const defines = splitDefines(scene, capabilities.raysBlock, capabilities.turns);
+    const defines = splitDefines(scene, capabilities.raysBlock);
     const geometry = entryFor(defines.geometry);
+    const sky = entryFor(defines.sky);
     const shade = entryFor(defines.shade);
     const rays = entryFor(defines.rays, raysVertexSource(defines.rays.header));
-    plan = { path: 'split', reason, geometry, shade, rays, entries: [geometry, shade, rays] };
+    plan = { path: 'split', reason, geometry, sky, shade, rays, entries: [geometry, sky, shade, rays] };
     let turned = null;
-    if (defines.shadeTurned) {
-      plan.turned = () => (turned ??= { shade: entryFor(defines.shadeTurned), rays: entryFor(defines.raysTurned, raysVertexSource(defines.raysTurned.header)) });
-    }
+    plan.turned = () => (turned ??= {
+      sky: entryFor(defines.skyTurned),
+      shade: entryFor(defines.shadeTurned),
+      rays: entryFor(defines.raysTurned, raysVertexSource(defines.raysTurned.header)),
+    });
   } else {
     const single = entryFor(sceneDefines(scene));
     plan = { path: 'single', reason, single, entries: [single] };

@@ -1,0 +1,108 @@
+// The real sky on the GL context: the star index's two textures (its cells and
+// their star records, src/physics/starIndex.js), the stars' mean radiance as
+// a mipmapped cube map (src/sky/starDensity.js) and the Milky Way's cube map
+// (src/sky/catalog.js), made again only when the stars or their orientation
+// change. Read by shaders/stars.glsl and sky.glsl.
+
+import { buildStarIndex, STAR_CELLS, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
+import { rendererToCube, transpose } from '../../physics/skyFrame.js';
+import { starDensityLevels, STAR_DENSITY_FACE } from '../../sky/starDensity.js';
+
+function dataTexture(gl, format, width, height, data) {
+  const texture = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, format === 'rg' ? gl.RG32F : gl.RGBA32F, width, height);
+  gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, format === 'rg' ? gl.RG : gl.RGBA, gl.FLOAT, data);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  return texture;
+}
+
+function cubeTexture(gl, format, size, levels) {
+  const texture = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_CUBE_MAP, texture);
+  gl.texStorage2D(gl.TEXTURE_CUBE_MAP, levels, format, size, size);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+  return texture;
+}
+
+const log2 = (n) => Math.round(Math.log2(n));
+
+export function createSkyTextures(gl) {
+  let stars = null; // { key, cells, records, density, entries, bytes }
+  let milkyWay = null; // { key, texture, bytes }
+  const free = (part) => {
+    if (!part) return;
+    for (const t of part.textures) gl.deleteTexture(t);
+  };
+
+  function starTextures(key, list) {
+    if (stars?.key === key) return stars;
+    free(stars);
+    const index = buildStarIndex(list);
+    const rows = Math.max(1, Math.ceil(index.entries / STAR_TEXTURE_WIDTH));
+    const records = new Float32Array(4 * STAR_TEXTURE_WIDTH * rows);
+    records.set(index.records);
+    const cells = dataTexture(gl, 'rg', STAR_CELLS, 6 * STAR_CELLS, index.cells);
+    const recordTexture = dataTexture(gl, 'rgba', STAR_TEXTURE_WIDTH, rows, records);
+    const levels = starDensityLevels(list);
+    const density = cubeTexture(gl, gl.RGBA16F, STAR_DENSITY_FACE, levels.length);
+    levels.forEach((faces, level) => {
+      const n = STAR_DENSITY_FACE >> level;
+      faces.forEach((data, face) => gl.texSubImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, level, 0, 0, n, n, gl.RGBA, gl.FLOAT, data));
+    });
+    const densityBytes = Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
+    stars = { key, textures: [cells, recordTexture, density], cells, records: recordTexture, density, count: list.length, bytes: 8 * 6 * STAR_CELLS * STAR_CELLS + 16 * STAR_TEXTURE_WIDTH * rows + densityBytes };
+    return stars;
+  }
+
+  function milkyWayTexture(catalog) {
+    const key = catalog ? 'catalog' : 'empty';
+    if (milkyWay?.key === key) return milkyWay;
+    free(milkyWay);
+    const size = catalog?.faceSize ?? 1;
+    const texture = cubeTexture(gl, gl.R8, size, log2(size) + 1);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    for (let face = 0; face < 6; face++) {
+      const data = catalog ? catalog.milkyWay.subarray(face * size * size, (face + 1) * size * size) : new Uint8Array(1);
+      gl.texSubImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, 0, 0, size, size, gl.RED, gl.UNSIGNED_BYTE, data);
+    }
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+    gl.generateMipmap(gl.TEXTURE_CUBE_MAP);
+    milkyWay = { key, textures: [texture], texture, bytes: Math.round((6 * size * size * 4) / 3) };
+    return milkyWay;
+  }
+
+  return {
+    /**
+     * The uniforms of the sky for `scene.sky` (resolved: { stars, starsKey,
+     * galaxy, orientation }), `list` its stars (src/sky/skyStars.js) and
+     * `catalog` the loaded catalogue (or null).
+     */
+    uniforms({ starsKey, orientation, galaxy }, list, catalog) {
+      const u = {};
+      const s = starTextures(starsKey, list);
+      Object.assign(u, { uStarCells: s.cells, uStarRecords: s.records, uStarDensity: s.density });
+      if (galaxy === 'catalog') {
+        u.uMilkyWay = milkyWayTexture(catalog).texture;
+        u.uSkyToCube = transpose(rendererToCube(orientation)).flat(); // GLSL's mat3 is column-major
+      }
+      return u;
+    },
+    /** The stars' count in the textures now (0 before the first frame). */
+    get starCount() {
+      return stars?.count ?? 0;
+    },
+    get bytes() {
+      return (stars?.bytes ?? 0) + (milkyWay?.bytes ?? 0);
+    },
+    dispose() {
+      free(stars);
+      free(milkyWay);
+      stars = milkyWay = null;
+    },
+  };
+}

@@ -1,0 +1,114 @@
+// in:   stars { direction (renderer axes, unit), flux, temperature }
+// out:  a spatial index on the sky: the cells of a cube, each listing the stars near it
+// twin: starCell in shaders/stars.glsl
+//
+// The sky's stars are found from a direction by the cell of a cube (its six
+// faces cut into STAR_CELLS × STAR_CELLS) that holds it. A cell lists every
+// star within STAR_MARGIN of it on the face's plane (so a star near an edge
+// is listed in each cell it is near, a face's neighbours included): every star
+// within that distance of any point of a cell is in the cell's list, and one
+// lookup finds them all. A footprint larger than that cannot be served from
+// the list (footprintReach), and takes the sky's mean light instead.
+
+import { octDecode, octEncode } from './encode.js';
+
+export const STAR_CELLS = 32;
+/** Half a cell, in the face's coordinates (each in [−1, 1]): each star is listed in 4 cells on average. */
+export const STAR_MARGIN = 1 / STAR_CELLS;
+/** Star records per row of the texture that holds them. */
+export const STAR_TEXTURE_WIDTH = 1024;
+
+// Each face's two in-plane axes, in the order both twins use: face 2a + (negative ? 1 : 0) looks along axis a.
+const IN_PLANE = [
+  [1, 2],
+  [2, 0],
+  [0, 1],
+];
+
+/** The face of the cube a direction points through, and its coordinates (u, v) on that face's plane. */
+export function cubeFace(d) {
+  const ax = Math.abs(d[0]);
+  const ay = Math.abs(d[1]);
+  const az = Math.abs(d[2]);
+  const axis = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
+  const major = Math.abs(d[axis]);
+  const [i, j] = IN_PLANE[axis];
+  return { face: 2 * axis + (d[axis] < 0 ? 1 : 0), u: d[i] / major, v: d[j] / major };
+}
+
+const cellCoordinate = (u) => Math.min(STAR_CELLS - 1, Math.max(0, Math.floor(((u + 1) / 2) * STAR_CELLS)));
+
+/** The index of the cell holding direction d: (face · STAR_CELLS + row) · STAR_CELLS + column. */
+export function starCell(d) {
+  const { face, u, v } = cubeFace(d);
+  return (face * STAR_CELLS + cellCoordinate(v)) * STAR_CELLS + cellCoordinate(u);
+}
+
+/**
+ * How far the index's lists reach for a footprint of `radius` (radians on the
+ * sky) round direction d: the footprint's extent on d's face plane, where the
+ * gnomonic map stretches angles by at most 1 + u² + v² (10% spare for the
+ * curvature across the footprint), over STAR_MARGIN. Below 1 every star of the
+ * footprint is in d's cell.
+ */
+export function footprintReach(d, radius) {
+  const { u, v } = cubeFace(d);
+  return (1.1 * radius * (1 + u * u + v * v)) / STAR_MARGIN;
+}
+
+/**
+ * Stars → { cells: Float32Array (start, count) per cell, records: Float32Array
+ * (the direction octahedrally encoded, flux, temperature: four numbers per
+ * entry, an RGBA32F texel, in cell order), entries, maxCount }.
+ */
+export function buildStarIndex(stars) {
+  const lists = Array.from({ length: 6 * STAR_CELLS * STAR_CELLS }, () => []);
+  stars.forEach((star, index) => {
+    const d = star.direction;
+    for (let axis = 0; axis < 3; axis++) {
+      if (d[axis] === 0) continue;
+      const major = Math.abs(d[axis]);
+      // A star behind this face's plane's 45° cone can still lie within the margin of its edge cells.
+      if (major < 0.5) continue;
+      const [i, j] = IN_PLANE[axis];
+      const u = d[i] / major;
+      const v = d[j] / major;
+      if (Math.abs(u) > 1 + STAR_MARGIN || Math.abs(v) > 1 + STAR_MARGIN) continue;
+      const face = 2 * axis + (d[axis] < 0 ? 1 : 0);
+      for (let row = cellCoordinate(v - STAR_MARGIN); row <= cellCoordinate(v + STAR_MARGIN); row++) {
+        for (let column = cellCoordinate(u - STAR_MARGIN); column <= cellCoordinate(u + STAR_MARGIN); column++) {
+          lists[(face * STAR_CELLS + row) * STAR_CELLS + column].push(index);
+        }
+      }
+    }
+  });
+  const entries = lists.reduce((sum, list) => sum + list.length, 0);
+  const cells = new Float32Array(2 * lists.length);
+  const records = new Float32Array(4 * entries);
+  let at = 0;
+  let maxCount = 0;
+  lists.forEach((list, cell) => {
+    cells[2 * cell] = at;
+    cells[2 * cell + 1] = list.length;
+    maxCount = Math.max(maxCount, list.length);
+    for (const index of list) {
+      const { direction, flux, temperature } = stars[index];
+      records.set([...octEncode(direction), flux, temperature], 4 * at);
+      at += 1;
+    }
+  });
+  return { cells, records, entries, maxCount };
+}
+
+/** The stars listed in the cell of d: [{ direction, flux, temperature }] (the lookup both twins make). */
+export function starsNear(index, d) {
+  const cell = starCell(d);
+  const start = index.cells[2 * cell];
+  const count = index.cells[2 * cell + 1];
+  const out = [];
+  for (let k = start; k < start + count; k++) {
+    const r = index.records.subarray(4 * k, 4 * k + 4);
+    out.push({ direction: octDecode([r[0], r[1]]), flux: r[2], temperature: r[3] });
+  }
+  return out;
+}
