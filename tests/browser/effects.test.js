@@ -73,8 +73,9 @@ describe('effect switches, drawn', () => {
       }
       return blue / red;
     };
-    const shifted = await renderInPage(context.page, 96, 54, { camera: falling, effects: sky });
-    const unshifted = await renderInPage(context.page, 96, 54, { camera: falling, effects: { ...sky, skyShift: false } });
+    // Dim, so that no star saturates (a white core has no colour to shift).
+    const shifted = await renderInPage(context.page, 96, 54, { camera: falling, exposure: 0.05, effects: sky });
+    const unshifted = await renderInPage(context.page, 96, 54, { camera: falling, exposure: 0.05, effects: { ...sky, skyShift: false } });
     expect(shifted.stats.programKey).toContain('skyShift');
     expect(blueness(shifted)).toBeGreaterThan(1.15 * blueness(unshifted));
     const rest = await renderInPage(context.page, 96, 54, { camera, time: 3 });

@@ -74,8 +74,8 @@ describe('errors', () => {
       renderer.dispose();
       return { before, during, after: window.liveObjects() };
     });
-    // Cached: the split colour frame's three programs and the 'fate' output's one; and the disk texture's bake program.
-    expect(result.during.Program - result.before.Program).toBe(5);
+    // Cached: the split colour frame's four programs and the 'fate' output's one; and the disk texture's bake program.
+    expect(result.during.Program - result.before.Program).toBe(6);
     expect(result.after).toEqual(result.before);
   });
 });

@@ -5,6 +5,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { orbitPosition } from '../../src/physics/camera.js';
 import { expectedFateImage } from './fate.js';
 import { usePage, pixel, renderInPage } from './harness.js';
+import { luminance, spot } from './starSpots.js';
 
 const BLACK = [0, 0, 0, 255];
 
@@ -23,21 +24,29 @@ describe('analytic pixels', () => {
   it('a ray far from the hole sees the unlensed sky', async () => {
     // Looking straight away from the hole from r0 = 30, the bending left to do is
     // ≈ 3b³/(8r⁴) < 1e-4 rad, 1/60 of a pixel here; from r0 = 1e4 the shader
-    // does not march at all. The two images must be the same sky. (The coordinate
-    // camera, since a static observer's own frame is itself distorted by √(1 − 1/r0).)
+    // does not march at all. The two images must be the same sky: every star at the same
+    // place and as bright. (A star is a point: a shift of 1/60 pixel moves a bright one's
+    // pixels by a few 1/255 on its flanks, so each star is compared as light, not its bytes.)
+    // (The coordinate camera, since a static observer's own frame is itself distorted by √(1 − 1/r0).)
     const view = (r0) => ({
-      time: 0, effects: { disk: false }, camera: { position: [0, 0, r0], target: [0, 0, 2 * r0], fov: 20, model: 'coordinate' },
+      time: 0, exposure: 0.3, effects: { disk: false, galaxy: false, tonemap: false }, camera: { position: [0, 0, r0], target: [0, 0, 2 * r0], fov: 20, model: 'coordinate' },
     });
-    const near = await renderInPage(context.page, 32, 32, view(30));
-    const far = await renderInPage(context.page, 32, 32, view(1e4));
-    let maxDiff = 0;
-    let lit = 0;
-    for (let i = 0; i < near.data.length; i++) {
-      maxDiff = Math.max(maxDiff, Math.abs(near.data[i] - far.data[i]));
-      if (i % 4 !== 3 && far.data[i] > 40) lit++;
+    const size = 64;
+    const near = luminance(await renderInPage(context.page, size, size, view(30)));
+    const far = luminance(await renderInPage(context.page, size, size, view(1e4)));
+    let stars = 0;
+    for (let y = 3; y < size - 3; y++) {
+      for (let x = 3; x < size - 3; x++) {
+        const v = far[y * size + x];
+        if (v < 0.05 || v > 0.9 || [-1, 0, 1].some((dy) => [-1, 0, 1].some((dx) => far[(y + dy) * size + x + dx] > v))) continue;
+        const a = spot(far, size, x + 0.5, y + 0.5, 2.5);
+        const b = spot(near, size, x + 0.5, y + 0.5, 2.5);
+        expect(Math.hypot(a.x - b.x, a.y - b.y)).toBeLessThan(0.05);
+        expect(Math.abs(b.total / a.total - 1)).toBeLessThan(0.02); // 8-bit pixels: each flank pixel is ±½ of its last bit
+        stars++;
+      }
     }
-    expect(lit).toBeGreaterThan(0); // there are stars to compare
-    expect(maxDiff).toBeLessThanOrEqual(2);
+    expect(stars).toBeGreaterThan(3); // there are stars to compare
   });
 
   it('the fate view of the classic scene has its expected classes where the CPU says', async () => {

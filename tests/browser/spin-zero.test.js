@@ -27,13 +27,17 @@ const MAX_COLOUR = 6;
 /** Share of the pixels off the band whose colour may differ by more than 1/255. */
 const MAX_OVER_ONE = 0.02;
 
+// The colours are compared with the stars off: a point star's pixels follow each pixel's footprint,
+// which the two marches' difference of directions (MAX_ANGLE, compared above for every escaped ray)
+// moves by up to a tenth of a pixel a step near the shadow. The Milky Way stays.
+const STARS_OFF = { stars: false };
 const SCENES = {
-  'classic view, default': { time: 3, camera: { position: orbitPosition(20, 85) } },
-  'classic view, draft': { time: 3, quality: 'draft', camera: { position: orbitPosition(20, 85) } },
-  'tilted, high': { time: 3, quality: 'high', camera: { position: orbitPosition(16, 70, 25), fov: 50 } },
-  'near camera r0 = 6': { time: 3, camera: { position: orbitPosition(6, 75, 30), fov: 90 } },
-  'edge-on, thick disk': { time: 1, disk: { halfThickness: 0.4 }, camera: { position: orbitPosition(15, 90), fov: 50 } },
-  'camera moving at 0.5 c': { time: 2, camera: { position: orbitPosition(8, 84, 20), velocity: [0.3, 0, -0.4], fov: 70 } },
+  'classic view, default': { time: 3, effects: STARS_OFF, camera: { position: orbitPosition(20, 85) } },
+  'classic view, draft': { time: 3, effects: STARS_OFF, quality: 'draft', camera: { position: orbitPosition(20, 85) } },
+  'tilted, high': { time: 3, effects: STARS_OFF, quality: 'high', camera: { position: orbitPosition(16, 70, 25), fov: 50 } },
+  'near camera r0 = 6': { time: 3, effects: STARS_OFF, camera: { position: orbitPosition(6, 75, 30), fov: 90 } },
+  'edge-on, thick disk': { time: 1, effects: STARS_OFF, disk: { halfThickness: 0.4 }, camera: { position: orbitPosition(15, 90), fov: 50 } },
+  'camera moving at 0.5 c': { time: 2, effects: STARS_OFF, camera: { position: orbitPosition(8, 84, 20), velocity: [0.3, 0, -0.4], fov: 70 } },
 };
 
 const word = (image, i) => image.data[i * 4] | (image.data[i * 4 + 1] << 8) | (image.data[i * 4 + 2] << 16);

@@ -6,7 +6,11 @@
 import { describe, expect, it } from 'vitest';
 import { usePage } from './harness.js';
 import { diskTextureSize } from '../../src/gl/textures/diskTexture.js';
-import { GALAXY_FACE_TEXELS } from '../../src/gl/textures/galaxyTexture.js';
+import { milkyWayBytes, starTextureBytes } from '../../src/gl/textures/skyTextures.js';
+import { buildStarIndex } from '../../src/physics/starIndex.js';
+import { skyStars } from '../../src/sky/skyStars.js';
+import { decodeSky } from '../../src/sky/catalog.js';
+import { bakeSky } from '../../scripts/sky-data.mjs';
 import { resolveScene } from '../../src/physics/scene.js';
 import { orbitPosition } from '../../src/physics/orbit.js';
 
@@ -27,13 +31,20 @@ const SCENES = {
 /** The bound for the split against the single pass, per colour channel, in 1/255 (measured 0–1). */
 const MAX = 2;
 const MEAN = 0.2;
+/**
+ * The two paths measure a pixel's footprint on the sky differently by design (the split from its
+ * four neighbours' stored directions, one pass from its 2×2 quad's derivatives: shaders/footprint.glsl),
+ * so a point star's pixels differ between them where the lens changes fast; they are compared with the
+ * stars off, and the stars' light between the two paths in a test of its own below.
+ */
+const noStars = (options) => ({ ...options, effects: { ...options.effects, stars: false } });
 
 describe('the split frame', () => {
   const context = usePage('/tests/pages/split.html');
 
   const cases = ['draft', 'default', 'high', 'reference'].flatMap((quality) => Object.keys(SCENES).map((scene) => [quality, scene]));
   it.each(cases)('equals the single pass (%s, %s)', async (quality, scene) => {
-    const result = await context.page.evaluate((o) => window.splitAgainstSingle(128, 72, o), { ...SCENES[scene], quality });
+    const result = await context.page.evaluate((o) => window.splitAgainstSingle(128, 72, o), noStars({ ...SCENES[scene], quality }));
     expect(result.split.path).toBe('split');
     expect(result.single.path).toBe('single');
     expect(result.difference.max).toBeLessThanOrEqual(MAX);
@@ -53,12 +64,13 @@ describe('the split frame', () => {
     }
   });
 
-  it('runs its geometry pass once for a hundred frames with the camera at rest, again when the camera or the sky changes', async () => {
+  it('runs its geometry and sky passes once for a hundred frames with the camera at rest, again when the camera changes, and the sky pass alone when the sky does', async () => {
     const result = await context.page.evaluate(() => window.stillCamera());
-    expect(result.still).toEqual({ geometry: 1, shading: 100 });
-    expect(result.moved).toEqual({ geometry: 2, shading: 102 });
-    expect(result.sky).toBe(3); // the stars are looked up in the geometry pass
-    expect(result.shading).toBe(3); // beaming acts in the shading pass alone
+    expect(result.still).toEqual({ geometry: 1, sky: 1, shading: 100 });
+    expect(result.moved).toEqual({ geometry: 2, sky: 2, shading: 102 });
+    // The stars are looked up in the sky pass: switching them off runs it once more, and marches nothing.
+    expect(result.sky).toEqual({ geometry: 2, sky: 3 });
+    expect(result.shading).toBe(2); // beaming acts in the shading pass alone
     // The rays pass: drawn while its query has not answered, then skipped (no ray here crosses
     // the disk more than three times); with antialiasing the edges need it every frame.
     expect(result.rays.during).toBeGreaterThan(0);
@@ -70,16 +82,19 @@ describe('the split frame', () => {
     const [w, h] = [64, 36];
     const result = await context.page.evaluate((width, height, o) => window.bytesHeld(width, height, o), w, h, FULL);
     const disk = diskTextureSize(resolveScene(FULL).diskShape, result.maxTextureSize);
-    const textures = disk.width * disk.height * 4 + 6 * GALAXY_FACE_TEXELS ** 2 * 4; // both RGBA8
-    // Four RGBA32F targets, and the RG32F directions where the browser draws to five buffers.
-    const perPixel = 4 * 16 + (result.drawBuffers >= 5 ? 8 : 0);
+    // The disk's texture (RGBA8), the catalogue's stars and the Milky Way (the procedural band's texture is not made).
+    const catalogue = decodeSky(bakeSky());
+    const entries = buildStarIndex(skyStars(resolveScene(FULL).sky, catalogue)).entries;
+    const textures = disk.width * disk.height * 4 + starTextureBytes(entries) + milkyWayBytes(catalogue.faceSize);
+    // Four RGBA32F targets and the sky's RGBA16F.
+    const perPixel = 4 * 16 + 8;
     expect(result.split).toBe(w * h * perPixel + textures);
     expect(result.doubled).toBe(4 * w * h * perPixel + textures);
     expect(result.single).toBe(textures); // one pass: no geometry targets
   });
 
   it('falls back to the single pass without EXT_color_buffer_float, with the same picture', async () => {
-    const result = await context.page.evaluate((o) => window.withoutFloatTargets(96, 54, o), FULL);
+    const result = await context.page.evaluate((o) => window.withoutFloatTargets(96, 54, o), noStars(FULL));
     expect(result.fallback.path).toBe('single');
     expect(result.fallback.pathReason).toBe('no EXT_color_buffer_float');
     expect(result.split.path).toBe('split');

@@ -24,9 +24,9 @@ function expectedCompiles(changes) {
   for (const change of changes) {
     const scene = resolveScene(change, options);
     options = scene.options;
-    const { geometry, shade, rays } = splitDefines(scene);
-    for (const d of [geometry, shade, rays]) seen.add(d.header);
-    counts.push(seen.size + 2);
+    const { geometry, sky, shade, rays } = splitDefines(scene);
+    for (const d of [geometry, sky, shade, rays]) seen.add(d.header);
+    counts.push(seen.size + 1); // and the disk texture's bake (the Milky Way is the catalogue's: no bake)
   }
   return counts;
 }
@@ -52,7 +52,7 @@ describe('renderer lifecycle under stress', () => {
   it('reuses cached programs, evicts and deletes beyond the bound, and leaks nothing', async () => {
     const result = await context.page.evaluate(() => window.cacheBehaviour());
     // A hundred toggles of a shading switch between two scenes: one geometry
-    // program, two shading and two rays programs, two bakes (7); then nine more
+    // program, one sky program, two shading and two rays programs, one bake (7); then nine more
     // variants, switched off one after another as the page does, each compiled
     // once (its shading programs, and its geometry program where the switch
     // acts on the geometry).

@@ -19,8 +19,8 @@ const MARKERS = {
   doppler: ['orbitalSpeed'],
   beaming: ['g * g * g'],
   gravitationalRedshift: ['* uObserverFactorInv'],
-  stars: ['starLayer'],
-  galaxy: ['galacticBand', 'valueNoise3'],
+  stars: ['starPoints', 'uStarRecords', 'starDensity'],
+  galaxy: ['galacticBand', 'uMilkyWay'],
   skyShift: ['skyShift()', 'GALAXY_TEMPERATURE)'],
   tonemap: ['acesTonemap'],
 };

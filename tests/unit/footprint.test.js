@@ -43,7 +43,7 @@ const footprintAt = (directionOf, px, py) =>
   neighbourFootprint({ centre: directionOf(px, py), left: directionOf(px - 1, py), right: directionOf(px + 1, py), up: directionOf(px, py - 1), down: directionOf(px, py + 1) });
 
 describe('the footprint and its magnification', () => {
-  // Pixels from α = 9° (the shadow's edge is at 7.3°, the Einstein ring at 8.4°) to 20° off the hole.
+  // Pixels from α = 9° (the shadow’s edge is at 7.3°) to 20° off the hole, up to the Einstein ring (20.2°).
   const pixels = [[340.5, 340.5], [370.5, 360.5], [420.5, 390.5], [470.5, 470.5]];
 
   it('equals the exact lens map’s magnification sin α dα / (sin β dβ) to 1e-3 (directions from the closed form)', () => {

@@ -4,7 +4,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { resolveScene } from '../../src/physics/scene.js';
-import { GEOMETRY_EFFECTS, singlePassReason, splitDefines } from '../../src/gl/frame/split.js';
+import { GEOMETRY_EFFECTS, SKY_EFFECTS, singlePassReason, splitDefines } from '../../src/gl/frame/split.js';
 import { DISK_TEXELS_PER_CELL, diskTextureSize } from '../../src/gl/textures/diskTexture.js';
 import { DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS } from '../../src/physics/constants.js';
 import { EFFECT_NAMES } from '../../src/physics/scene.js';
@@ -44,24 +44,28 @@ describe('the split programs', () => {
     expect(headers({ exposure: 3, time: 2, disk: { temperature: 9000, halfThickness: 0.3 } })).toEqual(base);
   });
 
-  it('put the sky’s shift in the geometry pass for a moving camera', () => {
-    const moving = { camera: { position: [0, 2, 10], motion: 'fall' } };
-    for (const name of ['skyShift', 'doppler', 'beaming', 'gravitationalRedshift']) {
-      expect(headers({ ...moving, effects: { [name]: false } }).geometry.header, name).not.toBe(headers(moving).geometry.header);
+  it('look the sky up in a pass of its own, which no switch of the march or the shading alone changes', () => {
+    const base = headers({});
+    for (const name of EFFECT_NAMES) {
+      const other = headers({ effects: { [name]: false } });
+      expect(other.sky.header !== base.sky.header, name).toBe(SKY_EFFECTS.includes(name));
     }
+    expect(headers({ sky: { galaxy: 'procedural' } }).sky.header).not.toBe(base.sky.header);
+    expect(headers({ sky: { stars: 'procedural', orientation: 'equatorial' } }).sky).toEqual(base.sky); // the stars are textures, the orientation a uniform
   });
 
-  it('draw a turned camera with programs of their own, where a fifth buffer holds the directions', () => {
-    const scene = resolveScene({});
-    const without = splitDefines(scene);
-    expect(without.shadeTurned).toBeUndefined();
-    expect(without.geometry.header).not.toContain('GEOMETRY_TURNS');
-    const turns = splitDefines(scene, undefined, true);
-    expect(turns.geometry.header).toContain('#define GEOMETRY_TURNS'); // it writes the directions too
-    // A frame that has not turned draws with the programs it always had, paying nothing for the turn.
-    expect(turns.shade.header).toBe(without.shade.header);
-    expect(turns.rays.header).toBe(without.rays.header);
-    for (const [name, key] of [['shadeTurned', 'shade'], ['raysTurned', 'rays']]) {
+  it('put the sky’s shift in the sky pass for a moving camera, never in the geometry pass', () => {
+    const moving = { camera: { position: [0, 2, 10], motion: 'fall' } };
+    for (const name of ['skyShift', 'doppler', 'beaming', 'gravitationalRedshift']) {
+      expect(headers({ ...moving, effects: { [name]: false } }).sky.header, name).not.toBe(headers(moving).sky.header);
+    }
+    expect(headers({ ...moving, effects: { skyShift: false } }).geometry.header).toBe(headers(moving).geometry.header);
+  });
+
+  it('draw a turned camera with programs of their own, reading the directions the geometry pass stores for every frame', () => {
+    const turns = splitDefines(resolveScene({}));
+    expect(turns.geometry.header).not.toContain('GEOMETRY_TURN');
+    for (const [name, key] of [['skyTurned', 'sky'], ['shadeTurned', 'shade'], ['raysTurned', 'rays']]) {
       expect(turns[name].header).toContain('#define GEOMETRY_TURNED');
       expect(turns[name].header.replace('#define GEOMETRY_TURNED\n', '')).toBe(turns[key].header);
       expect(turns[name].key).toBe(`${turns[key].key}+turned`);

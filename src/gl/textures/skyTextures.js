@@ -31,6 +31,12 @@ function cubeTexture(gl, format, size, levels) {
 
 const log2 = (n) => Math.round(Math.log2(n));
 
+/** GPU memory of the stars' textures for an index of `entries` records: the cells (RG32F), the records (RGBA32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
+export const starTextureBytes = (entries) =>
+  8 * 6 * STAR_CELLS * STAR_CELLS + 16 * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
+/** GPU memory of the Milky Way's cube map (R8, with its mip chain). */
+export const milkyWayBytes = (faceSize) => Math.round((6 * faceSize * faceSize * 4) / 3);
+
 export function createSkyTextures(gl) {
   let stars = null; // { key, cells, records, density, entries, bytes }
   let milkyWay = null; // { key, texture, bytes }
@@ -54,8 +60,7 @@ export function createSkyTextures(gl) {
       const n = STAR_DENSITY_FACE >> level;
       faces.forEach((data, face) => gl.texSubImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, level, 0, 0, n, n, gl.RGBA, gl.FLOAT, data));
     });
-    const densityBytes = Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
-    stars = { key, textures: [cells, recordTexture, density], cells, records: recordTexture, density, count: list.length, bytes: 8 * 6 * STAR_CELLS * STAR_CELLS + 16 * STAR_TEXTURE_WIDTH * rows + densityBytes };
+    stars = { key, textures: [cells, recordTexture, density], cells, records: recordTexture, density, count: list.length, bytes: starTextureBytes(index.entries) };
     return stars;
   }
 
@@ -72,7 +77,7 @@ export function createSkyTextures(gl) {
     }
     gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
     gl.generateMipmap(gl.TEXTURE_CUBE_MAP);
-    milkyWay = { key, textures: [texture], texture, bytes: Math.round((6 * size * size * 4) / 3) };
+    milkyWay = { key, textures: [texture], texture, bytes: milkyWayBytes(size) };
     return milkyWay;
   }
 

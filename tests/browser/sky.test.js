@@ -1,0 +1,136 @@
+// The real sky, lensed as it is: a star is a point of the right brightness
+// wherever the lens puts it (against the exact lens map of src/physics/exact.js),
+// and the catalogue's stars are where the sky has them (against d3-celestial's
+// own numbers, read here, not through the renderer's bake).
+
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import { afterAll, describe, expect, it } from 'vitest';
+import { usePage, renderInPage } from './harness.js';
+import { luminance, spot } from './starSpots.js';
+import { exactMagnification } from '../../src/physics/footprint.js';
+import { coordinateToLocal } from '../../src/physics/camera.js';
+import { equatorialDirection, orientationMatrix, applyMatrix } from '../../src/physics/skyFrame.js';
+import { cross, dot, normalize } from '../../src/physics/vec3.js';
+
+const require = createRequire(import.meta.url);
+const STARS_ONLY = { time: 0, effects: { disk: false, galaxy: false, tonemap: false } };
+
+describe('a star behind the hole', () => {
+  const context = usePage();
+  afterAll(() => expect(context.errors).toEqual([]));
+  // From r0 = 20 the Einstein ring of a star at infinity is 20.2° off the hole (the shadow's edge 7.3°).
+  const R0 = 20;
+  const SIZE = 480;
+  const FOV = 60;
+  const pixelAngle = (2 * Math.tan((FOV * Math.PI) / 360)) / SIZE;
+  const camera = { position: [0, 0, R0], target: [0, 0, 0], up: [0, 1, 0], fov: FOV };
+  /** α (from the hole's direction) of the image whose ray sweeps φ: the exact lens map, bisected. */
+  const imageAngle = (phi) => {
+    let lo = 0.1275; // just outside the shadow (7.30°)
+    let hi = 0.6;
+    for (let i = 0; i < 60; i++) {
+      const mid = (lo + hi) / 2;
+      if (exactMagnification(R0, mid).phi > phi) lo = mid;
+      else hi = mid;
+    }
+    return (lo + hi) / 2;
+  };
+  const onScreen = (alpha, side) => SIZE / 2 + (side * Math.tan(alpha)) / pixelAngle;
+
+  it('shows two point images where the exact lens map puts them, their light in the exact ratio', async () => {
+    const beta = (4 * Math.PI) / 180;
+    const star = { direction: [Math.sin(beta), 0, -Math.cos(beta)], magnitude: 4, temperature: 6500 };
+    const image = await renderInPage(context.page, SIZE, SIZE, { ...STARS_ONLY, exposure: 0.3, camera, sky: { stars: [star] } });
+    const lum = luminance(image);
+    const primary = { alpha: imageAngle(Math.PI - beta), side: 1 };
+    const secondary = { alpha: imageAngle(Math.PI + beta), side: -1 };
+    const found = [primary, secondary].map((img) => ({ ...img, mu: exactMagnification(R0, img.alpha).mu, spot: spot(lum, SIZE, onScreen(img.alpha, img.side), SIZE / 2, 6) }));
+    for (const { alpha, side, spot: s } of found) {
+      expect(Math.abs(s.x - onScreen(alpha, side))).toBeLessThanOrEqual(1);
+      expect(Math.abs(s.y - SIZE / 2)).toBeLessThanOrEqual(1);
+      expect(s.near).toBeGreaterThanOrEqual(0.8); // a point, not an arc
+    }
+    const [p, q] = found;
+    expect(Math.abs(p.spot.total / q.spot.total / (p.mu / q.mu) - 1)).toBeLessThanOrEqual(0.05);
+    // And the primary's light is the star's flux × μ (flux 1 at magnitude 4, × exposure).
+    expect(Math.abs(p.spot.total / (0.3 * p.mu) - 1)).toBeLessThanOrEqual(0.05);
+  });
+
+  it('exactly behind, becomes the Einstein ring at its exact radius', async () => {
+    const star = { direction: [0, 0, -1], magnitude: 4, temperature: 6500 };
+    const image = await renderInPage(context.page, SIZE, SIZE, { ...STARS_ONLY, exposure: 0.3, camera, sky: { stars: [star] } });
+    const lum = luminance(image);
+    const ring = Math.tan(imageAngle(Math.PI)) / pixelAngle;
+    let weight = 0;
+    let sum = 0;
+    for (let y = 0; y < SIZE; y++) {
+      for (let x = 0; x < SIZE; x++) {
+        const r = Math.hypot(x + 0.5 - SIZE / 2, y + 0.5 - SIZE / 2);
+        if (Math.abs(r - ring) > 6) continue;
+        weight += lum[y * SIZE + x];
+        sum += lum[y * SIZE + x] * r;
+      }
+    }
+    expect(weight).toBeGreaterThan(0);
+    expect(Math.abs(sum / weight - ring)).toBeLessThanOrEqual(1);
+  });
+});
+
+describe('the catalogue, unlensed', () => {
+  const context = usePage();
+  afterAll(() => expect(context.errors).toEqual([]));
+  const catalogue = JSON.parse(fs.readFileSync(require.resolve('d3-celestial/data/stars.8.json'), 'utf8'));
+  const named = (id) => {
+    const f = catalogue.features.find((s) => s.id === id);
+    return { magnitude: f.properties.mag, direction: applyMatrix(orientationMatrix('equatorial'), equatorialDirection((f.geometry.coordinates[0] * Math.PI) / 180, (f.geometry.coordinates[1] * Math.PI) / 180)) };
+  };
+  // Hipparcos numbers of Betelgeuse, Rigel, Bellatrix and Polaris.
+  const BETELGEUSE = named(27989);
+  const RIGEL = named(24436);
+  const BELLATRIX = named(25336);
+  const POLARIS = named(11767);
+  const [W, H, FOV] = [640, 480, 40];
+
+  /** A camera 1e4 rs from the hole, 90° off the view, looking along `view`: where each star should fall, and the frame. */
+  async function look(view, up) {
+    const side = normalize(cross(view, up));
+    const position = side.map((x) => 1e4 * x);
+    const camera = { position, target: position.map((x, i) => x + view[i]), up, fov: FOV };
+    const image = await renderInPage(context.page, W, H, { ...STARS_ONLY, exposure: 0.02, effects: { ...STARS_ONLY.effects, lensing: false }, camera, sky: { orientation: 'equatorial' } });
+    const forward = normalize(view);
+    const right = normalize(cross(forward, up));
+    const trueUp = cross(right, forward);
+    const tanHalf = Math.tan((FOV * Math.PI) / 360);
+    const project = (d) => {
+      const n = coordinateToLocal(position, d);
+      const f = dot(n, forward);
+      return { x: ((dot(n, right) / f / (tanHalf * (W / H)) + 1) * W) / 2, y: ((1 - dot(n, trueUp) / f / tanHalf) * H) / 2 };
+    };
+    return { lum: luminance(image), project };
+  }
+
+  it('puts Betelgeuse, Rigel and Bellatrix where the sky has them, brightest first', async () => {
+    const centre = normalize([0, 1, 2].map((i) => BETELGEUSE.direction[i] + RIGEL.direction[i]));
+    const { lum, project } = await look(centre, [0, 1, 0]);
+    const found = [RIGEL, BETELGEUSE, BELLATRIX].map((star) => {
+      const at = project(star.direction);
+      return { at, spot: spot(lum, W, at.x, at.y, 4) };
+    });
+    for (const { at, spot: s } of found) {
+      expect(Math.hypot(s.x - at.x, s.y - at.y)).toBeLessThanOrEqual(1);
+    }
+    expect(found[0].spot.total).toBeGreaterThan(found[1].spot.total); // Rigel 0.18 brighter than Betelgeuse 0.45
+    expect(found[1].spot.total).toBeGreaterThan(found[2].spot.total); // than Bellatrix 1.64
+    // North up: Betelgeuse (east of Rigel) is on the left, as on the sky.
+    expect(found[1].at.x).toBeLessThan(found[0].at.x);
+  });
+
+  it('puts Polaris by the north celestial pole, on +y', async () => {
+    const { lum, project } = await look([0, 1, 0], [0, 0, -1]);
+    const at = project(POLARIS.direction);
+    const s = spot(lum, W, at.x, at.y, 4);
+    expect(s.total).toBeGreaterThan(0.02 * 0.5);
+    expect(Math.hypot(s.x - at.x, s.y - at.y)).toBeLessThanOrEqual(1);
+  });
+});
