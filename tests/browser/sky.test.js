@@ -134,3 +134,46 @@ describe('the catalogue, unlensed', () => {
     expect(Math.hypot(s.x - at.x, s.y - at.y)).toBeLessThanOrEqual(1);
   });
 });
+
+describe('the stars in both paths', () => {
+  const context = usePage();
+  afterAll(() => expect(context.errors).toEqual([]));
+
+  it('the split frame and the single pass draw each star at the same place and as bright (their footprints measured two ways)', async () => {
+    const [W, H] = [192, 108];
+    const scene = { ...STARS_ONLY, exposure: 0.3, camera: { position: [0, 2, 20], target: [0, 0, 0], fov: 45 } };
+    const split = await renderInPage(context.page, W, H, scene);
+    const single = await renderInPage(context.page, W, H, { ...scene, passes: 'single' });
+    expect(split.stats.path).toBe('split');
+    expect(single.stats.path).toBe('single');
+    const a = luminance(split);
+    const b = luminance(single);
+    // Outside twice the shadow's radius (7.3° from r0 = 20), where the lens changes slowly across a quad.
+    const shadow = Math.tan((7.3 * Math.PI) / 180) / ((2 * Math.tan((22.5 * Math.PI) / 180)) / H);
+    const ratios = [];
+    const shifts = [];
+    for (let y = 3; y < H - 3; y++) {
+      for (let x = 3; x < W - 3; x++) {
+        const v = a[y * W + x];
+        if (Math.hypot(x + 0.5 - W / 2, y + 0.5 - H / 2) < 2 * shadow) continue;
+        if (v < 0.05 || v > 0.9 || [-1, 0, 1].some((dy) => [-1, 0, 1].some((dx) => a[(y + dy) * W + x + dx] > v))) continue;
+        const p = spot(a, W, x + 0.5, y + 0.5, 2.5);
+        const q = spot(b, W, x + 0.5, y + 0.5, 2.5);
+        shifts.push(Math.hypot(p.x - q.x, p.y - q.y));
+        ratios.push(Math.abs(q.total / p.total - 1));
+      }
+    }
+    // One pass's footprint is a one-sided difference across its quad (first order), the split's central
+    // (second order). Measured over 105 stars: light, median 0.6%, nine in ten within 2.9%, the worst
+    // 9.9%; centroids, median 0.008 px, nine in ten within 0.03 px, the worst 0.11 px.
+    ratios.sort((u, w) => u - w);
+    shifts.sort((u, w) => u - w);
+    expect(ratios.length).toBeGreaterThan(10);
+    expect(ratios[Math.floor(ratios.length / 2)]).toBeLessThan(0.015);
+    expect(ratios[Math.floor(0.9 * ratios.length)]).toBeLessThan(0.05);
+    expect(ratios.at(-1)).toBeLessThan(0.15);
+    expect(shifts[Math.floor(shifts.length / 2)]).toBeLessThan(0.02);
+    expect(shifts[Math.floor(0.9 * shifts.length)]).toBeLessThan(0.06);
+    expect(shifts.at(-1)).toBeLessThan(0.2);
+  });
+});
