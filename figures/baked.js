@@ -11,6 +11,9 @@ import { accuracyCurves } from './accuracyData.js';
 import { flatAndCurved } from './flatCurvedData.js';
 import { FAN, photonPath } from './impactParameterData.js';
 import { rayInPlane } from './rayPlaneData.js';
+import { lensedStarCurves } from './lensedStarData.js';
+import { einsteinAngle, einsteinRing, starImages } from '../src/physics/lensMap.js';
+import { catalogStars } from '../scripts/sky-data.mjs';
 
 /** Each baked value by name, and the function of the physics core that computes it. */
 export const BAKED = Object.freeze({
@@ -18,6 +21,12 @@ export const BAKED = Object.freeze({
   flatCurved: flatAndCurved,
   impactFan: () => FAN.map((ratio) => photonPath(ratio * B_CRIT)),
   rayPlane: () => rayInPlane(),
+  lensedStar: lensedStarCurves,
+  // §10's numbers: the exact total magnification at u = 1 (bisections of the lens map), and the catalogue's size.
+  lensU1: () => starImages(20, einsteinAngle(20)).total,
+  einsteinRing20: () => einsteinRing(20),
+  lensU1At1000: () => starImages(1000, einsteinAngle(1000)).total,
+  catalogStars: () => catalogStars().length,
   // The page's numbers that no slider changes and that cost rays or root-finding (src/page/numbers.js).
   edgeOnBent: () => bentBeamingContrast(DISK_DEFAULTS.inner, 90),
 });

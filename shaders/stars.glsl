@@ -6,15 +6,18 @@
 // the point spread's reach adds its flux there, at its offset in pixels
 // q = J⁻¹ (s − d), times μ = Ω_pixel / |det J|, so that its image is a point
 // of the right total brightness however the lens stretches the sky. The stars
-// come from uStarRecords (octahedral direction, flux, temperature), listed by
-// cube cell in uStarCells (first record, count: src/physics/starIndex.js). A
+// come from uStarRecords (direction, and u on the cell's face), listed by cube
+// cell in uStarCells (first record, count: src/physics/starIndex.js), each
+// cell's sorted by u, so a pixel reads only the band of u its footprint spans;
+// their light (flux, temperature) from uStarLight, for the stars it holds. A
 // footprint too large for the cells' lists (deep at the shadow's edge) takes
 // the stars' mean light instead: uStarDensity, a mipmapped cube map of their
 // radiance, averaged over the footprint by textureGrad, so light is kept.
 
 #ifdef EFFECT_STARS
 uniform highp sampler2D uStarCells;    // RG32F: (first record, count) per cell, STAR_CELLS across, 6 × STAR_CELLS down
-uniform highp sampler2D uStarRecords;  // RGBA32F, STAR_TEXTURE_WIDTH across
+uniform highp sampler2D uStarRecords;  // RGBA32F, STAR_TEXTURE_WIDTH across: direction, and u on the cell's face (each cell's sorted by it)
+uniform highp sampler2D uStarLight;    // RG32F, the same layout: flux, temperature
 uniform mediump samplerCube uStarDensity;  // RGBA16F: radiance × STAR_DENSITY_SCALE, and a: that times T / 10⁴ K
 
 // The cell of d (twin: starCell): the cube face it points through, and its coordinates there.
@@ -32,7 +35,12 @@ float footprintRadius(Footprint f) {
   return POINT_SPREAD_REACH * POINT_SPREAD_SIGMA * sqrt(dot(f.dx, f.dx) + dot(f.dy, f.dy));
 }
 
-vec3 starPoints(vec3 d, Footprint f, float pixelOmega, float g, ivec2 cellTexel, float radius) {
+ivec2 recordTexel(int k) {
+  return ivec2(k % STAR_TEXTURE_WIDTH, k / STAR_TEXTURE_WIDTH);
+}
+
+// `band`: the half-width in u on the face that the footprint reaches (twin: footprintBand).
+vec3 starPoints(vec3 d, Footprint f, float pixelOmega, float g, ivec2 cellTexel, float radius, float u, float band) {
   vec3 e1 = tangentAxis(d);
   vec3 e2 = cross(d, e1);
   mat2 J = mat2(dot(e1, f.dx), dot(e2, f.dx), dot(e1, f.dy), dot(e2, f.dy));  // columns: the pixel's two axes
@@ -41,18 +49,28 @@ vec3 starPoints(vec3 d, Footprint f, float pixelOmega, float g, ivec2 cellTexel,
   vec2 cell = texelFetch(uStarCells, cellTexel, 0).xy;
   int start = int(cell.x);
   int end = start + int(cell.y);
+  // The first record of the band: a binary search on the cell's sorted u (at most 2^16 records a cell).
+  int lo = start;
+  int hi = end;
+  for (int i = 0; i < 16; i++) {
+    if (lo >= hi) break;
+    int mid = (lo + hi) / 2;
+    if (texelFetch(uStarRecords, recordTexel(mid), 0).w < u - band) lo = mid + 1;
+    else hi = mid;
+  }
   float sigma2 = POINT_SPREAD_SIGMA * POINT_SPREAD_SIGMA;
   float reach2 = POINT_SPREAD_REACH * POINT_SPREAD_REACH * sigma2;
   vec3 sum = vec3(0.0);
-  for (int k = start; k < end; k++) {
-    vec4 star = texelFetch(uStarRecords, ivec2(k % STAR_TEXTURE_WIDTH, k / STAR_TEXTURE_WIDTH), 0);
-    vec3 s = octDecode(star.xy);
-    vec3 t = s - d;
-    if (dot(s, d) <= 0.0 || dot(t, t) > radius * radius) continue;
+  for (int k = lo; k < end; k++) {
+    vec4 star = texelFetch(uStarRecords, recordTexel(k), 0);
+    if (star.w > u + band) break;
+    vec3 t = star.xyz - d;
+    if (dot(star.xyz, d) <= 0.0 || dot(t, t) > radius * radius) continue;
     vec2 q = toPixels * vec2(dot(e1, t), dot(e2, t));
     float q2 = dot(q, q);
     if (q2 > reach2) continue;
-    sum += star.z * exp(-0.5 * q2 / sigma2) * planckChromaticity(g * star.w);
+    vec2 light = texelFetch(uStarLight, recordTexel(k), 0).xy;
+    sum += light.x * exp(-0.5 * q2 / sigma2) * planckChromaticity(g * light.y);
   }
   return sum * skyBrightness(g) * POINT_SPREAD_PEAK * pixelOmega / abs(det);
 }
@@ -97,7 +115,7 @@ vec3 starLight(vec3 d, Footprint f, float pixelOmega) {
   float reach = 1.1 * radius * (1.0 + dot(uv, uv)) / STAR_MARGIN;
   float points = 1.0 - smoothstep(0.5, 1.0, reach);
   vec3 light = vec3(0.0);
-  if (points > 0.0) light += points * starPoints(d, f, pixelOmega, g, cellTexel, radius);
+  if (points > 0.0) light += points * starPoints(d, f, pixelOmega, g, cellTexel, radius, uv.x, reach * STAR_MARGIN);
   if (points < 1.0) light += (1.0 - points) * starDensity(d, f, pixelOmega, g);
   return light;
 }

@@ -17,6 +17,7 @@ import * as diskMapFigure from '../../figures/diskMap.js';
 import * as flatCurvedFigure from '../../figures/flatCurved.js';
 import * as sphereFigure from '../../figures/sphereGeodesics.js';
 import * as shadowSizeFigure from '../../figures/shadowSize.js';
+import * as lensedStarFigure from '../../figures/lensedStar.js';
 import * as rayPlaneFigure from '../../figures/rayPlane.js';
 import * as diskShiftsFigure from '../../figures/diskShifts.js';
 import * as shadowMotionFigure from '../../figures/shadowMotion.js';
@@ -172,6 +173,7 @@ mountWhenVisible(document.getElementById('figure-shadow-motion-plot'), shadowMot
 mountWhenVisible(document.getElementById('figure-kerr-orbits-plot'), kerrOrbitsFigure);
 mountWhenVisible(document.getElementById('figure-kerr-shadow-plot'), kerrShadowFigure);
 mountWhenVisible(document.getElementById('figure-accuracy-plot'), accuracyFigure);
+mountWhenVisible(document.getElementById('figure-lensed-star-plot'), lensedStarFigure);
 const button = document.getElementById('measure-cost');
 button.addEventListener('click', () => measure(button));
 mountWhenVisible(document.getElementById('figure-cost-plot'), costFigure, () => measure(button));

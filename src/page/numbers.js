@@ -16,6 +16,7 @@ import { orbitPosition } from '../physics/orbit.js';
 import baked from 'virtual:figure-data';
 import { IMPACT } from '../../figures/flatCurvedData.js';
 import { angleBetween } from '../physics/vec3.js';
+import { einsteinAngle, pointLensMagnification } from '../physics/lensMap.js';
 
 const DEG = 180 / Math.PI;
 const HERO_R0 = 20;
@@ -76,6 +77,12 @@ export const NUMBERS = {
   'flat-curved-deflection': () => (baked.flatCurved.deflection * DEG).toFixed(0), // both computed at build time (figures/baked.js)
   'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),
   'fall-speed-20': () => fallSpeed(HERO_R0).toFixed(2),
+  'catalog-stars': () => baked.catalogStars.toLocaleString('en-GB').replace(/,/g, ' '),
+  'einstein-ring-20': () => (baked.einsteinRing20 * DEG).toFixed(1),
+  'einstein-angle-20': () => (einsteinAngle(HERO_R0) * DEG).toFixed(1),
+  'lens-u1-20': () => baked.lensU1.toFixed(3),
+  'lens-u1-point': () => pointLensMagnification(1).toFixed(3),
+  'lens-part-1000': () => (100 * Math.abs(baked.lensU1At1000 / pointLensMagnification(1) - 1)).toFixed(1),
   'drop-speed-3': () => dropSpeed(DISK_DEFAULTS.inner, HERO_R0).toFixed(2),
   'fall-shadow-3-rest': () => (shadowAngularRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),
   'fall-shadow-3': () => (fallingShadowRadius(DISK_DEFAULTS.inner) * DEG).toFixed(0),

@@ -13,7 +13,7 @@
 
 import { planckChromaticity } from './color.js';
 import { cross, dot, length, normalize, sub } from './vec3.js';
-import { footprintReach, starsNear } from './starIndex.js';
+import { footprintBand, footprintReach, starsNear } from './starIndex.js';
 import { exactRay } from './exact.js';
 import { R_HORIZON } from './constants.js';
 
@@ -94,7 +94,7 @@ export function starPoints(index, d, footprint, pixelOmega, { g = 1, beaming = f
   const radius = footprintRadius(footprint);
   const sigma2 = POINT_SPREAD_SIGMA * POINT_SPREAD_SIGMA;
   const sum = [0, 0, 0];
-  for (const star of starsNear(index, d)) {
+  for (const star of starsNear(index, d, footprintBand(d, radius))) {
     const t = sub(star.direction, d);
     if (dot(star.direction, d) <= 0 || length(t) > radius) continue;
     const tx = dot(e1, t);

@@ -8,12 +8,14 @@
 // is listed in each cell it is near, a face's neighbours included): every star
 // within that distance of any point of a cell is in the cell's list, and one
 // lookup finds them all. A footprint larger than that cannot be served from
-// the list (footprintReach), and takes the sky's mean light instead.
+// the list (footprintReach), and takes the sky's mean light instead. Each
+// list is sorted by the stars' first coordinate u on the cell's face, so a
+// lookup binary-searches the band of u its footprint spans and reads only
+// that band (a few stars, not the cell's dozens).
 
-import { octDecode, octEncode } from './encode.js';
 
-export const STAR_CELLS = 32;
-/** Half a cell, in the face's coordinates (each in [−1, 1]): each star is listed in 4 cells on average. */
+export const STAR_CELLS = 16;
+/** Half a cell, in the face's coordinates (each in [−1, 1]; 3.6° at a face's centre, 1.2° at its corners): each star is listed in 4 cells on average. */
 export const STAR_MARGIN = 1 / STAR_CELLS;
 /** Star records per row of the texture that holds them. */
 export const STAR_TEXTURE_WIDTH = 1024;
@@ -58,8 +60,9 @@ export function footprintReach(d, radius) {
 
 /**
  * Stars → { cells: Float32Array (start, count) per cell, records: Float32Array
- * (the direction octahedrally encoded, flux, temperature: four numbers per
- * entry, an RGBA32F texel, in cell order), entries, maxCount }.
+ * (the direction x, y, z and u on the cell's face: an RGBA32F texel per entry,
+ * in cell order, each cell's by u), light: Float32Array (flux, temperature: an
+ * RG32F texel per entry, read only for the stars a footprint holds), entries, maxCount }.
  */
 export function buildStarIndex(stars) {
   const lists = Array.from({ length: 6 * STAR_CELLS * STAR_CELLS }, () => []);
@@ -77,7 +80,7 @@ export function buildStarIndex(stars) {
       const face = 2 * axis + (d[axis] < 0 ? 1 : 0);
       for (let row = cellCoordinate(v - STAR_MARGIN); row <= cellCoordinate(v + STAR_MARGIN); row++) {
         for (let column = cellCoordinate(u - STAR_MARGIN); column <= cellCoordinate(u + STAR_MARGIN); column++) {
-          lists[(face * STAR_CELLS + row) * STAR_CELLS + column].push(index);
+          lists[(face * STAR_CELLS + row) * STAR_CELLS + column].push({ index, u });
         }
       }
     }
@@ -85,30 +88,50 @@ export function buildStarIndex(stars) {
   const entries = lists.reduce((sum, list) => sum + list.length, 0);
   const cells = new Float32Array(2 * lists.length);
   const records = new Float32Array(4 * entries);
+  const light = new Float32Array(2 * entries);
   let at = 0;
   let maxCount = 0;
   lists.forEach((list, cell) => {
     cells[2 * cell] = at;
     cells[2 * cell + 1] = list.length;
     maxCount = Math.max(maxCount, list.length);
-    for (const index of list) {
+    list.sort((a, b) => a.u - b.u);
+    for (const { index, u } of list) {
       const { direction, flux, temperature } = stars[index];
-      records.set([...octEncode(direction), flux, temperature], 4 * at);
+      records.set([direction[0], direction[1], direction[2], u], 4 * at);
+      light.set([flux, temperature], 2 * at);
       at += 1;
     }
   });
-  return { cells, records, entries, maxCount };
+  return { cells, records, light, entries, maxCount };
 }
 
-/** The stars listed in the cell of d: [{ direction, flux, temperature }] (the lookup both twins make). */
-export function starsNear(index, d) {
+/**
+ * The stars listed in the cell of d whose u lies within `band` of d's
+ * (all of them without one): [{ direction, flux, temperature }], found as both
+ * twins find them, by binary search on the cell's sorted u.
+ */
+export function starsNear(index, d, band = Infinity) {
   const cell = starCell(d);
   const start = index.cells[2 * cell];
-  const count = index.cells[2 * cell + 1];
+  const end = start + index.cells[2 * cell + 1];
+  const { u } = cubeFace(d);
+  let lo = start;
+  let hi = end;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (index.records[4 * mid + 3] < u - band) lo = mid + 1;
+    else hi = mid;
+  }
   const out = [];
-  for (let k = start; k < start + count; k++) {
-    const r = index.records.subarray(4 * k, 4 * k + 4);
-    out.push({ direction: octDecode([r[0], r[1]]), flux: r[2], temperature: r[3] });
+  for (let k = lo; k < end && index.records[4 * k + 3] <= u + band; k++) {
+    const r = index.records;
+    out.push({ direction: [r[4 * k], r[4 * k + 1], r[4 * k + 2]], flux: index.light[2 * k], temperature: index.light[2 * k + 1] });
   }
   return out;
+}
+
+/** The band of u on d's face that a footprint of `radius` (radians) can reach: as footprintReach stretches it, in the face's units. */
+export function footprintBand(d, radius) {
+  return footprintReach(d, radius) * STAR_MARGIN;
 }

@@ -64,7 +64,8 @@ describe('the footprint and its magnification', () => {
   });
 
   it('is 1 without lensing, at every pixel of the frame, the pixel’s solid angle included', () => {
-    const scene = resolveScene({ camera: { ...camera, model: 'coordinate' }, effects: { lensing: false, disk: false } });
+    // Looking away from the hole (straight rays towards it would meet the horizon).
+    const scene = resolveScene({ camera: { ...camera, target: [0, 0, 2 * R0], model: 'coordinate' }, effects: { lensing: false, disk: false } });
     const straight = (px, py) => tracePixel(scene, WIDTH, HEIGHT, px, py).direction;
     for (const [px, py] of [[0.5, 0.5], [240.5, 240.5], [100.5, 400.5], [479.5, 10.5]]) {
       const mu = footprintMagnification(straight(px, py), footprintAt(straight, px, py), pixelSolidAngle(WIDTH, HEIGHT, tanHalf, px, py));

@@ -31,9 +31,9 @@ function cubeTexture(gl, format, size, levels) {
 
 const log2 = (n) => Math.round(Math.log2(n));
 
-/** GPU memory of the stars' textures for an index of `entries` records: the cells (RG32F), the records (RGBA32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
+/** GPU memory of the stars' textures for an index of `entries` records: the cells (RG32F), the records (RGBA32F rows) and their light (RG32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
 export const starTextureBytes = (entries) =>
-  8 * 6 * STAR_CELLS * STAR_CELLS + 16 * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
+  8 * 6 * STAR_CELLS * STAR_CELLS + (16 + 8) * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
 /** GPU memory of the Milky Way's cube map (R8, with its mip chain). */
 export const milkyWayBytes = (faceSize) => Math.round((6 * faceSize * faceSize * 4) / 3);
 
@@ -52,15 +52,18 @@ export function createSkyTextures(gl) {
     const rows = Math.max(1, Math.ceil(index.entries / STAR_TEXTURE_WIDTH));
     const records = new Float32Array(4 * STAR_TEXTURE_WIDTH * rows);
     records.set(index.records);
+    const light = new Float32Array(2 * STAR_TEXTURE_WIDTH * rows);
+    light.set(index.light);
     const cells = dataTexture(gl, 'rg', STAR_CELLS, 6 * STAR_CELLS, index.cells);
     const recordTexture = dataTexture(gl, 'rgba', STAR_TEXTURE_WIDTH, rows, records);
+    const lightTexture = dataTexture(gl, 'rg', STAR_TEXTURE_WIDTH, rows, light);
     const levels = starDensityLevels(list);
     const density = cubeTexture(gl, gl.RGBA16F, STAR_DENSITY_FACE, levels.length);
     levels.forEach((faces, level) => {
       const n = STAR_DENSITY_FACE >> level;
       faces.forEach((data, face) => gl.texSubImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, level, 0, 0, n, n, gl.RGBA, gl.FLOAT, data));
     });
-    stars = { key, textures: [cells, recordTexture, density], cells, records: recordTexture, density, count: list.length, bytes: starTextureBytes(index.entries) };
+    stars = { key, textures: [cells, recordTexture, lightTexture, density], cells, records: recordTexture, light: lightTexture, density, count: list.length, bytes: starTextureBytes(index.entries) };
     return stars;
   }
 
@@ -90,7 +93,7 @@ export function createSkyTextures(gl) {
     uniforms({ starsKey, orientation, galaxy }, list, catalog) {
       const u = {};
       const s = starTextures(starsKey, list);
-      Object.assign(u, { uStarCells: s.cells, uStarRecords: s.records, uStarDensity: s.density });
+      Object.assign(u, { uStarCells: s.cells, uStarRecords: s.records, uStarLight: s.light, uStarDensity: s.density });
       if (galaxy === 'catalog') {
         u.uMilkyWay = milkyWayTexture(catalog).texture;
         u.uSkyToCube = transpose(rendererToCube(orientation)).flat(); // GLSL's mat3 is column-major

@@ -1,0 +1,71 @@
+// npm run bench:sky: what the real sky costs. The full scene at 'default', 960×540, drawn
+// by today's renderer (the catalogue's stars as points, each pixel's footprint, the sky
+// pass) and by a build of the commit before it (bench/baseline.mjs: one ray a pixel, the
+// procedural sky looked up in the geometry pass), one frame of each in turn, so that the
+// machine's noise hits them alike: a frame after a camera move (every ray marched) and a
+// re-shade (the camera at rest). Prints a Markdown table; writes bench/sky-results.json.
+
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launchChrome } from '../tests/browser/chrome.js';
+import { startServer } from '../tests/browser/server.js';
+import { BASELINE, buildBaseline } from './baseline.mjs';
+import { BENCH_SCENES } from './scenes.js';
+
+const ROUNDS = Number(process.env.BENCH_FRAMES ?? 7) * 2 + 1;
+const SIZE = { width: 960, height: 540 };
+const here = path.dirname(fileURLToPath(import.meta.url));
+const baseline = path.relative(path.join(here, '..'), buildBaseline());
+
+const { server, url } = await startServer();
+const { browser } = await launchChrome();
+const page = await browser.newPage();
+page.on('pageerror', (error) => console.error('page error:', error.message));
+await page.goto(`${url}/tests/pages/bench-sky.html`);
+await page.waitForFunction('window.harnessReady === true');
+
+const full = { ...BENCH_SCENES['full disk, r0 = 20'], quality: 'default' };
+const starsOnly = { ...full, effects: { disk: false } };
+const VARIANTS = {
+  [`full scene, ${BASELINE} (one ray a pixel, procedural sky)`]: { module: `/${baseline}`, options: full },
+  'full scene, the real sky (points, footprints)': { module: '/dist/lib/black-hole.js', options: full },
+  [`no disk, ${BASELINE}`]: { module: `/${baseline}`, options: starsOnly },
+  'no disk, the real sky': { module: '/dist/lib/black-hole.js', options: starsOnly },
+};
+const rows = {};
+for (const [name, v] of Object.entries(VARIANTS)) {
+  for (const mode of ['moved', 'still']) {
+    const made = await page.evaluate((n, m, w, h, o) => window.makeRenderer(n, m, w, h, o), `${name}/${mode}`, v.module, SIZE.width, SIZE.height, v.options);
+    rows[`${name}/${mode}`] = { name, mode, ...made, times: [] };
+  }
+}
+for (let round = 0; round < ROUNDS; round++) {
+  for (const row of Object.values(rows)) row.times.push((await page.evaluate((n, m) => window.timeFrame(n, m), `${row.name}/${row.mode}`, row.mode)).ms);
+}
+await page.evaluate(() => window.disposeAll());
+await browser.close();
+server.close();
+
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+for (const row of Object.values(rows)) row.frameMs = median(row.times);
+const names = Object.keys(VARIANTS);
+const lines = [
+  `Machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, SwiftShader. ${SIZE.width}×${SIZE.height}, one frame of each in turn, median of ${ROUNDS}; × before: against the build of ${BASELINE} in the same rounds.`,
+  '',
+  '| scene | frame | ms/frame | × before |',
+  '| --- | --- | ---: | ---: |',
+];
+for (let i = 0; i < names.length; i += 2) {
+  for (const mode of ['moved', 'still']) {
+    const before = rows[`${names[i]}/${mode}`];
+    const now = rows[`${names[i + 1]}/${mode}`];
+    const label = mode === 'moved' ? 'after a camera move (marched)' : 'camera at rest (re-shaded)';
+    lines.push(`| ${before.name} | ${label} | ${before.frameMs.toFixed(1)} | 1 |`);
+    lines.push(`| ${now.name} | ${label} | ${now.frameMs.toFixed(1)} | ${(now.frameMs / before.frameMs).toFixed(2)} |`);
+  }
+}
+const table = lines.join('\n');
+console.log(table);
+fs.writeFileSync(path.join(here, 'sky-results.json'), `${JSON.stringify({ date: new Date().toISOString(), rows, table }, null, 2)}\n`);
