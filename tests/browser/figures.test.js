@@ -9,7 +9,7 @@ import { bentBeamingContrast } from '../../src/physics/bentShift.js';
 import { withoutWebGL } from './article.js';
 import { connect } from './harness.js';
 
-const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion', 'figure-kerr-orbits', 'figure-kerr-shadow'];
+const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion', 'figure-kerr-orbits', 'figure-kerr-shadow', 'figure-lensed-star'];
 
 describe('the page’s figures', () => {
   it('all mount, with finite geometry and a text alternative, and follow their controls', async () => {
