@@ -3,7 +3,7 @@
 // (src/sky/catalog.js decodes it; its layout is stated there, once):
 //   - the Hipparcos stars to magnitude 8 (data/stars.8.json: 41 411 stars, V
 //     magnitude and B−V), brightest first, each direction octahedrally
-//     encoded in 2 × 16 bits (≤ 4e-5 rad);
+//     encoded in 2 × 16 bits (≤ 6e-5 rad, 12″);
 //   - the Milky Way's five brightness contours (data/mw.json) filled on the
 //     sphere and sampled into the six faces of an equatorial cube map.
 // As a Vite plugin (vite.config.js) the file is served under the dev server

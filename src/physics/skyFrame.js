@@ -123,6 +123,9 @@ export const SKY_DEFAULTS = Object.freeze({ stars: 'catalog', galaxy: 'catalog',
  */
 export function resolveSky(sky) {
   const { stars, galaxy, orientation } = sky;
+  if (typeof orientation === 'string' && !SKY_ORIENTATIONS.includes(orientation)) {
+    throw new RangeError(`sky.orientation: unknown value "${orientation}"; expected 'galactic', 'equatorial' or a 3×3 rotation`);
+  }
   let starsKey;
   if (Array.isArray(stars)) {
     starsKey = `list:${JSON.stringify(userStars(stars))}`;
@@ -132,9 +135,6 @@ export function resolveSky(sky) {
     throw new RangeError(`sky.stars: unknown value ${JSON.stringify(stars)}; expected 'catalog', 'procedural' or a list of { direction, magnitude, temperature }`);
   }
   if (!SKY_GALAXIES.includes(galaxy)) throw new RangeError(`sky.galaxy: unknown value ${JSON.stringify(galaxy)}; expected 'catalog' or 'procedural'`);
-  if (typeof orientation === 'string' && !SKY_ORIENTATIONS.includes(orientation)) {
-    throw new RangeError(`sky.orientation: unknown value "${orientation}"; expected 'galactic', 'equatorial' or a 3×3 rotation`);
-  }
   orientationMatrix(orientation);
   return { stars, galaxy, orientation, starsKey };
 }

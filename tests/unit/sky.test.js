@@ -1,0 +1,158 @@
+// The real sky's data and option, in Node: the baked file against d3-celestial's
+// own numbers, the orientations, the star index's promise (every star within
+// its margin of a cell is in that cell's list, found by the band search), and
+// the named errors of a bad sky option.
+
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import { describe, expect, it } from 'vitest';
+import { bakeSky, catalogStars } from '../../scripts/sky-data.mjs';
+import { decodeSky, encodeSky } from '../../src/sky/catalog.js';
+import { EQUATORIAL_TO_GALACTIC, applyMatrix, equatorialDirection, orientationMatrix, resolveSky, starTemperature, starFlux } from '../../src/physics/skyFrame.js';
+import { STAR_MARGIN, buildStarIndex, cubeFace, footprintBand, starCell, starsNear } from '../../src/physics/starIndex.js';
+import { proceduralStars, skyStars } from '../../src/sky/skyStars.js';
+import { resolveScene } from '../../src/physics/scene.js';
+import { CAMERA_DEFAULTS } from '../../src/physics/camera.js';
+import { angleBetween, normalize } from '../../src/physics/vec3.js';
+import { parseAttributes } from '../../src/gl/element/attributes.js';
+
+const require = createRequire(import.meta.url);
+const RAD = Math.PI / 180;
+
+describe('the baked sky', () => {
+  const sky = decodeSky(bakeSky());
+
+  it('holds every star of stars.8.json, brightest first, each where the catalogue puts it (≤ 6e-5 rad) with its magnitude and B−V', () => {
+    const json = JSON.parse(fs.readFileSync(require.resolve('d3-celestial/data/stars.8.json'), 'utf8')).features;
+    expect(sky.stars.length).toBe(json.length);
+    for (let i = 1; i < sky.stars.length; i++) expect(sky.stars[i].magnitude).toBeGreaterThanOrEqual(sky.stars[i - 1].magnitude);
+    const byMagnitude = catalogStars();
+    let worst = 0;
+    for (let i = 0; i < sky.stars.length; i += 97) {
+      const s = byMagnitude[i];
+      worst = Math.max(worst, angleBetween(sky.stars[i].direction, equatorialDirection(s.ra, s.dec)));
+      expect(sky.stars[i].magnitude).toBeCloseTo(s.magnitude, 3);
+      if (Number.isFinite(s.bv)) expect(sky.stars[i].bv).toBeCloseTo(s.bv, 3);
+    }
+    expect(worst).toBeLessThan(6e-5); // 16 bits an octahedral coordinate
+    expect(bakeSky().length).toBeLessThan(440 * 1024);
+  });
+
+  it('draws the Milky Way bright at the galactic centre and dark at the galactic poles', () => {
+    const level = (d) => {
+      // The cube map's axes: equatorial x, z → y, y → −z (catalog.js); its texel by OpenGL's face rules.
+      const c = [d[0], d[2], -d[1]];
+      const a = c.map(Math.abs);
+      const major = a.indexOf(Math.max(...a));
+      const faces = [[0, 1], [2, 3], [4, 5]][major];
+      const face = c[major] > 0 ? faces[0] : faces[1];
+      const m = a[major];
+      const [sc, tc] = [[-c[2], -c[1]], [c[2], -c[1]], [c[0], c[2]], [c[0], -c[2]], [c[0], -c[1]], [-c[0], -c[1]]][face];
+      const n = sky.faceSize;
+      const s = Math.min(n - 1, Math.floor(((sc / m + 1) / 2) * n));
+      const t = Math.min(n - 1, Math.floor(((tc / m + 1) / 2) * n));
+      return sky.milkyWay[(face * n + t) * n + s];
+    };
+    const galacticToEquatorial = (g) => [0, 1, 2].map((i) => EQUATORIAL_TO_GALACTIC[0][i] * g[0] + EQUATORIAL_TO_GALACTIC[1][i] * g[1] + EQUATORIAL_TO_GALACTIC[2][i] * g[2]);
+    expect(level(galacticToEquatorial([1, 0, 0]))).toBeGreaterThan(80); // inside two contours at least, in Sagittarius
+    expect(level(galacticToEquatorial([0, 0, 1]))).toBe(0);
+    expect(level(galacticToEquatorial([0, 0, -1]))).toBe(0);
+  });
+
+  it('round-trips through its encoding and refuses what is not one', () => {
+    const faces = new Uint8Array(6 * 4 * 4).map((_, i) => i % 251);
+    const bytes = encodeSky([{ ra: 1, dec: -0.5, magnitude: 3.21, bv: null }], faces, 4);
+    const back = decodeSky(bytes);
+    expect(back.stars[0].bv).toBe(null);
+    expect(angleBetween(back.stars[0].direction, equatorialDirection(1, -0.5))).toBeLessThan(6e-5);
+    expect(Array.from(back.milkyWay)).toEqual(Array.from(faces));
+    expect(() => decodeSky(new Uint8Array(20))).toThrow(/BHSK/);
+    expect(() => decodeSky(bytes.slice(0, bytes.length - 1))).toThrow(/header says/);
+  });
+});
+
+describe('the sky’s orientation and photometry', () => {
+  it("'galactic': the north galactic pole on +y, the galactic centre straight behind the hole from the default camera, on the disk's plane", () => {
+    const m = orientationMatrix('galactic');
+    const toEquatorial = (g) => [0, 1, 2].map((i) => EQUATORIAL_TO_GALACTIC[0][i] * g[0] + EQUATORIAL_TO_GALACTIC[1][i] * g[1] + EQUATORIAL_TO_GALACTIC[2][i] * g[2]);
+    const pole = applyMatrix(m, toEquatorial([0, 0, 1]));
+    const centre = applyMatrix(m, toEquatorial([1, 0, 0]));
+    expect(angleBetween(pole, [0, 1, 0])).toBeLessThan(1e-9);
+    const [px, , pz] = CAMERA_DEFAULTS.position;
+    expect(angleBetween(centre, normalize([-px, 0, -pz]))).toBeLessThan(1e-9);
+  });
+
+  it("'equatorial': Polaris within 0.75° of +y, right ascension 0h on +x, and a rotation, not a mirror", () => {
+    const m = orientationMatrix('equatorial');
+    expect(applyMatrix(m, equatorialDirection(0, 0))).toEqual([1, 0, 0]);
+    expect(angleBetween(applyMatrix(m, equatorialDirection(37.9545 * RAD, 89.2641 * RAD)), [0, 1, 0])).toBeLessThan(0.75 * RAD);
+    const [[a, b, c], [d, e, f], [g, h, i]] = m;
+    expect(a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)).toBe(1);
+  });
+
+  it('keeps the magnitudes’ ratios of light and the Sun’s colour for a B−V of 0.65', () => {
+    expect(starFlux(4)).toBe(1);
+    expect(starFlux(0) / starFlux(5)).toBeCloseTo(100, 9);
+    expect(starTemperature(0.65)).toBeGreaterThan(5600);
+    expect(starTemperature(0.65)).toBeLessThan(5900);
+    expect(starTemperature(null)).toBe(starTemperature(0.65));
+    expect(starTemperature(-0.3)).toBeGreaterThan(starTemperature(1.5));
+  });
+});
+
+describe('the star index', () => {
+  const stars = proceduralStars();
+  const index = buildStarIndex(stars);
+
+  it('lists, in the cell of any direction, every star within its margin there, and the band search finds them', () => {
+    let checked = 0;
+    for (let k = 0; k < 3000; k++) {
+      const d = normalize([Math.sin(k * 1.7), Math.cos(k * 2.3), Math.sin(k * 0.37 + 1)]);
+      const { u, v } = cubeFace(d);
+      const near = starsNear(index, d);
+      const band = starsNear(index, d, footprintBand(d, 0.5 * STAR_MARGIN / (1.1 * (1 + u * u + v * v))));
+      for (const s of stars) {
+        const angle = angleBetween(s.direction, d);
+        if (angle > 0.3 * STAR_MARGIN / (1 + u * u + v * v)) continue;
+        checked++;
+        expect(near.some((n) => angleBetween(n.direction, s.direction) < 1e-7)).toBe(true);
+        expect(band.some((n) => angleBetween(n.direction, s.direction) < 1e-7)).toBe(true);
+      }
+      expect(starCell(d)).toBeGreaterThanOrEqual(0);
+    }
+    expect(checked).toBeGreaterThan(50);
+    expect(index.entries / stars.length).toBeGreaterThan(3.5); // about 4 lists a star
+    expect(index.entries / stars.length).toBeLessThan(5);
+  });
+});
+
+describe('the sky option', () => {
+  const star = { direction: [0, 0, -1], magnitude: 2, temperature: 5000 };
+  it.each([
+    [{ stars: [{ ...star, direction: [0, 0, 0] }] }, /sky\.stars\[0\]\.direction: must not be the zero vector/],
+    [{ stars: [star, { ...star, magnitude: NaN }] }, /sky\.stars\[1\]\.magnitude: expected a finite number/],
+    [{ stars: [{ ...star, temperature: -1 }] }, /sky\.stars\[0\]\.temperature/],
+    [{ stars: 'hipparcos' }, /sky\.stars: unknown value "hipparcos"/],
+    [{ galaxy: 'andromeda' }, /sky\.galaxy: unknown value "andromeda"/],
+    [{ orientation: 'ecliptic' }, /sky\.orientation: unknown value "ecliptic"/],
+    [{ orientation: [[1, 0, 0], [0, 1, 0], [0, 0, -1]] }, /determinant \+1/],
+    [{ orientation: [[1, 0], [0, 1]] }, /3×3 rotation/],
+    [{ brightness: 2 }, /sky: unknown option "brightness"/],
+  ])('%j → a named error', (sky, message) => {
+    expect(() => resolveScene({ sky })).toThrow(message);
+  });
+
+  it('takes a list in the renderer’s axes, never turned by the orientation', () => {
+    const scene = resolveScene({ sky: { stars: [{ ...star, direction: [0, 0, -5] }], orientation: 'equatorial' } });
+    expect(skyStars(scene.sky, null)).toEqual([{ direction: [0, 0, -1], flux: starFlux(2), temperature: 5000 }]);
+    expect(skyStars(resolveScene({}).sky, null)).toEqual([]); // the catalogue, still loading
+  });
+
+  it('is read from the element’s attributes, a list or a rotation by property', () => {
+    const element = (attributes, byProperty) => ({ getAttribute: (n) => attributes[n] ?? null, hasAttribute: (n) => n in attributes, byProperty });
+    expect(parseAttributes(element({})).options.sky).toEqual({ stars: 'catalog', galaxy: 'catalog', orientation: 'galactic' });
+    expect(parseAttributes(element({ 'sky-stars': 'procedural', 'sky-galaxy': 'procedural', 'sky-orientation': 'equatorial' })).options.sky).toEqual({ stars: 'procedural', galaxy: 'procedural', orientation: 'equatorial' });
+    const list = [star];
+    expect(parseAttributes(element({}, { skyStars: list })).options.sky.stars).toBe(list);
+  });
+});
