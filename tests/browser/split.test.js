@@ -34,17 +34,19 @@ const MEAN = 0.2;
 /**
  * The two paths measure a pixel's footprint on the sky differently by design (the split from its
  * four neighbours' stored directions, one pass from its 2×2 quad's derivatives: shaders/footprint.glsl),
- * so a point star's pixels differ between them where the lens changes fast; they are compared with the
- * stars off, and the stars' light between the two paths in a test of its own below.
+ * and the sky is read over that footprint: a point star's pixels differ between them where the lens
+ * changes fast, and so does the Milky Way's mip level at its contours' edges (measured: up to 15/255
+ * from a camera falling at r0 = 3). They are compared with the sky off; the stars' light between the
+ * two paths is compared in tests/browser/sky.test.js.
  */
-const noStars = (options) => ({ ...options, effects: { ...options.effects, stars: false } });
+const noSky = (options) => ({ ...options, effects: { ...options.effects, stars: false, galaxy: false } });
 
 describe('the split frame', () => {
   const context = usePage('/tests/pages/split.html');
 
   const cases = ['draft', 'default', 'high', 'reference'].flatMap((quality) => Object.keys(SCENES).map((scene) => [quality, scene]));
   it.each(cases)('equals the single pass (%s, %s)', async (quality, scene) => {
-    const result = await context.page.evaluate((o) => window.splitAgainstSingle(128, 72, o), noStars({ ...SCENES[scene], quality }));
+    const result = await context.page.evaluate((o) => window.splitAgainstSingle(128, 72, o), noSky({ ...SCENES[scene], quality }));
     expect(result.split.path).toBe('split');
     expect(result.single.path).toBe('single');
     expect(result.difference.max).toBeLessThanOrEqual(MAX);
@@ -94,7 +96,7 @@ describe('the split frame', () => {
   });
 
   it('falls back to the single pass without EXT_color_buffer_float, with the same picture', async () => {
-    const result = await context.page.evaluate((o) => window.withoutFloatTargets(96, 54, o), noStars(FULL));
+    const result = await context.page.evaluate((o) => window.withoutFloatTargets(96, 54, o), noSky(FULL));
     expect(result.fallback.path).toBe('single');
     expect(result.fallback.pathReason).toBe('no EXT_color_buffer_float');
     expect(result.split.path).toBe('split');

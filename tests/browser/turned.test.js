@@ -36,7 +36,7 @@ describe('a camera turned about the spin axis', () => {
   it.each(Object.keys(SCENES))('%s: drawn from the stored rays turned, as if marched afresh', async (name) => {
     const { frames, resting } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a), WIDTH, HEIGHT, SCENES[name], ANGLES);
     expect(context.errors).toEqual([]);
-    expect(resting).toEqual(['march', 'reshade']); // at rest after a turn: one march, and the sky cached again
+    expect(resting).toEqual([{ kind: 'rotated', marches: 0, skyPasses: 0 }, { kind: 'rotated', marches: 0, skyPasses: 0 }]); // at rest after a turn: the turned rays and their sky kept
     for (const result of frames) {
       expect(result.frameKind, `${result.angle}`).toBe('rotated');
       expect(result.marches, 'no march after the first').toBe(0);
@@ -55,12 +55,11 @@ describe('a camera turned about the spin axis', () => {
     expect(result.difference.max).toBeLessThanOrEqual(MAX);
   });
 
-  it('marches a turned camera where the browser has no fifth draw buffer for the directions, and re-shades a still one', async () => {
+  it('turns the stored rays where the browser draws to four buffers only: the directions are in the first geometry target', async () => {
     const scene = SCENES['default, the classic view'];
-    const { frames: [result], resting } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a, { drawBuffers: 4 }), WIDTH, HEIGHT, scene, [0.3]);
-    expect(result.frameKind).toBe('march');
-    expect(result.marches).toBe(1);
-    expect(result.difference.max).toBeLessThanOrEqual(MAX);
-    expect(resting).toEqual(['reshade', 'reshade']);
+    const { frames: [result] } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a, { drawBuffers: 4 }), WIDTH, HEIGHT, scene, [0.3]);
+    expect(result.frameKind).toBe('rotated');
+    expect(result.marches).toBe(0);
+    expect(result.difference.max).toBeLessThanOrEqual(NEAR_EDGE.max);
   });
 });

@@ -47,7 +47,6 @@ export function createFrameDrawer(gl, stats) {
   let geometryCamera = null; // the camera they were marched for
   let geometryCount = 0; // counts the geometry passes: the rays query's answers are per marched geometry
   let skyKey = null; // what the sky target holds now: the geometry, the sky and the turn it was made for
-  let lastCamera = null; // the camera of the last frame prepared
   let pending = null; // a sliced frame under way
 
   /**
@@ -56,9 +55,8 @@ export function createFrameDrawer(gl, stats) {
    * height }. `geometryInputs`: what, besides the program, the size and the
    * camera, the geometry depends on; `camera` ({ position, basis, velocity }):
    * a camera that is the stored one turned about the spin axis keeps the
-   * geometry, read turned (symmetry.js), where the browser has the direction
-   * target (split.js); the sky is then looked up again each frame, until the
-   * camera rests and is marched once more. `kind`: how the frame is made,
+   * geometry, read turned (symmetry.js), its sky pass run again for each new
+   * turn and kept while the turn stays. `kind`: how the frame is made,
    * 'march' (every ray marched), 'rotated' (the stored rays turned) or 'reshade'.
    * `sky`: { sky (the scene's, resolved), stars (its list), catalog (or null) }.
    */
@@ -85,19 +83,16 @@ export function createFrameDrawer(gl, stats) {
   /**
    * The turn that takes the camera the stored geometry was marched for to
    * `camera` (NO_TURN's angle, 0, for the same camera), or null: march. A turn
-   * needs the direction target and its two programs, compiled the first time
-   * (till then, marched); a turned camera that has come to rest is marched
-   * once more, so that its frames re-shade with the sky's light cached again
-   * instead of looking it up every frame. `programs`: the shade and rays
-   * programs the frame draws with.
+   * needs its three programs, compiled the first time (till then, marched); a
+   * turned camera at rest keeps its turned rays, the sky's light behind them
+   * kept in the sky's target like any other frame's. `programs`: the sky,
+   * shade and rays programs the frame draws with.
    */
   function keptTurn(key, plan, camera) {
-    const resting = lastCamera !== null && axialTurn(lastCamera, camera)?.angle === 0;
-    lastCamera = camera;
     const turn = key === geometryKey ? axialTurn(geometryCamera, camera) : null;
     if (turn === null || turn.angle === 0) return { turn, programs: plan };
     const turned = plan.turned?.();
-    if (!turned || !turnedReady(turned) || resting) return { turn: null, programs: plan };
+    if (!turned || !turnedReady(turned)) return { turn: null, programs: plan };
     return { turn, programs: turned };
   }
 
