@@ -89,6 +89,9 @@ export function loadSky(url = skyUrl()) {
   const key = String(url);
   if (!loads.has(key)) {
     const load = fetch(key)
+      .catch((error) => {
+        throw new Error(`sky: could not load ${key} (${error.message})`);
+      })
       .then((response) => {
         if (!response.ok) throw new Error(`sky: could not load ${key} (HTTP ${response.status})`);
         return response.arrayBuffer();

@@ -5,8 +5,8 @@
 
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
-import { afterAll, describe, expect, it } from 'vitest';
-import { usePage, renderInPage } from './harness.js';
+import { afterAll, describe, expect, inject, it } from 'vitest';
+import { connect, usePage, renderInPage } from './harness.js';
 import { luminance, spot } from './starSpots.js';
 import { exactMagnification } from '../../src/physics/footprint.js';
 import { coordinateToLocal } from '../../src/physics/camera.js';
@@ -178,5 +178,76 @@ describe('the stars in both paths', () => {
     expect(shifts[Math.floor(shifts.length / 2)]).toBeLessThan(0.012);
     expect(shifts[Math.floor(0.9 * shifts.length)]).toBeLessThan(0.03);
     expect(shifts.at(-1)).toBeLessThan(0.05);
+  });
+});
+
+describe('the catalogue, loading', () => {
+  it('draws while the catalogue loads and says so, then draws the catalogue’s stars once it is in', async () => {
+    const browser = await connect();
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('pageerror', (error) => errors.push(error.message));
+    // The catalogue's request is held until the first frames have drawn without it.
+    await page.setRequestInterception(true);
+    const held = [];
+    page.on('request', (request) => (request.url().endsWith('/sky.bin') ? held.push(request) : request.continue()));
+    try {
+      await page.goto(`${inject('serverUrl')}/tests/pages/render.html`);
+      await page.waitForFunction('window.harnessReady === true');
+      const loading = await page.evaluate(async () => {
+        const canvas = Object.assign(document.createElement('canvas'), { width: 64, height: 36 });
+        window.loadingRenderer = window.blackHole.createBlackHole(canvas, { time: 0 });
+        while (!window.loadingRenderer.render()) await new Promise((resolve) => requestAnimationFrame(resolve));
+        return { ...window.loadingRenderer.stats };
+      });
+      expect(loading.sky).toBe('loading');
+      expect(loading.stars).toBe(0);
+      expect(loading.frames).toBeGreaterThan(0);
+      expect(held.length).toBe(1);
+      held[0].continue();
+      const loaded = await page.evaluate(async () => {
+        await window.loadingRenderer.ready;
+        window.loadingRenderer.render();
+        const stats = { ...window.loadingRenderer.stats };
+        window.loadingRenderer.dispose();
+        return stats;
+      });
+      expect(loaded.sky).toBe('catalog');
+      expect(loaded.stars).toBe(41411);
+      expect(loaded.skyError).toBe(null);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+      await browser.disconnect();
+    }
+  });
+
+  it('says why when the catalogue cannot be loaded, and draws on without it', async () => {
+    const browser = await connect();
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('pageerror', (error) => errors.push(error.message));
+    await page.setRequestInterception(true);
+    page.on('request', (request) => (request.url().endsWith('/sky.bin') ? request.abort() : request.continue()));
+    try {
+      await page.goto(`${inject('serverUrl')}/tests/pages/render.html`);
+      await page.waitForFunction('window.harnessReady === true');
+      const stats = await page.evaluate(async () => {
+        const canvas = Object.assign(document.createElement('canvas'), { width: 64, height: 36 });
+        const renderer = window.blackHole.createBlackHole(canvas, { time: 0 });
+        await renderer.ready;
+        const drew = renderer.render();
+        const result = { drew, ...renderer.stats };
+        renderer.dispose();
+        return result;
+      });
+      expect(stats.drew).toBe(true);
+      expect(stats.sky).toBe('unavailable');
+      expect(stats.skyError).toMatch(/sky/);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+      await browser.disconnect();
+    }
   });
 });
