@@ -8,7 +8,7 @@ import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import { bakeSky, catalogStars } from '../../scripts/sky-data.mjs';
 import { decodeSky, encodeSky } from '../../src/sky/catalog.js';
-import { EQUATORIAL_TO_GALACTIC, applyMatrix, equatorialDirection, orientationMatrix, resolveSky, starTemperature, starFlux } from '../../src/physics/skyFrame.js';
+import { EQUATORIAL_TO_GALACTIC, applyMatrix, equatorialDirection, orientationMatrix, starTemperature, starFlux } from '../../src/physics/skyFrame.js';
 import { STAR_MARGIN, buildStarIndex, cubeFace, footprintBand, starCell, starsNear } from '../../src/physics/starIndex.js';
 import { proceduralStars, skyStars } from '../../src/sky/skyStars.js';
 import { resolveScene } from '../../src/physics/scene.js';

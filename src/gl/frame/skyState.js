@@ -7,6 +7,17 @@
 import { loadSky } from '../../sky/catalog.js';
 import { skyStars } from '../../sky/skyStars.js';
 
+// The stars of a sky option, made once per page for the last few options (many views of one page draw the same sky).
+const lists = new Map();
+const LISTS = 4;
+function starList(key, sky, catalog) {
+  if (!lists.has(key)) {
+    if (lists.size >= LISTS) lists.delete(lists.keys().next().value);
+    lists.set(key, skyStars(sky, catalog));
+  }
+  return lists.get(key);
+}
+
 /** `stats`: the renderer's (sky, skyError, stars are set here); `loaded()`: called once the catalogue is in. */
 export function createSkyState(stats, loaded) {
   let catalog = null;
@@ -30,7 +41,7 @@ export function createSkyState(stats, loaded) {
     input(scene) {
       const { sky } = scene;
       const key = `${sky.starsKey}${catalog ? '' : ':without the catalogue'}`;
-      if (list?.key !== key) list = { key, stars: skyStars(sky, catalog) };
+      if (list?.key !== key) list = { key, stars: starList(key, sky, catalog) };
       stats.sky = Array.isArray(sky.stars) ? 'list' : sky.stars === 'procedural' ? 'procedural' : catalog ? 'catalog' : error ? 'unavailable' : 'loading';
       stats.skyError = error ? error.message : null;
       stats.stars = list.stars.length;

@@ -31,6 +31,18 @@ function cubeTexture(gl, format, size, levels) {
 
 const log2 = (n) => Math.round(Math.log2(n));
 
+// What the CPU makes of a list of stars (the index, the mean light's mip levels) is the same for
+// every renderer of the page that draws them: made once per list, for the last few lists.
+const prepared = new Map();
+const PREPARED_LISTS = 4;
+function prepareStars(key, list) {
+  if (!prepared.has(key)) {
+    if (prepared.size >= PREPARED_LISTS) prepared.delete(prepared.keys().next().value);
+    prepared.set(key, { index: buildStarIndex(list), levels: starDensityLevels(list) });
+  }
+  return prepared.get(key);
+}
+
 /** GPU memory of the stars' textures for an index of `entries` records: the cells (RG32F), the records (RGBA32F rows) and their light (RG32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
 export const starTextureBytes = (entries) =>
   8 * 6 * STAR_CELLS * STAR_CELLS + (16 + 8) * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
@@ -48,7 +60,7 @@ export function createSkyTextures(gl) {
   function starTextures(key, list) {
     if (stars?.key === key) return stars;
     free(stars);
-    const index = buildStarIndex(list);
+    const { index, levels } = prepareStars(key, list);
     const rows = Math.max(1, Math.ceil(index.entries / STAR_TEXTURE_WIDTH));
     const records = new Float32Array(4 * STAR_TEXTURE_WIDTH * rows);
     records.set(index.records);
@@ -57,7 +69,6 @@ export function createSkyTextures(gl) {
     const cells = dataTexture(gl, 'rg', STAR_CELLS, 6 * STAR_CELLS, index.cells);
     const recordTexture = dataTexture(gl, 'rgba', STAR_TEXTURE_WIDTH, rows, records);
     const lightTexture = dataTexture(gl, 'rg', STAR_TEXTURE_WIDTH, rows, light);
-    const levels = starDensityLevels(list);
     const density = cubeTexture(gl, gl.RGBA16F, STAR_DENSITY_FACE, levels.length);
     levels.forEach((faces, level) => {
       const n = STAR_DENSITY_FACE >> level;
