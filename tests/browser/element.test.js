@@ -258,11 +258,33 @@ describe('<black-hole-view> interaction', () => {
     await page.evaluate(() => document.getElementById('one').setAttribute('time', '2'));
   });
 
+  it('turns about the axis at full size, drawing from its stored rays turned', async () => {
+    const result = await context.page.evaluate(async () => {
+      const view = document.getElementById('two');
+      await view.renderer.ready;
+      const ratios = [];
+      const kinds = [];
+      // The turned frame's programs compile the first time the camera turns: until then it marches.
+      // Each step waits for a frame to be shown (a sliced one takes several animation frames).
+      for (let i = 0; i < 60 && kinds.at(-1) !== 'rotated'; i++) {
+        const shown = view.renderer.stats.frames;
+        view.moveCamera({ azimuth: 0.5 });
+        ratios.push(view.renderer.options.pixelRatio);
+        while (view.renderer.stats.frames === shown) await new Promise((resolve) => requestAnimationFrame(resolve));
+        kinds.push(view.renderer.stats.frameKind);
+      }
+      return { ratios, kinds, base: view.basePixelRatio, path: view.renderer.stats.path };
+    });
+    expect(result.path).toBe('split');
+    expect(result.ratios.every((ratio) => ratio === result.base)).toBe(true);
+    expect(result.kinds.at(-1)).toBe('rotated');
+  });
+
   it('saves the current frame as a full-resolution PNG, even in the middle of a move', async () => {
     const { page } = context;
     const result = await page.evaluate(async () => {
       const view = document.getElementById('two');
-      view.moveCamera({ azimuth: 3 }); // a step of an orbit, as a drag makes: half resolution until it settles
+      view.moveCamera({ azimuth: 3, inclination: 1 }); // a step of an orbit off the axis, as a drag makes: half resolution until it settles
       const movingRatio = view.renderer.options.pixelRatio;
       const blob = await view.toBlob();
       const bitmap = await createImageBitmap(blob);

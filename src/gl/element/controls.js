@@ -23,12 +23,20 @@ export const CONTROLS_METHODS = {
       inclination: v.inclination + (change.inclination ?? 0),
       azimuth: v.azimuth + (change.azimuth ?? 0),
     });
-    if (!this.moving) this.renderer.set({ pixelRatio: this.basePixelRatio * MOTION_SCALE });
+    // A step about the axis alone, on a renderer that keeps its marched rays across such a turn
+    // (the split frame), redraws from them at full size: a smaller buffer would march them all again.
+    // Any other step draws at MOTION_SCALE until the reader stops.
+    const turnOnly = !change.inclination && (change.zoom ?? 1) === 1 && this.renderer.stats.path === 'split';
+    if (!turnOnly && !this.reduced) {
+      this.renderer.set({ pixelRatio: this.basePixelRatio * MOTION_SCALE });
+      this.reduced = true;
+    }
     this.moving = true;
     clearTimeout(this.refine);
     this.refine = setTimeout(() => {
       this.moving = false;
-      this.renderer?.set({ pixelRatio: this.basePixelRatio });
+      if (this.reduced) this.renderer?.set({ pixelRatio: this.basePixelRatio });
+      this.reduced = false;
       this.updateReadout();
       this.schedule();
     }, REFINE_AFTER_MS);

@@ -50,6 +50,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       this.readyKeys = new Set();  // programs announced by a ready event
       this.pointers = new Map();
       this.moving = false;
+      this.reduced = false; // drawing at MOTION_SCALE while the reader moves
       this.visible = true;
       this.frame = 0;
     }
@@ -95,6 +96,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       clearTimeout(this.refine);
       clearTimeout(this.hintTimer);
       this.moving = false;
+      this.reduced = false;
       this.observer?.disconnect();
       this.resizeObserver?.disconnect();
       this.controlsAbort?.abort();
@@ -153,7 +155,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
         const all = {
           ...options,
           camera: { ...options.camera, ...(this.clock?.camera ?? this.cameraFor(this.view)) },
-          pixelRatio: this.basePixelRatio * (this.moving ? MOTION_SCALE : 1),
+          pixelRatio: this.basePixelRatio * (this.reduced ? MOTION_SCALE : 1),
         };
         if (!this.renderer) this.renderer = createBlackHole(this.canvas, all);
         else this.renderer.set(all);
@@ -258,7 +260,8 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       if (this.moving) {
         clearTimeout(this.refine);
         this.moving = false;
-        this.renderer.set({ pixelRatio: this.basePixelRatio });
+        if (this.reduced) this.renderer.set({ pixelRatio: this.basePixelRatio });
+        this.reduced = false;
       }
       return this.renderer.toBlob(type, quality, request);
     }
