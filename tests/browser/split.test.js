@@ -5,7 +5,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { usePage } from './harness.js';
-import { diskTextureBytes, diskTextureSize } from '../../src/gl/textures/diskTexture.js';
+import { diskTextureSize } from '../../src/gl/textures/diskTexture.js';
 import { milkyWayBytes, starTextureBytes } from '../../src/gl/textures/skyTextures.js';
 import { buildStarIndex } from '../../src/physics/starIndex.js';
 import { skyStars } from '../../src/sky/skyStars.js';
@@ -32,16 +32,14 @@ const SCENES = {
 const MAX = 2;
 const MEAN = 0.2;
 /**
- * The two paths measure a pixel's footprint differently by design (the split from its four
- * neighbours' stored directions and crossings, one pass from its 2×2 quad's derivatives, or not at
- * all: shaders/footprint.glsl), and read the sky and the disk's baked texture over it: a point star's
- * pixels differ between them where the lens changes fast, the Milky Way's mip level at its contours'
- * edges (measured: up to 15/255 from a camera falling at r0 = 3), and the disk's texture wherever a
- * pixel covers several of its texels. They are compared with the sky off and the disk's noise
- * procedural (the same noise, unfiltered, in both); the stars' light between the two paths is
- * compared in tests/browser/sky.test.js, the baked texture against the procedural noise below.
+ * The two paths measure a pixel's footprint on the sky differently by design (the split from its
+ * four neighbours' stored directions, one pass from its 2×2 quad's derivatives: shaders/footprint.glsl),
+ * and the sky is read over that footprint: a point star's pixels differ between them where the lens
+ * changes fast, and so does the Milky Way's mip level at its contours' edges (measured: up to 15/255
+ * from a camera falling at r0 = 3). They are compared with the sky off; the stars' light between the
+ * two paths is compared in tests/browser/sky.test.js.
  */
-const noSky = (options) => ({ ...options, textures: 'procedural', effects: { ...options.effects, stars: false, galaxy: false } });
+const noSky = (options) => ({ ...options, effects: { ...options.effects, stars: false, galaxy: false } });
 
 describe('the split frame', () => {
   const context = usePage('/tests/pages/split.html');
@@ -86,10 +84,10 @@ describe('the split frame', () => {
     const [w, h] = [64, 36];
     const result = await context.page.evaluate((width, height, o) => window.bytesHeld(width, height, o), w, h, FULL);
     const disk = diskTextureSize(resolveScene(FULL).diskShape, result.maxTextureSize);
-    // The disk's texture (RG16F and its mip levels, the context renders to float), the catalogue's stars and the Milky Way (the procedural band's texture is not made).
+    // The disk's texture (RGBA8), the catalogue's stars and the Milky Way (the procedural band's texture is not made).
     const catalogue = decodeSky(bakeSky());
     const entries = buildStarIndex(skyStars(resolveScene(FULL).sky, catalogue)).entries;
-    const textures = diskTextureBytes(disk, true) + starTextureBytes(entries) + milkyWayBytes(catalogue.faceSize);
+    const textures = disk.width * disk.height * 4 + starTextureBytes(entries) + milkyWayBytes(catalogue.faceSize);
     // Four RGBA32F targets and the sky's RGBA16F.
     const perPixel = 4 * 16 + 8;
     expect(result.split).toBe(w * h * perPixel + textures);
@@ -137,15 +135,13 @@ describe('the split frame', () => {
   });
 
   it('bakes the disk’s and the galactic band’s noise so that the picture stays the procedural one', async () => {
-    // In one pass, which reads the disk's texture at its finest level (the split frame's shading pass
-    // averages it over each pixel's footprint: tests/browser/sky-filter.test.js).
-    const result = await context.page.evaluate((o) => window.bakedAgainstProcedural(192, 108, o), { ...FULL, passes: 'single' });
+    const result = await context.page.evaluate((o) => window.bakedAgainstProcedural(192, 108, o), FULL);
     expect(result.key).toMatch(/\/procedural$/);
     // Measured (the disk at 3 texels per cell of its finest octave, the band's cube map 256² a face): max 1/255, mean 0.01/255.
     expect(result.difference.max).toBeLessThanOrEqual(1);
     expect(result.difference.mean).toBeLessThan(0.05);
-    // The procedural band alone, twenty times brighter than it is drawn: measured max 1/255, mean 0.016/255.
-    const band = await context.page.evaluate((o) => window.bakedAgainstProcedural(320, 180, o), { time: 1, exposure: 20, effects: { disk: false, stars: false }, sky: { galaxy: 'procedural' }, camera: { position: [0, 3, 20], fov: 90 } });
+    // The band alone, twenty times brighter than it is drawn: measured max 1/255, mean 0.016/255.
+    const band = await context.page.evaluate((o) => window.bakedAgainstProcedural(320, 180, o), { time: 1, exposure: 20, effects: { disk: false, stars: false }, camera: { position: [0, 3, 20], fov: 90 } });
     expect(band.difference.max).toBeLessThanOrEqual(1);
     expect(band.difference.mean).toBeLessThan(0.05);
   });

@@ -34,11 +34,10 @@ export function createFrameDrawer(gl, stats) {
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindVertexArray(null);
   };
-  const capabilities = splitCapabilities(gl);
-  // Where the context renders to float targets the disk's texture is RG16F, mipmapped, and read over each pixel's footprint.
-  const diskNoise = createDiskTexture(gl, drawTriangle, { mipmapped: capabilities.floatTargets });
+  const diskNoise = createDiskTexture(gl, drawTriangle);
   const galaxyDust = createGalaxyTexture(gl, drawTriangle);
   const skyTextures = createSkyTextures(gl);
+  const capabilities = splitCapabilities(gl);
   const geometryTargets = createGeometryTargets(gl);
   const frameTarget = createFrameTarget(gl); // where a sliced frame is drawn before it is shown
   const slices = createSliceScheduler(gl);

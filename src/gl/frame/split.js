@@ -46,8 +46,7 @@ export function singlePassReason(scene, capabilities) {
  * when a camera first turns).
  */
 export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
-  // The split frame renders to float targets, so its context's disk texture has mip levels (diskTexture.js).
-  const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving, galaxy: scene.sky.galaxy, diskMipmapped: true };
+  const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving, galaxy: scene.sky.galaxy };
   const effects = scene.options.effects;
   const only = (test) => Object.fromEntries(Object.keys(effects).map((name) => [name, test(name) && effects[name]]));
   const geometryEffects = only((name) => GEOMETRY_EFFECTS.includes(name));

@@ -50,7 +50,7 @@ export const ANTIALIAS_GENERATOR = 8;
  * { quality (resolved step rule), cameraModel, kerr, effects, output, moving, … } → { header, key }.
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked', galaxy = 'catalog', turned = false, diskMipmapped = false }) {
+export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked', galaxy = 'catalog', turned = false }) {
   const lines = [preamble().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -71,8 +71,6 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   const on = EFFECT_NAMES.filter((name) => effects[name] && (name !== 'skyShift' || moving));
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
   if (effects.disk && textures === 'baked') lines.push('#define DISK_TEXTURE_BAKED');
-  // Where the context renders to float targets the disk's texture is RG16F with mip levels (diskTexture.js).
-  if (effects.disk && textures === 'baked' && diskMipmapped) lines.push('#define DISK_TEXTURE_MIPMAPPED');
   const catalogGalaxy = effects.galaxy && galaxy === 'catalog';
   if (catalogGalaxy) lines.push('#define GALAXY_CATALOG'); // the Milky Way's cube map (sky.glsl), not the procedural band
   if (effects.galaxy && galaxyBaked && !catalogGalaxy) lines.push('#define GALAXY_TEXTURE_BAKED');
@@ -88,6 +86,6 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   return { header, key };
 }
 
-/** The defines of a resolved scene (resolveScene in src/physics/scene.js) drawn in one pass; `diskMipmapped`: the context's disk texture has mip levels. */
-export const sceneDefines = (scene, diskMipmapped = false) =>
-  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures, galaxy: scene.sky.galaxy, diskMipmapped });
+/** The defines of a resolved scene (resolveScene in src/physics/scene.js). */
+export const sceneDefines = (scene) =>
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures, galaxy: scene.sky.galaxy });

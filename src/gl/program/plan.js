@@ -28,7 +28,7 @@ export function planScene(scene, capabilities, entryFor) {
       rays: entryFor(defines.raysTurned, raysVertexSource(defines.raysTurned.header)),
     });
   } else {
-    const single = entryFor(sceneDefines(scene, capabilities.floatTargets));
+    const single = entryFor(sceneDefines(scene));
     plan = { path: 'single', reason, single, entries: [single] };
   }
   // Which baked textures the plan's programs read, said once rather than looked up every frame.
