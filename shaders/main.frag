@@ -141,6 +141,26 @@ void main() {
 #else
 out vec4 fragColor;
 
+#if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION) && !defined(OUTPUT_SHIFT)
+// One axis of the footprint from the march itself: the ray a pixel along `step` (in window axes, as
+// dFdx and dFdy are), one-sided, or the ray a pixel the other way where that one did not escape.
+bool marchedAxis(vec2 pixel, vec2 step, vec3 d, out vec3 axis) {
+  axis = vec3(0.0);
+  vec2 towards = vec2(step.x, -step.y);  // pixel coordinates run down
+  March plus = tracePixel(pixel + towards);
+  if (plus.fate == FATE_ESCAPED && !brokenMarch(plus)) {
+    axis = normalize(plus.direction) - d;
+    return true;
+  }
+  March minus = tracePixel(pixel - towards);
+  if (minus.fate == FATE_ESCAPED && !brokenMarch(minus)) {
+    axis = d - normalize(minus.direction);
+    return true;
+  }
+  return false;
+}
+#endif
+
 void main() {
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
   March m = tracePixel(pixel);
@@ -154,12 +174,25 @@ void main() {
   fragColor = encodeShift(m.diskShift, m.crossedDisk);
 #else
   // One pass sees its neighbours only through the 2×2 quad's derivatives, which cannot skip a
-  // neighbour of another fate: an axis whose quad neighbour differs is not measured (footprint.glsl).
+  // neighbour of another fate: where the quad's neighbour has another, an escaped ray takes that
+  // axis from the march itself, a ray a pixel to either side (footprint.glsl's rule).
   vec3 d = normalize(m.direction);
   vec3 ddx = dFdx(d);
   vec3 ddy = dFdy(d);
   bool sameX = dFdx(float(m.fate)) == 0.0 && !any(isnan(ddx));
   bool sameY = dFdy(float(m.fate)) == 0.0 && !any(isnan(ddy));
+  if (m.fate == FATE_ESCAPED && (!sameX || !sameY)) {
+    float shift = gObserverShift;  // the extra rays set the camera's per-pixel state: this pixel's is kept
+#ifdef KERR
+    KerrPhoton photon = gKerr;
+#endif
+    if (!sameX) sameX = marchedAxis(pixel, vec2(1.0, 0.0), d, ddx);
+    if (!sameY) sameY = marchedAxis(pixel, vec2(0.0, 1.0), d, ddy);
+    gObserverShift = shift;
+#ifdef KERR
+    gKerr = photon;
+#endif
+  }
   fragColor = displayColor(linearColor(m, broken, completeFootprint(d, ddx, sameX, ddy, sameY), pixelSolidAngle(pixel)));
 #endif
 }

@@ -101,8 +101,9 @@ export function engineSuite(engine) {
           const started = performance.now();
           const check = () => {
             const drawn = element.state === 'error' || (element.state === 'ready' && element.renderer?.stats.frames > 0);
-            // Bounded below the driver's own script limit, so that a view that never draws is named.
-            if (drawn || performance.now() - started > 60000) {
+            // Bounded below the drivers' own script limit (110 s), so that a view that never draws is named
+            // (a view waits its turn on the GPU behind the other test files of the same browser).
+            if (drawn || performance.now() - started > 100000) {
               resolve({ id: element.id || element.getAttribute('alt').slice(0, 12), state: drawn ? element.state : `${element.state}, ${element.renderer?.stats.frames} frames, visible: ${element.visible}` });
             } else setTimeout(check, 50);
           };

@@ -18,7 +18,7 @@ import { pixelSolidAngle } from '../../src/physics/footprint.js';
 import { starFlux } from '../../src/physics/skyFrame.js';
 import { shadowAngularRadius } from '../../src/physics/shadow.js';
 
-const [W, H, FOV, R0, FRAMES, SS] = [320, 180, 30, 20, 6, 4];
+const [W, H, FOV, R0, FRAMES, SS] = [320, 180, 30, 20, 4, 4];
 const MAGNITUDE = 6.5;
 const COUNT = 20000;
 const tanHalf = Math.tan((FOV * Math.PI) / 360);

@@ -140,8 +140,8 @@ describe('the split frame', () => {
     // Measured (the disk at 3 texels per cell of its finest octave, the band's cube map 256² a face): max 1/255, mean 0.01/255.
     expect(result.difference.max).toBeLessThanOrEqual(1);
     expect(result.difference.mean).toBeLessThan(0.05);
-    // The band alone, twenty times brighter than it is drawn: measured max 1/255, mean 0.016/255.
-    const band = await context.page.evaluate((o) => window.bakedAgainstProcedural(320, 180, o), { time: 1, exposure: 20, effects: { disk: false, stars: false }, camera: { position: [0, 3, 20], fov: 90 } });
+    // The procedural band alone (the catalogue's Milky Way is no noise), twenty times brighter than it is drawn: measured max 1/255, mean 0.016/255.
+    const band = await context.page.evaluate((o) => window.bakedAgainstProcedural(320, 180, o), { time: 1, exposure: 20, effects: { disk: false, stars: false }, sky: { galaxy: 'procedural' }, camera: { position: [0, 3, 20], fov: 90 } });
     expect(band.difference.max).toBeLessThanOrEqual(1);
     expect(band.difference.mean).toBeLessThan(0.05);
   });
