@@ -182,18 +182,33 @@ describe('the stars in both paths', () => {
 });
 
 describe('the catalogue, loading', () => {
-  it('draws while the catalogue loads and says so, then draws the catalogue’s stars once it is in', async () => {
+  /**
+   * A fresh page of the render harness (the catalogue is fetched once per page) whose request for
+   * the catalogue goes to `onCatalogue(request)`; `body(page)` runs on it, and the page's errors
+   * must stay none.
+   */
+  async function withCatalogueRequest(onCatalogue, body) {
     const browser = await connect();
     const page = await browser.newPage();
     const errors = [];
     page.on('pageerror', (error) => errors.push(error.message));
-    // The catalogue's request is held until the first frames have drawn without it.
     await page.setRequestInterception(true);
-    const held = [];
-    page.on('request', (request) => (request.url().endsWith('/sky.bin') ? held.push(request) : request.continue()));
+    page.on('request', (request) => (request.url().endsWith('/sky.bin') ? onCatalogue(request) : request.continue()));
     try {
       await page.goto(`${inject('serverUrl')}/tests/pages/render.html`);
       await page.waitForFunction('window.harnessReady === true');
+      await body(page);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+      await browser.disconnect();
+    }
+  }
+
+  it('draws while the catalogue loads and says so, then draws the catalogue’s stars once it is in', async () => {
+    // The catalogue's request is held until the first frames have drawn without it.
+    const held = [];
+    await withCatalogueRequest((request) => held.push(request), async (page) => {
       const loading = await page.evaluate(async () => {
         const canvas = Object.assign(document.createElement('canvas'), { width: 64, height: 36 });
         window.loadingRenderer = window.blackHole.createBlackHole(canvas, { time: 0 });
@@ -215,23 +230,11 @@ describe('the catalogue, loading', () => {
       expect(loaded.sky).toBe('catalog');
       expect(loaded.stars).toBe(41411);
       expect(loaded.skyError).toBe(null);
-      expect(errors).toEqual([]);
-    } finally {
-      await page.close();
-      await browser.disconnect();
-    }
+    });
   });
 
   it('says why when the catalogue cannot be loaded, and draws on without it', async () => {
-    const browser = await connect();
-    const page = await browser.newPage();
-    const errors = [];
-    page.on('pageerror', (error) => errors.push(error.message));
-    await page.setRequestInterception(true);
-    page.on('request', (request) => (request.url().endsWith('/sky.bin') ? request.abort() : request.continue()));
-    try {
-      await page.goto(`${inject('serverUrl')}/tests/pages/render.html`);
-      await page.waitForFunction('window.harnessReady === true');
+    await withCatalogueRequest((request) => request.abort(), async (page) => {
       const stats = await page.evaluate(async () => {
         const canvas = Object.assign(document.createElement('canvas'), { width: 64, height: 36 });
         const renderer = window.blackHole.createBlackHole(canvas, { time: 0 });
@@ -244,10 +247,6 @@ describe('the catalogue, loading', () => {
       expect(stats.drew).toBe(true);
       expect(stats.sky).toBe('unavailable');
       expect(stats.skyError).toMatch(/sky/);
-      expect(errors).toEqual([]);
-    } finally {
-      await page.close();
-      await browser.disconnect();
-    }
+    });
   });
 });
