@@ -43,6 +43,15 @@ hole.set({ spin: 0.9, camera: { model: 'zamo' }, disk: { inner: null } });
 const spinNow: number = hole.options.spin;
 // @ts-expect-error the spin is a number
 hole.set({ spin: '0.9' });
+// The sky: the catalogue turned into the equatorial frame, a list of one's own stars, the loading state.
+hole.set({ sky: { stars: 'catalog', galaxy: 'procedural', orientation: 'equatorial' } });
+hole.set({ sky: { stars: [{ direction: [0, 0, -1], magnitude: 2, temperature: 5800 }], orientation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] } });
+const skyState: 'catalog' | 'loading' | 'unavailable' | 'procedural' | 'list' | '' = hole.stats.sky;
+const starCount: number = hole.stats.stars + hole.stats.skyPasses;
+// @ts-expect-error a star needs a temperature
+hole.set({ sky: { stars: [{ direction: [0, 0, -1], magnitude: 2 }] } });
+// @ts-expect-error no such orientation
+hole.set({ sky: { orientation: 'ecliptic' } });
 const names: readonly EffectName[] = EFFECT_NAMES;
 const presets: readonly string[] = PRESET_NAMES;
 defineBlackHoleView('my-black-hole');
@@ -70,6 +79,10 @@ const picture: Promise<Blob> = view.toBlob();
 view.frameBudget = 0;
 view.antialias = true;
 view.spin = -0.5;
+view.skyStars = 'procedural';
+view.skyStars = [{ direction: [1, 0, 0], magnitude: 0, temperature: 10000 }];
+view.skyOrientation = 'galactic';
+view.skyGalaxy = 'catalog';
 const found = document.querySelector('black-hole-view');
 if (found) found.exposure = 2;
 
