@@ -84,7 +84,9 @@ void main() {
   skyLight = vec4(0.0, 0.0, 0.0, 1.0);
   if (int(g0.w) % 4 != FATE_ESCAPED) return;
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
-  cameraRay(pixel, gObserverShift);  // the moving camera's share of the sky's g, as the geometry pass had it
+#if defined(EFFECT_SKY_SHIFT) && defined(CAMERA_MOVING)
+  cameraRay(pixel, gObserverShift);  // the moving camera's share of the sky's g (skyShift), as the geometry pass had it
+#endif
   vec3 d = turnAbout(octDecode(g0.xy));
   // Half-float range: a star's peak on a caustic may exceed it.
   skyLight.rgb = min(sky(d, skyFootprint(texel, d, g0.w), pixelSolidAngle(pixel)), vec3(60000.0));

@@ -18,6 +18,7 @@ import { createFrameDrawer } from './frame/frame.js';
 import { encodeCanvas, readCanvasPixels } from './frame/readback.js';
 import { planScene } from './program/plan.js';
 import { createSkyState } from './frame/skyState.js';
+import { createStats } from './frame/stats.js';
 
 /** Thrown when the browser offers no WebGL2 context. */
 export class WebGLUnavailableError extends Error {
@@ -47,18 +48,7 @@ export function createBlackHole(canvas, options = {}) {
   });
   if (!gl) throw new WebGLUnavailableError();
 
-  // frameMs: a one-off render() to completion, the loop's smoothed frame interval, or
-  // under advance() a sliced frame's time from its first slice to the canvas;
-  // gpuMs: the GPU's own time for a recent frame where a timer query exists, else null;
-  // path: 'split' (geometry + shading passes) or 'single', pathReason why single;
-  // geometryPasses / skyPasses / shadingPasses / raysPasses: passes run so far; slices: submissions of the last frame shown;
-  // sky: what the stars are ('catalog', 'loading' while the catalogue loads, 'unavailable' if it could not,
-  // 'procedural', 'list'), skyError why it is unavailable, stars how many are drawn.
-  const stats = {
-    frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false,
-    path: '', pathReason: null, frameKind: '', bytesHeld: 0, geometryPasses: 0, skyPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
-    sky: '', skyError: null, stars: 0,
-  };
+  const stats = createStats();
   // Everything that lives on the GL context, made again after a context loss.
   let parallel;
   let cache;

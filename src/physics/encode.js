@@ -34,12 +34,15 @@ export function octDecode([u, v]) {
   return [x / n, y / n, z / n];
 }
 
+/** A number in [−1, 1] → 16 bits (0…65535), and back: an octahedral coordinate as the 'direction' output and the baked sky store it. */
+export const toUnorm16 = (e) => Math.round(Math.min(1, Math.max(0, e * 0.5 + 0.5)) * 65535);
+export const fromUnorm16 = (q) => (q / 65535) * 2 - 1;
+
 /** RGBA bytes → the unit direction they encode. */
-export const decodeDirection = (r, g, b, a) => octDecode([((r * 256 + g) / 65535) * 2 - 1, ((b * 256 + a) / 65535) * 2 - 1]);
+export const decodeDirection = (r, g, b, a) => octDecode([fromUnorm16(r * 256 + g), fromUnorm16(b * 256 + a)]);
 
 /** A unit direction → the RGBA bytes the shader writes for it. */
 export function encodeDirection(d) {
-  const q = (e) => Math.round(Math.min(1, Math.max(0, e * 0.5 + 0.5)) * 65535);
-  const [qx, qy] = octEncode(d).map(q);
+  const [qx, qy] = octEncode(d).map(toUnorm16);
   return [qx >> 8, qx & 255, qy >> 8, qy & 255];
 }

@@ -117,7 +117,8 @@ export const SKY_DEFAULTS = Object.freeze({ stars: 'catalog', galaxy: 'catalog',
 /**
  * The sky option (merged over SKY_DEFAULTS), checked: a named error for an
  * unknown name, a bad star of a list, or an orientation that is no rotation.
- * Returns { stars, galaxy, orientation, starsKey }: starsKey says which stars
+ * Returns { stars, galaxy, orientation, starsKey, list }: list is a user's
+ * stars resolved (unit directions, fluxes), or null; starsKey says which stars
  * these are (a list by its content), so that the renderer rebuilds their
  * textures only when it changes.
  */
@@ -127,8 +128,10 @@ export function resolveSky(sky) {
     throw new RangeError(`sky.orientation: unknown value "${orientation}"; expected 'galactic', 'equatorial' or a 3×3 rotation`);
   }
   let starsKey;
+  let list = null;
   if (Array.isArray(stars)) {
-    starsKey = `list:${JSON.stringify(userStars(stars))}`;
+    list = userStars(stars);
+    starsKey = `list:${JSON.stringify(list)}`;
   } else if (SKY_STARS.includes(stars)) {
     starsKey = stars === 'catalog' ? `catalog:${JSON.stringify(orientationMatrix(orientation))}` : 'procedural';
   } else {
@@ -136,5 +139,5 @@ export function resolveSky(sky) {
   }
   if (!SKY_GALAXIES.includes(galaxy)) throw new RangeError(`sky.galaxy: unknown value ${JSON.stringify(galaxy)}; expected 'catalog' or 'procedural'`);
   orientationMatrix(orientation);
-  return { stars, galaxy, orientation, starsKey };
+  return { stars, galaxy, orientation, starsKey, list };
 }

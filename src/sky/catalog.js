@@ -13,7 +13,7 @@
 //     catalogue's turned so that x stays, z (north) becomes y and y becomes −z.
 // The loader fetches the file once per URL, however many renderers ask.
 
-import { octDecode, octEncode } from '../physics/encode.js';
+import { fromUnorm16, octDecode, octEncode, toUnorm16 } from '../physics/encode.js';
 
 export const SKY_VERSION = 1;
 export const MILKY_WAY_FACE = 128;
@@ -33,8 +33,6 @@ export function cubeFaceDirection(face, s, t) {
   return [d[0] / n, d[1] / n, d[2] / n];
 }
 
-const quantize = (x) => Math.round(((x + 1) / 2) * 65535);
-const dequantize = (q) => (q / 65535) * 2 - 1;
 
 /** Stars ({ ra, dec } in radians, magnitude, bv) and the Milky Way's faces → the file's bytes. */
 export function encodeSky(stars, milkyWay, faceSize = MILKY_WAY_FACE) {
@@ -49,8 +47,8 @@ export function encodeSky(stars, milkyWay, faceSize = MILKY_WAY_FACE) {
     const at = HEADER + STAR_BYTES * i;
     const cd = Math.cos(star.dec);
     const [u, v] = octEncode([cd * Math.cos(star.ra), cd * Math.sin(star.ra), Math.sin(star.dec)]);
-    view.setUint16(at, quantize(u), true);
-    view.setUint16(at + 2, quantize(v), true);
+    view.setUint16(at, toUnorm16(u), true);
+    view.setUint16(at + 2, toUnorm16(v), true);
     view.setInt16(at + 4, Math.round(star.magnitude * 1000), true);
     view.setInt16(at + 6, Number.isFinite(star.bv) ? Math.round(star.bv * 1000) : NO_BV, true);
   });
@@ -74,7 +72,7 @@ export function decodeSky(buffer) {
     const at = HEADER + STAR_BYTES * i;
     const bv = view.getInt16(at + 6, true);
     stars[i] = {
-      direction: octDecode([dequantize(view.getUint16(at, true)), dequantize(view.getUint16(at + 2, true))]),
+      direction: octDecode([fromUnorm16(view.getUint16(at, true)), fromUnorm16(view.getUint16(at + 2, true))]),
       magnitude: view.getInt16(at + 4, true) / 1000,
       bv: bv === NO_BV ? null : bv / 1000,
     };

@@ -6,7 +6,7 @@
 // turned; the procedural field is a fixed list, drawn by the same points and
 // filtering as the catalogue's.
 
-import { applyMatrix, orientationMatrix, starFlux, starTemperature, userStars } from '../physics/skyFrame.js';
+import { applyMatrix, orientationMatrix, starFlux, starTemperature } from '../physics/skyFrame.js';
 
 /** The procedural field: as many stars as the catalogue has to magnitude 6.8, in the same proportion per magnitude (≈ ×2.66 per magnitude, as stars.8.json has). */
 export const PROCEDURAL_STARS = 12000;
@@ -48,7 +48,7 @@ export function proceduralStars() {
  * procedural field, or the user's list.
  */
 export function skyStars(sky, catalog) {
-  if (Array.isArray(sky.stars)) return userStars(sky.stars);
+  if (sky.list) return sky.list; // a user's list, checked and resolved with the options (resolveSky)
   if (sky.stars === 'procedural') return proceduralStars();
   if (!catalog) return [];
   const m = orientationMatrix(sky.orientation);

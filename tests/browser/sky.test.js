@@ -9,6 +9,7 @@ import { afterAll, describe, expect, inject, it } from 'vitest';
 import { connect, usePage, renderInPage } from './harness.js';
 import { luminance, spot } from './starSpots.js';
 import { exactMagnification } from '../../src/physics/footprint.js';
+import { imageAngle as lensImageAngle } from '../../src/physics/lensMap.js';
 import { coordinateToLocal } from '../../src/physics/camera.js';
 import { equatorialDirection, orientationMatrix, applyMatrix } from '../../src/physics/skyFrame.js';
 import { cross, dot, normalize } from '../../src/physics/vec3.js';
@@ -25,17 +26,7 @@ describe('a star behind the hole', () => {
   const FOV = 60;
   const pixelAngle = (2 * Math.tan((FOV * Math.PI) / 360)) / SIZE;
   const camera = { position: [0, 0, R0], target: [0, 0, 0], up: [0, 1, 0], fov: FOV };
-  /** α (from the hole's direction) of the image whose ray sweeps φ: the exact lens map, bisected. */
-  const imageAngle = (phi) => {
-    let lo = 0.1275; // just outside the shadow (7.30°)
-    let hi = 0.6;
-    for (let i = 0; i < 60; i++) {
-      const mid = (lo + hi) / 2;
-      if (exactMagnification(R0, mid).phi > phi) lo = mid;
-      else hi = mid;
-    }
-    return (lo + hi) / 2;
-  };
+  const imageAngle = (phi) => lensImageAngle(R0, phi); // the exact lens map, bisected (src/physics/lensMap.js)
   const onScreen = (alpha, side) => SIZE / 2 + (side * Math.tan(alpha)) / pixelAngle;
 
   it('shows two point images where the exact lens map puts them, their light in the exact ratio', async () => {

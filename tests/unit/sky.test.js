@@ -8,7 +8,8 @@ import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import { bakeSky, catalogStars } from '../../scripts/sky-data.mjs';
 import { decodeSky, encodeSky } from '../../src/sky/catalog.js';
-import { EQUATORIAL_TO_GALACTIC, applyMatrix, equatorialDirection, orientationMatrix, starTemperature, starFlux } from '../../src/physics/skyFrame.js';
+import { EQUATORIAL_TO_GALACTIC, applyMatrix, equatorialDirection, orientationMatrix, starTemperature, starFlux, transpose } from '../../src/physics/skyFrame.js';
+import { cubeTexel } from '../../src/sky/starDensity.js';
 import { STAR_MARGIN, buildStarIndex, cubeFace, footprintBand, starCell, starsNear } from '../../src/physics/starIndex.js';
 import { proceduralStars, skyStars } from '../../src/sky/skyStars.js';
 import { resolveScene } from '../../src/physics/scene.js';
@@ -41,19 +42,11 @@ describe('the baked sky', () => {
   it('draws the Milky Way bright at the galactic centre and dark at the galactic poles', () => {
     const level = (d) => {
       // The cube map's axes: equatorial x, z → y, y → −z (catalog.js); its texel by OpenGL's face rules.
-      const c = [d[0], d[2], -d[1]];
-      const a = c.map(Math.abs);
-      const major = a.indexOf(Math.max(...a));
-      const faces = [[0, 1], [2, 3], [4, 5]][major];
-      const face = c[major] > 0 ? faces[0] : faces[1];
-      const m = a[major];
-      const [sc, tc] = [[-c[2], -c[1]], [c[2], -c[1]], [c[0], c[2]], [c[0], -c[2]], [c[0], -c[1]], [-c[0], -c[1]]][face];
+      const { face, s: u, t: v } = cubeTexel([d[0], d[2], -d[1]]);
       const n = sky.faceSize;
-      const s = Math.min(n - 1, Math.floor(((sc / m + 1) / 2) * n));
-      const t = Math.min(n - 1, Math.floor(((tc / m + 1) / 2) * n));
-      return sky.milkyWay[(face * n + t) * n + s];
+      return sky.milkyWay[(face * n + Math.min(n - 1, Math.floor(v * n))) * n + Math.min(n - 1, Math.floor(u * n))];
     };
-    const galacticToEquatorial = (g) => [0, 1, 2].map((i) => EQUATORIAL_TO_GALACTIC[0][i] * g[0] + EQUATORIAL_TO_GALACTIC[1][i] * g[1] + EQUATORIAL_TO_GALACTIC[2][i] * g[2]);
+    const galacticToEquatorial = (g) => applyMatrix(transpose(EQUATORIAL_TO_GALACTIC), g);
     expect(level(galacticToEquatorial([1, 0, 0]))).toBeGreaterThan(80); // inside two contours at least, in Sagittarius
     expect(level(galacticToEquatorial([0, 0, 1]))).toBe(0);
     expect(level(galacticToEquatorial([0, 0, -1]))).toBe(0);
@@ -74,7 +67,7 @@ describe('the baked sky', () => {
 describe('the sky’s orientation and photometry', () => {
   it("'galactic': the north galactic pole on +y, the galactic centre straight behind the hole from the default camera, on the disk's plane", () => {
     const m = orientationMatrix('galactic');
-    const toEquatorial = (g) => [0, 1, 2].map((i) => EQUATORIAL_TO_GALACTIC[0][i] * g[0] + EQUATORIAL_TO_GALACTIC[1][i] * g[1] + EQUATORIAL_TO_GALACTIC[2][i] * g[2]);
+    const toEquatorial = (g) => applyMatrix(transpose(EQUATORIAL_TO_GALACTIC), g);
     const pole = applyMatrix(m, toEquatorial([0, 0, 1]));
     const centre = applyMatrix(m, toEquatorial([1, 0, 0]));
     expect(angleBetween(pole, [0, 1, 0])).toBeLessThan(1e-9);

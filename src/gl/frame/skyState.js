@@ -1,21 +1,25 @@
 // The sky a renderer draws: the catalogue (src/sky/catalog.js), fetched the
 // first time a scene asks for it and shared by every renderer of the page,
-// and the list of stars the scene's sky option makes (src/sky/skyStars.js),
-// made again only when it changes. While the catalogue loads the frames draw
-// without it, and stats.sky says 'loading'.
+// and what the CPU makes of the scene's stars (src/sky/skyStars.js: the list;
+// its index, src/physics/starIndex.js; its mean light's mip levels,
+// src/sky/starDensity.js), made once per page for the last few skies, since
+// many views of one page draw the same sky. While the catalogue loads the
+// frames draw without it, and stats.sky says 'loading'.
 
 import { loadSky } from '../../sky/catalog.js';
 import { skyStars } from '../../sky/skyStars.js';
+import { buildStarIndex } from '../../physics/starIndex.js';
+import { starDensityLevels } from '../../sky/starDensity.js';
 
-// The stars of a sky option, made once per page for the last few options (many views of one page draw the same sky).
-const lists = new Map();
-const LISTS = 4;
-function starList(key, sky, catalog) {
-  if (!lists.has(key)) {
-    if (lists.size >= LISTS) lists.delete(lists.keys().next().value);
-    lists.set(key, skyStars(sky, catalog));
+const prepared = new Map(); // key → { key, stars, index, levels }
+const PREPARED_SKIES = 4;
+function prepareStars(key, sky, catalog) {
+  if (!prepared.has(key)) {
+    if (prepared.size >= PREPARED_SKIES) prepared.delete(prepared.keys().next().value);
+    const stars = skyStars(sky, catalog);
+    prepared.set(key, { key, stars, index: buildStarIndex(stars), levels: starDensityLevels(stars) });
   }
-  return lists.get(key);
+  return prepared.get(key);
 }
 
 /** `stats`: the renderer's (sky, skyError, stars are set here); `loaded()`: called once the catalogue is in. */
@@ -23,7 +27,6 @@ export function createSkyState(stats, loaded) {
   let catalog = null;
   let load = null;
   let error = null;
-  let list = null; // { key, stars }
   const wantsCatalog = (scene) => scene.sky.stars === 'catalog' || (scene.sky.galaxy === 'catalog' && scene.options.effects.galaxy);
   return {
     /** Resolves once the catalogue `scene` needs is in (or could not be loaded: stats.skyError says why). */
@@ -37,15 +40,18 @@ export function createSkyState(stats, loaded) {
       });
       return load;
     },
-    /** What frame.js's prepare takes: { sky (the scene's, its stars' key saying whether the catalogue is in), stars, catalog }. */
+    /**
+     * What frame.js's prepare takes: { sky (the scene's, its stars' key saying whether the
+     * catalogue is in), stars ({ key, stars, index, levels }: prepareStars'), catalog }.
+     */
     input(scene) {
       const { sky } = scene;
       const key = `${sky.starsKey}${catalog ? '' : ':without the catalogue'}`;
-      if (list?.key !== key) list = { key, stars: starList(key, sky, catalog) };
+      const stars = prepareStars(key, sky, catalog);
       stats.sky = Array.isArray(sky.stars) ? 'list' : sky.stars === 'procedural' ? 'procedural' : catalog ? 'catalog' : error ? 'unavailable' : 'loading';
       stats.skyError = error ? error.message : null;
-      stats.stars = list.stars.length;
-      return { sky: { ...sky, starsKey: key }, stars: list.stars, catalog };
+      stats.stars = stars.stars.length;
+      return { sky: { ...sky, starsKey: key }, stars, catalog };
     },
   };
 }

@@ -67,7 +67,7 @@ export function splitCapabilities(gl) {
   const floatTargets = Boolean(gl.getExtension('EXT_color_buffer_float'));
   const drawBuffers = Math.min(gl.getParameter(gl.MAX_DRAW_BUFFERS), gl.getParameter(gl.MAX_COLOR_ATTACHMENTS));
   const maxPoint = gl.getParameter(gl.ALIASED_POINT_SIZE_RANGE)[1];
-  return { floatTargets, drawBuffers, raysBlock: maxPoint >= RAYS_BLOCK ? RAYS_BLOCK : 1, turns: true };
+  return { floatTargets, drawBuffers, raysBlock: maxPoint >= RAYS_BLOCK ? RAYS_BLOCK : 1 };
 }
 
 /** The geometry targets and the sky's, (re)allocated at the drawing buffer's size. */

@@ -42,15 +42,15 @@ export const ANTIALIAS_RAYS = 13;
 export const ANTIALIAS_GENERATOR = 8;
 
 /**
- * textures 'baked': the disk's noise and the galactic band's are fetched from
- * textures baked once (src/gl/textures/diskTexture.js, galaxyTexture.js); the geometry
- * pass reads the band's (galaxyBaked) but not the disk's.
+ * textures 'baked': the disk's noise and the procedural galactic band's are
+ * fetched from textures baked once (src/gl/textures/diskTexture.js,
+ * galaxyTexture.js); the geometry pass reads neither (it is given 'procedural').
  */
 /**
  * { quality (resolved step rule), cameraModel, kerr, effects, output, moving, … } → { header, key }.
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxyBaked = textures === 'baked', galaxy = 'catalog', turned = false }) {
+export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false }) {
   const lines = [preamble().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -73,7 +73,7 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   if (effects.disk && textures === 'baked') lines.push('#define DISK_TEXTURE_BAKED');
   const catalogGalaxy = effects.galaxy && galaxy === 'catalog';
   if (catalogGalaxy) lines.push('#define GALAXY_CATALOG'); // the Milky Way's cube map (sky.glsl), not the procedural band
-  if (effects.galaxy && galaxyBaked && !catalogGalaxy) lines.push('#define GALAXY_TEXTURE_BAKED');
+  if (effects.galaxy && textures === 'baked' && !catalogGalaxy) lines.push('#define GALAXY_TEXTURE_BAKED');
   if (pass !== 'geometry' && pass !== 'single' && turned) lines.push('#define GEOMETRY_TURNED'); // it reads the geometry turned: turn.glsl
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
   if (pass === 'sky') lines.push('#define PASS_SKY');
@@ -81,7 +81,7 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   if (pass === 'rays') lines.push('#define PASS_RAYS', `#define RAYS_BLOCK ${raysBlock}`);
   if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
-  const procedural = (textures !== 'baked' && pass !== 'geometry') || (effects.galaxy && !catalogGalaxy && !galaxyBaked);
+  const procedural = textures !== 'baked' && pass !== 'geometry';
   const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
   return { header, key };
 }

@@ -1,12 +1,13 @@
-// The real sky on the GL context: the star index's two textures (its cells and
-// their star records, src/physics/starIndex.js), the stars' mean radiance as
+// The real sky on the GL context: the star index's three textures (its cells,
+// their star records and those stars' light: src/physics/starIndex.js), the stars' mean radiance as
 // a mipmapped cube map (src/sky/starDensity.js) and the Milky Way's cube map
-// (src/sky/catalog.js), made again only when the stars or their orientation
-// change. Read by shaders/stars.glsl and sky.glsl.
+// (src/sky/catalog.js), uploaded again only when the stars or their
+// orientation change (the CPU's part is src/gl/frame/skyState.js's). Read by
+// shaders/stars.glsl and sky.glsl.
 
-import { buildStarIndex, STAR_CELLS, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
+import { STAR_CELLS, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
 import { rendererToCube, transpose } from '../../physics/skyFrame.js';
-import { starDensityLevels, STAR_DENSITY_FACE } from '../../sky/starDensity.js';
+import { STAR_DENSITY_FACE } from '../../sky/starDensity.js';
 
 function dataTexture(gl, format, width, height, data) {
   const texture = gl.createTexture();
@@ -31,18 +32,6 @@ function cubeTexture(gl, format, size, levels) {
 
 const log2 = (n) => Math.round(Math.log2(n));
 
-// What the CPU makes of a list of stars (the index, the mean light's mip levels) is the same for
-// every renderer of the page that draws them: made once per list, for the last few lists.
-const prepared = new Map();
-const PREPARED_LISTS = 4;
-function prepareStars(key, list) {
-  if (!prepared.has(key)) {
-    if (prepared.size >= PREPARED_LISTS) prepared.delete(prepared.keys().next().value);
-    prepared.set(key, { index: buildStarIndex(list), levels: starDensityLevels(list) });
-  }
-  return prepared.get(key);
-}
-
 /** GPU memory of the stars' textures for an index of `entries` records: the cells (RG32F), the records (RGBA32F rows) and their light (RG32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
 export const starTextureBytes = (entries) =>
   8 * 6 * STAR_CELLS * STAR_CELLS + (16 + 8) * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
@@ -57,10 +46,9 @@ export function createSkyTextures(gl) {
     for (const t of part.textures) gl.deleteTexture(t);
   };
 
-  function starTextures(key, list) {
+  function starTextures({ key, stars: list, index, levels }) {
     if (stars?.key === key) return stars;
     free(stars);
-    const { index, levels } = prepareStars(key, list);
     const rows = Math.max(1, Math.ceil(index.entries / STAR_TEXTURE_WIDTH));
     const records = new Float32Array(4 * STAR_TEXTURE_WIDTH * rows);
     records.set(index.records);
@@ -97,13 +85,14 @@ export function createSkyTextures(gl) {
 
   return {
     /**
-     * The uniforms of the sky for `scene.sky` (resolved: { stars, starsKey,
-     * galaxy, orientation }), `list` its stars (src/sky/skyStars.js) and
-     * `catalog` the loaded catalogue (or null).
+     * The uniforms of the sky for `scene.sky` (resolved: { galaxy,
+     * orientation, … }), `prepared` its stars as the CPU made them
+     * ({ key, stars, index, levels }: src/gl/frame/skyState.js) and `catalog`
+     * the loaded catalogue (or null).
      */
-    uniforms({ starsKey, orientation, galaxy }, list, catalog) {
+    uniforms({ orientation, galaxy }, prepared, catalog) {
       const u = {};
-      const s = starTextures(starsKey, list);
+      const s = starTextures(prepared);
       Object.assign(u, { uStarCells: s.cells, uStarRecords: s.records, uStarLight: s.light, uStarDensity: s.density });
       if (galaxy === 'catalog') {
         u.uMilkyWay = milkyWayTexture(catalog).texture;
