@@ -70,3 +70,14 @@ describe('the numbers §10 quotes', () => {
     expect(Number(NUMBERS['einstein-ring-20']({}))).toBeGreaterThan(Number(NUMBERS['einstein-angle-20']({})));
   });
 });
+
+describe('the constants §10 and Figure 21 quote', () => {
+  it('are the code’s', async () => {
+    const html = fs.readFileSync(new URL('../../index.html', import.meta.url), 'utf8');
+    const { STAR_MAGNITUDE_UNIT } = await import('../../src/physics/skyFrame.js');
+    const { catalogStars } = await import('../../scripts/sky-data.mjs');
+    expect(html).toContain(`10^{-0.4\\,(m - ${STAR_MAGNITUDE_UNIT})}`);
+    expect(html).toMatch(new RegExp(`closest offset ${CLOSEST} Einstein angles`));
+    expect(html).toContain(`down to magnitude ${Math.ceil(catalogStars().at(-1).magnitude)}`);
+  });
+});
