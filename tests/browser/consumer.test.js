@@ -25,7 +25,7 @@ const run = (command, args, cwd) => execFileSync(command, args, { cwd, encoding:
 const PAGE = `<!doctype html>
 <html lang="en">
   <head><meta charset="utf-8" /><link rel="icon" href="data:," /><title>consumer</title>
-    <style>black-hole-view { width: 320px; height: 180px; }</style></head>
+    <style>black-hole-view { width: 320px; height: 180px; } body { min-height: 3000px; }</style></head>
   <body>
     <black-hole-view id="view" quality="draft" time="3" pixel-ratio="1"></black-hole-view>
     <black-hole-view id="spinning" quality="draft" time="3" pixel-ratio="1" spin="0.9"></black-hole-view>
@@ -53,7 +53,10 @@ window.run = async () => {
     if (view.state !== 'ready') await new Promise((resolve) => view.addEventListener('load', resolve, { once: true }));
     // The element draws in animation frames, a costly frame in several slices: wait until one is shown.
     await new Promise((resolve) => { const shown = () => (view.renderer.stats.frames > 0 ? resolve() : requestAnimationFrame(shown)); shown(); });
-    return { ...summary(view.renderer.readPixels()), state: view.state, distance: view.distance, cameraModel: view.renderer.stats.cameraModel };
+    // A frame drawn before the catalogue came in says 'loading'; the frame the element draws once it is ready says what it drew.
+    await new Promise((resolve) => { const settled = () => (view.renderer.stats.sky !== 'loading' ? resolve() : requestAnimationFrame(settled)); settled(); });
+    const { cameraModel, sky, stars } = view.renderer.stats;
+    return { ...summary(view.renderer.readPixels()), state: view.state, distance: view.distance, cameraModel, sky, stars };
   };
   const element = await drawn(document.getElementById('view'));
   const spinning = await drawn(document.getElementById('spinning'));
@@ -90,7 +93,7 @@ describe(`the packed package, installed as ${pkg.name}`, () => {
   afterAll(() => fs.rmSync(work, { recursive: true, force: true }));
 
   it('packs the built library, its types and manifest, and nothing a user does not need', () => {
-    for (const file of ['package.json', 'README.md', 'LICENSE', 'CHANGELOG.md', 'custom-elements.json', 'dist/lib/black-hole.js', 'dist/lib/physics.js', 'dist/lib/shaders.js', 'types/index.d.ts', 'types/physics.d.ts', 'types/shaders.d.ts']) {
+    for (const file of ['package.json', 'README.md', 'LICENSE', 'CHANGELOG.md', 'custom-elements.json', 'dist/lib/black-hole.js', 'dist/lib/physics.js', 'dist/lib/shaders.js', 'dist/lib/sky.bin', 'types/index.d.ts', 'types/physics.d.ts', 'types/shaders.d.ts']) {
       expect(files).toContain(file);
     }
     expect(files.filter((f) => /^(tests|src|figures|bench|scripts)\/|\.png$|fixtures|goldens/.test(f))).toEqual([]);
@@ -118,6 +121,12 @@ describe(`the packed package, installed as ${pkg.name}`, () => {
       expect(result.direct).toMatchObject({ width: 160, height: 90 });
       expect(result.element).toMatchObject({ width: 320, height: 180, state: 'ready', distance: 20 });
       expect(result.spinning).toMatchObject({ width: 320, height: 180, state: 'ready', cameraModel: 'zamo' }); // the Kerr march ships too
+      // The catalogue came with the package: the user's Vite copied sky.bin, found by new URL(…, import.meta.url).
+      expect(result.element).toMatchObject({ sky: 'catalog', stars: 41411 });
+      // A plain wheel over a view scrolls the page (the element's cooperative gestures).
+      await page.mouse.move(160, 90);
+      await page.mouse.wheel({ deltaY: 400 });
+      await page.waitForFunction(() => window.scrollY > 0);
       expect(result.presets).toEqual(['seed', 'draft', 'default', 'high', 'reference']);
       expect(result.fragmentLines).toBeGreaterThan(200);
       expect(problems).toEqual([]);
