@@ -3,7 +3,8 @@
 // pass) and by a build of the commit before it (bench/baseline.mjs: one ray a pixel, the
 // procedural sky looked up in the geometry pass), one frame of each in turn, so that the
 // machine's noise hits them alike: a frame after a camera move (every ray marched) and a
-// re-shade (the camera at rest). Prints a Markdown table; writes bench/sky-results.json.
+// re-shade (the camera at rest); and textures: 'filtered' against today's default. Prints a
+// Markdown table; writes bench/sky-results.json.
 
 import fs from 'node:fs';
 import os from 'node:os';
@@ -28,11 +29,15 @@ await page.waitForFunction('window.harnessReady === true');
 
 const full = { ...BENCH_SCENES['full disk, r0 = 20'], quality: 'default' };
 const starsOnly = { ...full, effects: { disk: false } };
+const before = `full scene, ${BASELINE} (one ray a pixel, procedural sky)`;
+const now = 'full scene, the real sky (points, footprints)';
+// Each variant and the one its ratio is taken against (none: it is the 1).
 const VARIANTS = {
-  [`full scene, ${BASELINE} (one ray a pixel, procedural sky)`]: { module: `/${baseline}`, options: full },
-  'full scene, the real sky (points, footprints)': { module: '/dist/lib/black-hole.js', options: full },
+  [before]: { module: `/${baseline}`, options: full },
+  [now]: { module: '/dist/lib/black-hole.js', options: full, against: before },
+  "full scene, textures: 'filtered' (the disk's texture over each pixel's footprint)": { module: '/dist/lib/black-hole.js', options: { ...full, textures: 'filtered' }, against: now },
   [`no disk, ${BASELINE}`]: { module: `/${baseline}`, options: starsOnly },
-  'no disk, the real sky': { module: '/dist/lib/black-hole.js', options: starsOnly },
+  'no disk, the real sky': { module: '/dist/lib/black-hole.js', options: starsOnly, against: `no disk, ${BASELINE}` },
 };
 const rows = {};
 for (const [name, v] of Object.entries(VARIANTS)) {
@@ -50,20 +55,18 @@ server.close();
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 for (const row of Object.values(rows)) row.frameMs = median(row.times);
-const names = Object.keys(VARIANTS);
 const lines = [
-  `Machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, SwiftShader. ${SIZE.width}×${SIZE.height}, one frame of each in turn, median of ${ROUNDS}; × before: against the build of ${BASELINE} in the same rounds.`,
+  `Machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, SwiftShader. ${SIZE.width}×${SIZE.height}, one frame of each in turn, median of ${ROUNDS}; × against: the row named, in the same rounds.`,
   '',
-  '| scene | frame | ms/frame | × before |',
+  '| scene | frame | ms/frame | × against |',
   '| --- | --- | ---: | ---: |',
 ];
-for (let i = 0; i < names.length; i += 2) {
-  for (const mode of ['moved', 'still']) {
-    const before = rows[`${names[i]}/${mode}`];
-    const now = rows[`${names[i + 1]}/${mode}`];
-    const label = mode === 'moved' ? 'after a camera move (marched)' : 'camera at rest (re-shaded)';
-    lines.push(`| ${before.name} | ${label} | ${before.frameMs.toFixed(1)} | 1 |`);
-    lines.push(`| ${now.name} | ${label} | ${now.frameMs.toFixed(1)} | ${(now.frameMs / before.frameMs).toFixed(2)} |`);
+for (const mode of ['moved', 'still']) {
+  const label = mode === 'moved' ? 'after a camera move (marched)' : 'camera at rest (re-shaded)';
+  for (const [name, v] of Object.entries(VARIANTS)) {
+    const row = rows[`${name}/${mode}`];
+    const ratio = v.against ? `${(row.frameMs / rows[`${v.against}/${mode}`].frameMs).toFixed(2)} (${v.against === now ? 'against the real sky' : 'against before'})` : '1';
+    lines.push(`| ${name} | ${label} | ${row.frameMs.toFixed(1)} | ${ratio} |`);
   }
 }
 const table = lines.join('\n');

@@ -9,15 +9,33 @@ const float DISK_TWO_PI = 6.283185307179586;
 const float DISK_EMISSIVITY = 10.0;
 const float DISK_OPACITY = 2.5;
 
+#ifdef DISK_TEXTURE_MIPMAPPED
+// The pixel's footprint on the disk's plane: (dx, dz) per pixel across (xy) and down (zw), set by
+// the shading pass for each crossing it lights (footprint.glsl); zero elsewhere.
+vec4 gDiskFootprint = vec4(0.0);
+#endif
+
 // Noise along the orbit, evaluated with the gas moved back by the angle it has
 // orbited in `shearTime`: inner gas runs ahead, so blobs wind into spirals.
-float shearedStreaks(float rho, float phi, float shearTime, int seed) {
+// The footprint goes into the texture's coordinates (twin: diskTextureFootprint
+// in src/physics/footprint.js): d phase = (dφ − t Ω′(r) dr) / 2π, d ln r = dr / r.
+float shearedStreaks(vec2 xz, float rho, float phi, float shearTime, int seed) {
 #ifdef KERR
   float omega = sqrt(MASS) / (rho * sqrt(rho) + uKerrA * sqrt(MASS));  // Kerr's Ω (keplerOmega in src/physics/kerr.js)
 #else
   float omega = sqrt(MASS / (rho * rho * rho));
 #endif
-  return diskNoise((phi - omega * shearTime) / DISK_TWO_PI, log(rho), seed);
+#ifdef DISK_TEXTURE_MIPMAPPED
+  float omegaPrime = -1.5 * omega * omega * sqrt(rho / MASS);  // dΩ/dr, both holes (keplerOmegaPrime)
+  // Across and down: dr = (x dx + z dz) / r, and with φ = atan(−z, x), dφ = (z dx − x dz) / r².
+  vec2 dr = vec2(dot(xz, gDiskFootprint.xy), dot(xz, gDiskFootprint.zw)) / rho;
+  vec2 dphi = vec2(xz.y * gDiskFootprint.x - xz.x * gDiskFootprint.y, xz.y * gDiskFootprint.z - xz.x * gDiskFootprint.w) / (rho * rho);
+  vec2 dPhase = (dphi - shearTime * omegaPrime * dr) / DISK_TWO_PI;
+  vec4 footprint = vec4(dPhase.x, dr.x / rho, dPhase.y, dr.y / rho);
+#else
+  vec4 footprint = vec4(0.0);  // read at one point a pixel
+#endif
+  return diskNoise((phi - omega * shearTime) / DISK_TWO_PI, log(rho), seed, footprint);
 }
 
 // Surface density of the gas at p's radius and azimuth (the vertical profile
@@ -29,11 +47,11 @@ float diskSurfaceDensity(vec3 p) {
   // φ grows along the gas's motion: with angular momentum +y, x̂ moves towards −ẑ.
   float phi = atan(-p.z, p.x);
 #ifdef EFFECT_DISK_ANIMATION
-  float streaks = uShearWeight.x * shearedStreaks(rho, phi, uShearTime.x, 11)
-                + uShearWeight.y * shearedStreaks(rho, phi, uShearTime.y, 23);
+  float streaks = uShearWeight.x * shearedStreaks(p.xz, rho, phi, uShearTime.x, 11)
+                + uShearWeight.y * shearedStreaks(p.xz, rho, phi, uShearTime.y, 23);
 #else
   // A still disk: one texture, no clocks; the first clock's picture at the moment its weight is 1.
-  float streaks = shearedStreaks(rho, phi, 0.5 * SHEAR_PERIOD, 11);
+  float streaks = shearedStreaks(p.xz, rho, phi, 0.5 * SHEAR_PERIOD, 11);
 #endif
   float clumps = smoothstep(0.2, 0.9, streaks);
   return edges * (0.2 + 1.8 * clumps * clumps);

@@ -18,17 +18,30 @@ float diskNoiseProcedural(float phase, float lnRho, int seed) {
   return periodicFbm(x, DISK_STREAK_CELLS, seed);
 }
 
+// `footprint`: the pixel's footprint in (phase, ln r), per pixel across (xy) and down (zw), where
+// the shading pass knows it (footprint.glsl's diskFootprint); zero elsewhere: the finest level.
 #ifdef DISK_TEXTURE_BAKED
-// Both layers, 16 bits each (pack16.glsl): RG for seed 11, BA for seed 23.
 uniform sampler2D uDiskNoise;
 uniform vec2 uDiskNoiseRange;  // (ln r at the texture's bottom edge, 1 / its span in ln r)
 
-float diskNoise(float phase, float lnRho, int seed) {
-  vec4 t = texture(uDiskNoise, vec2(fract(phase), (lnRho - uDiskNoiseRange.x) * uDiskNoiseRange.y));
-  return unpack16(seed == 11 ? t.rg : t.ba);
+#ifdef DISK_TEXTURE_MIPMAPPED
+// Both layers in RG16F, mipmapped: R for seed 11, G for seed 23, averaged over the footprint.
+float diskNoise(float phase, float lnRho, int seed, vec4 footprint) {
+  vec2 uv = vec2(fract(phase), (lnRho - uDiskNoiseRange.x) * uDiskNoiseRange.y);
+  vec2 scale = vec2(1.0, uDiskNoiseRange.y);
+  vec4 t = textureGrad(uDiskNoise, uv, footprint.xy * scale, footprint.zw * scale);
+  return seed == 11 ? t.r : t.g;
 }
 #else
-#define diskNoise diskNoiseProcedural
+// Both layers, 16 bits each (pack16.glsl): RG for seed 11, BA for seed 23 (packed bytes cannot be
+// averaged, so this texture has one level and is read at it).
+float diskNoise(float phase, float lnRho, int seed, vec4 footprint) {
+  vec4 t = textureLod(uDiskNoise, vec2(fract(phase), (lnRho - uDiskNoiseRange.x) * uDiskNoiseRange.y), 0.0);
+  return unpack16(seed == 11 ? t.rg : t.ba);
+}
+#endif
+#else
+#define diskNoise(phase, lnRho, seed, footprint) diskNoiseProcedural(phase, lnRho, seed)
 #endif
 
 #endif  // EFFECT_DISK

@@ -37,7 +37,7 @@ Footprint completeFootprint(vec3 d, vec3 dx, bool hasX, vec3 dy, bool hasY) {
   return Footprint(dx, dy);
 }
 
-#if defined(PASS_SKY) || defined(PASS_RAYS)
+#if defined(PASS_SKY) || defined(PASS_RAYS) || defined(PASS_SHADE)
 // Neighbours whose sweeps differ by more than this belong to another image of the sky.
 const float FOOTPRINT_SWEEP = 1.5707963;  // rad
 
@@ -70,4 +70,33 @@ Footprint skyFootprint(ivec2 texel, vec3 d, float word) {
   bool hasY = footprintAxis(texel, ivec2(0, 1), word, d, dy);
   return completeFootprint(d, dx, hasX, dy, hasY);
 }
+
+#ifdef DISK_TEXTURE_MIPMAPPED
+// Crossing i of the pixel at `texel` on the disk's plane (x, z), turned, if that pixel is a neighbour
+// of the same fate, crossings and image as `word` (its crossing i is then the same image of the gas).
+bool neighbourCrossing(ivec2 texel, float word, int i, out vec2 xz) {
+  xz = vec2(0.0);
+  if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, ivec2(uResolution)))) return false;
+  float other = texelFetch(uGeometry0, texel, 0).w;
+  if (floor(other) != floor(word) || abs(fract(other) - fract(word)) * SWEEP_RANGE > FOOTPRINT_SWEEP) return false;
+  vec4 c = i == 0 ? texelFetch(uGeometry1, texel, 0) : i == 1 ? texelFetch(uGeometry2, texel, 0) : texelFetch(uGeometry3, texel, 0);
+  xz = turnAbout(vec3(c.x, 0.0, c.y)).xz;
+  return true;
+}
+
+vec2 crossingAxis(ivec2 texel, ivec2 step, float word, int i, vec2 centre) {
+  vec2 minus;
+  vec2 plus;
+  bool hasMinus = neighbourCrossing(texel - step, word, i, minus);
+  bool hasPlus = neighbourCrossing(texel + step, word, i, plus);
+  return hasMinus && hasPlus ? 0.5 * (plus - minus) : hasPlus ? plus - centre : hasMinus ? centre - minus : vec2(0.0);
+}
+
+// The pixel's footprint on the disk's plane at its crossing i (at `centre`, turned): the change of
+// the crossing point per pixel across (xy) and down (zw); an axis with no such neighbour is 0, so
+// the texture is read at its finest there (twin: neighbourFootprint in src/physics/footprint.js).
+vec4 diskFootprint(ivec2 texel, float word, int i, vec2 centre) {
+  return vec4(crossingAxis(texel, ivec2(1, 0), word, i, centre), crossingAxis(texel, ivec2(0, 1), word, i, centre));
+}
+#endif
 #endif

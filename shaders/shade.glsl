@@ -32,7 +32,14 @@ vec3 shadeCentre(ivec2 texel, vec2 pixel) {
   for (int i = 0; i < GBUFFER_CROSSINGS; i++) {
     if (i >= crossings) break;
     vec4 c = crossingAt(texel, i);
-    diskCrossingLight(turnAbout(vec3(c.x, 0.0, c.y)), turnAbout(octDecode(c.zw)), m.radiance, m.transmittance);
+    vec3 point = turnAbout(vec3(c.x, 0.0, c.y));
+#ifdef DISK_TEXTURE_MIPMAPPED
+    gDiskFootprint = diskFootprint(texel, g0.w, i, point.xz);  // the texture averaged over the pixel’s patch of gas
+#endif
+    diskCrossingLight(point, turnAbout(octDecode(c.zw)), m.radiance, m.transmittance);
+#ifdef DISK_TEXTURE_MIPMAPPED
+    gDiskFootprint = vec4(0.0);  // a ray the rays pass marches after this one has no footprint
+#endif
     // The single pass stops here, before the sky.
     if (m.transmittance < OPAQUE_TRANSMITTANCE) return finishColor(m.radiance, false);
   }

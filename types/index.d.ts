@@ -47,7 +47,8 @@ export interface BlackHoleOptions {
   /** The sky behind the hole: which stars, which Milky Way, and how the catalogue sits on the renderer's axes. */
   sky?: Partial<SkyOptions>;
 }
-export type Textures = 'baked' | 'procedural';
+/** 'filtered': baked, the disk's texture read over each pixel's footprint (split frames on float targets). */
+export type Textures = 'baked' | 'filtered' | 'procedural';
 
 /** A star of a user's own sky, in the renderer's axes (y the disk's axis); the orientation never turns it. */
 export interface SkyStar {

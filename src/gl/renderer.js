@@ -87,7 +87,7 @@ export function createBlackHole(canvas, options = {}) {
   let loop = null;
   let disposed = false;
 
-  const currentDefines = () => sceneDefines(scene);
+  const currentDefines = () => sceneDefines(scene, drawer.capabilities.floatTargets);
 
   // The real sky's stars and catalogue (loaded when a scene first asks for it: skyState.js).
   const sky = createSkyState(stats, () => {

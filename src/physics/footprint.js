@@ -15,7 +15,8 @@ import { planckChromaticity } from './color.js';
 import { cross, dot, length, normalize, sub } from './vec3.js';
 import { footprintBand, footprintReach, starsNear } from './starIndex.js';
 import { exactRay } from './exact.js';
-import { R_HORIZON } from './constants.js';
+import { MASS, R_HORIZON } from './constants.js';
+import { keplerOmega } from './kerr.js';
 
 /** The point spread: a Gaussian of this σ, in the camera's pixels, cut at POINT_SPREAD_REACH σ. */
 export const POINT_SPREAD_SIGMA = 0.6;
@@ -136,4 +137,28 @@ export function exactMagnification(r0, alpha, h = 1e-6) {
   const beta = side === 'same' ? Math.PI - wrapped : wrapped - Math.PI;
   const dPhi = (hi - lo) / (2 * h);
   return { phi, beta, side, mu: Math.abs(Math.sin(alpha) / (Math.sin(beta) * dPhi)) };
+}
+
+/**
+ * A pixel's footprint on the disk's texture (twin: shearedStreaks in
+ * shaders/disk.glsl): the crossing point (x, z) moves by `across` and `down`
+ * ([dx, dz] per pixel) between the pixel and its neighbours; the texture's
+ * coordinates are phase = (φ − Ω(r) t) / 2π, φ = atan(−z, x), and ln r. Returns
+ * { across: [d phase, d ln r], down: [...] }. `omega(r)` and its derivative
+ * `omegaPrime(r)`: the gas's angular velocity (Kepler's, or Kerr's).
+ */
+export function diskTextureFootprint([x, z], across, down, shearTime, omegaPrime = (r) => keplerOmegaPrime(r, 0)) {
+  const r = Math.hypot(x, z);
+  const axis = ([dx, dz]) => {
+    const dr = (x * dx + z * dz) / r;
+    const dphi = (z * dx - x * dz) / (r * r);
+    return [(dphi - shearTime * omegaPrime(r) * dr) / (2 * Math.PI), dr / r];
+  };
+  return { across: axis(across), down: axis(down) };
+}
+
+/** dΩ/dr of the gas's circular orbits (keplerOmega in kerr.js): −1.5 Ω² √(r/M), which at spin 0 is −1.5 Ω / r (twin: shearedStreaks). */
+export function keplerOmegaPrime(r, spin) {
+  const omega = keplerOmega(r, spin);
+  return -1.5 * omega * omega * Math.sqrt(r / MASS);
 }

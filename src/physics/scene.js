@@ -44,10 +44,14 @@ export const EFFECT_NAMES = Object.freeze(Object.keys(EFFECT_DEFAULTS));
 export const OUTPUTS = Object.freeze(['color', 'fate', 'direction', 'shift']);
 /**
  * The disk's and the galactic band's noise: 'baked' into textures once (the
- * disk's per disk) and fetched (the default), or 'procedural', hashed per
- * lookup (kept for comparison).
+ * disk's per disk) and fetched at one point a pixel (the default);
+ * 'filtered', baked too, with the disk's texture given mip levels and read
+ * over each pixel's footprint on the gas (where the context renders to float
+ * targets and the frame is split; dearer on a software sampler, see the
+ * README's cost table); or 'procedural', hashed per lookup (kept for
+ * comparison).
  */
-export const TEXTURES = Object.freeze(['baked', 'procedural']);
+export const TEXTURES = Object.freeze(['baked', 'filtered', 'procedural']);
 /**
  * 'auto': a geometry pass that marches every ray into float render targets and
  * a shading pass that colours them, so that a frame where only the time or a

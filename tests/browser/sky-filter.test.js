@@ -13,7 +13,7 @@
 
 import { afterAll, describe, expect, it } from 'vitest';
 import { usePage, renderInPage } from './harness.js';
-import { luminance } from './starSpots.js';
+import { luminance, srgbDecode } from './starSpots.js';
 import { pixelSolidAngle } from '../../src/physics/footprint.js';
 import { starFlux } from '../../src/physics/skyFrame.js';
 import { shadowAngularRadius } from '../../src/physics/shadow.js';
@@ -80,5 +80,52 @@ describe('a star field near the shadow', () => {
     const radiance = (COUNT * starFlux(MAGNITUDE)) / (4 * Math.PI);
     const exact = near.reduce((s, i) => s + pixelSolidAngle(W, H, tanHalf, (i % W) + 0.5, Math.floor(i / W) + 0.5), 0) * radiance;
     expect(Math.abs(mean(column('near')) / exact - 1)).toBeLessThanOrEqual(0.05);
+  });
+});
+
+describe('the disk, a cone’s worth of gas a pixel', () => {
+  const context = usePage();
+  afterAll(() => expect(context.errors).toEqual([]));
+
+  it('is read averaged over each pixel’s footprint on it, nearer the supersampled frame than one point a pixel', async () => {
+    // Far enough, and small enough, that a pixel covers several texels of the disk's finest octave.
+    const scene = { time: 4, effects: { stars: false, galaxy: false }, camera: { position: [0, 6, 60], target: [0, 0, 0], fov: 30 } };
+    const [w, h] = [160, 90];
+    const linear = (image) => {
+      const out = new Float64Array(image.width * image.height * 3);
+      for (let i = 0; i < out.length; i++) out[i] = srgbDecode(image.data[4 * Math.floor(i / 3) + (i % 3)]);
+      return out;
+    };
+    const filtered = await renderInPage(context.page, w, h, { ...scene, textures: 'filtered' });
+    const pointed = await renderInPage(context.page, w, h, { ...scene, passes: 'single', textures: 'procedural' });
+    const fine = await renderInPage(context.page, w * SS, h * SS, { ...scene, passes: 'single', textures: 'procedural' });
+    expect(filtered.stats.path).toBe('split');
+    expect(filtered.stats.programKey).toMatch(/\/filtered/);
+    const reference = new Float64Array(w * h * 3);
+    const darkest = new Float64Array(w * h).fill(Infinity); // the dimmest of each pixel's 16 samples: an edge has a dark one
+    const big = linear(fine);
+    for (let y = 0; y < h * SS; y++) {
+      for (let x = 0; x < w * SS; x++) {
+        const p = Math.floor(y / SS) * w + Math.floor(x / SS);
+        for (let c = 0; c < 3; c++) reference[p * 3 + c] += big[(y * w * SS + x) * 3 + c] / (SS * SS);
+        darkest[p] = Math.min(darkest[p], big[(y * w * SS + x) * 3] + big[(y * w * SS + x) * 3 + 1]);
+      }
+    }
+    // The gas alone: pixels whose every sample is lit, away from the disk's edges and the shadow's.
+    const distance = (image) => {
+      const a = linear(image);
+      let sum = 0;
+      let lit = 0;
+      for (let i = 0; i < a.length; i++) {
+        if (darkest[Math.floor(i / 3)] < 0.05) continue;
+        sum += Math.abs(a[i] - reference[i]);
+        lit += reference[i];
+      }
+      return sum / lit;
+    };
+    // Measured at 160×90: the footprint average 0.106 of the reference's light from it, one point a pixel
+    // 0.134 (at 240×135, where a pixel covers fewer texels, 0.115 and 0.123; at 120×68, 0.105 and 0.160).
+    // What is left is the edges' and the density's own nonlinearity (a texture's mean is filtered, not the gas's).
+    expect(distance(filtered)).toBeLessThan(0.9 * distance(pointed));
   });
 });

@@ -5,7 +5,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { usePage } from './harness.js';
-import { diskTextureSize } from '../../src/gl/textures/diskTexture.js';
+import { diskTextureBytes, diskTextureSize } from '../../src/gl/textures/diskTexture.js';
 import { milkyWayBytes, starTextureBytes } from '../../src/gl/textures/skyTextures.js';
 import { buildStarIndex } from '../../src/physics/starIndex.js';
 import { skyStars } from '../../src/sky/skyStars.js';
@@ -87,12 +87,17 @@ describe('the split frame', () => {
     // The disk's texture (RGBA8), the catalogue's stars and the Milky Way (the procedural band's texture is not made).
     const catalogue = decodeSky(bakeSky());
     const entries = buildStarIndex(skyStars(resolveScene(FULL).sky, catalogue)).entries;
-    const textures = disk.width * disk.height * 4 + starTextureBytes(entries) + milkyWayBytes(catalogue.faceSize);
+    const textures = diskTextureBytes(disk, false) + starTextureBytes(entries) + milkyWayBytes(catalogue.faceSize);
     // Four RGBA32F targets and the sky's RGBA16F.
     const perPixel = 4 * 16 + 8;
     expect(result.split).toBe(w * h * perPixel + textures);
     expect(result.doubled).toBe(4 * w * h * perPixel + textures);
     expect(result.single).toBe(textures); // one pass: no geometry targets
+    // 'filtered': the disk's texture in RG16F (4 bytes a texel still) with its mip levels.
+    const filtered = await context.page.evaluate((width, height, o) => window.bytesHeld(width, height, o), w, h, { ...FULL, textures: 'filtered' });
+    const withMips = textures - diskTextureBytes(disk, false) + diskTextureBytes(disk, true);
+    expect(diskTextureBytes(disk, true)).toBeGreaterThan(1.33 * diskTextureBytes(disk, false));
+    expect([filtered.split, filtered.single]).toEqual([w * h * perPixel + withMips, withMips]);
   });
 
   it('falls back to the single pass without EXT_color_buffer_float, with the same picture', async () => {

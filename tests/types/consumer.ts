@@ -33,6 +33,7 @@ const blob: Promise<Blob> = hole.toBlob('image/png');
 const fps: number = 1000 / hole.stats.frameMs;
 // The split frame, its textures, antialiasing and the frame budget.
 hole.set({ passes: 'auto', textures: 'baked', antialias: true, frameBudget: 30 });
+hole.set({ textures: 'filtered' });
 const step: { presented: boolean; pending: boolean } = hole.advance(16);
 const path: 'split' | 'single' | '' = hole.stats.path;
 const pixels: Uint8Array = hole.readPixels().data;

@@ -130,3 +130,30 @@ describe('stars as points', () => {
     expect(pointShare([0, 0, 1], large)).toBe(0);
   });
 });
+
+describe('the disk texture’s footprint', () => {
+  it('is the derivative of the sheared texture’s coordinates along the pixel’s two axes (against finite differences)', async () => {
+    const { diskTextureFootprint } = await import('../../src/physics/footprint.js');
+    const { keplerOmega } = await import('../../src/physics/kerr.js');
+    const omega = (r) => keplerOmega(r, 0.9);
+    const omegaPrime = (r) => (omega(r * (1 + 1e-7)) - omega(r * (1 - 1e-7))) / (2e-7 * r);
+    const { keplerOmegaPrime } = await import('../../src/physics/footprint.js');
+    for (const r of [3, 6.5, 11]) {
+      expect(keplerOmegaPrime(r, 0.9) / omegaPrime(r)).toBeCloseTo(1, 6); // the shader's closed form
+      expect(keplerOmegaPrime(r, 0)).toBeCloseTo(-1.5 * keplerOmega(r, 0) / r, 12);
+    }
+    const coordinates = ([x, z], t) => [(Math.atan2(-z, x) - omega(Math.hypot(x, z)) * t) / (2 * Math.PI), Math.log(Math.hypot(x, z))];
+    for (const [point, t] of [[[4, -2], 30], [[-7, 5], 200], [[0.5, 9], 0]]) {
+      const across = [1e-3, 4e-4];
+      const down = [-2e-4, 8e-4];
+      const f = diskTextureFootprint(point, across, down, t, omegaPrime);
+      for (const [step, got] of [[across, f.across], [down, f.down]]) {
+        const h = 1e-4;
+        const plus = coordinates([point[0] + h * step[0], point[1] + h * step[1]], t);
+        const minus = coordinates([point[0] - h * step[0], point[1] - h * step[1]], t);
+        expect(got[0]).toBeCloseTo((plus[0] - minus[0]) / (2 * h), 7);
+        expect(got[1]).toBeCloseTo((plus[1] - minus[1]) / (2 * h), 9);
+      }
+    }
+  });
+});

@@ -40,7 +40,7 @@ describe('renderer options', () => {
     [{ camera: { motion: 'orbit', position: [0, 20, 0], up: [0, 0, 1] } }, /axis/],
     [{ camera: { motion: 'fall', velocity: [0, 0, -0.1] } }, /camera.velocity or camera.motion, not both/],
     [{ quality: 'seed', camera: { motion: 'fall' } }, /a moving camera needs the 'static' camera model \(the seed preset implies 'coordinate'\)/],
-    [{ textures: 'noise' }, /textures: unknown value "noise"; expected one of 'baked', 'procedural'/],
+    [{ textures: 'noise' }, /textures: unknown value "noise"; expected one of 'baked', 'filtered', 'procedural'/],
     [{ passes: 'two' }, /passes: unknown value "two"; expected one of 'auto', 'single'/],
     [{ antialias: 1 }, /antialias: expected true or false, got 1/],
     [{ frameBudget: 0 }, /frameBudget: must lie in \(0, 10000\)/],

@@ -8,6 +8,7 @@ import { GEOMETRY_EFFECTS, SKY_EFFECTS, singlePassReason, splitDefines } from '.
 import { DISK_TEXELS_PER_CELL, diskTextureSize } from '../../src/gl/textures/diskTexture.js';
 import { DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS } from '../../src/physics/constants.js';
 import { EFFECT_NAMES } from '../../src/physics/scene.js';
+import { sceneDefines } from '../../src/gl/program/defines.js';
 
 const CAN = { floatTargets: true, drawBuffers: 8, raysBlock: 2 };
 
@@ -70,6 +71,24 @@ describe('the split programs', () => {
       expect(turns[name].header.replace('#define GEOMETRY_TURNED\n', '')).toBe(turns[key].header);
       expect(turns[name].key).toBe(`${turns[key].key}+turned`);
     }
+  });
+
+  it('read the disk’s texture over each pixel’s footprint only with textures: \'filtered\', in the passes that shade', () => {
+    const base = headers({});
+    const filtered = headers({ textures: 'filtered' });
+    expect(filtered.geometry.header).toBe(base.geometry.header);
+    expect(filtered.sky.header).toBe(base.sky.header); // the sky pass reads no disk
+    for (const pass of ['shade', 'rays']) {
+      expect(filtered[pass].header).toBe(base[pass].header.replace('#define DISK_TEXTURE_BAKED\n', '#define DISK_TEXTURE_BAKED\n#define DISK_TEXTURE_MIPMAPPED\n'));
+      expect(filtered[pass].key).toMatch(/\/filtered/);
+      expect(base[pass].header).not.toContain('DISK_TEXTURE_MIPMAPPED');
+    }
+    // No disk, nothing to filter.
+    expect(headers({ textures: 'filtered', effects: { disk: false } }).shade).toEqual(headers({ effects: { disk: false } }).shade);
+    // One pass: only where the context renders to float (its texture then has mip levels, read at the finest).
+    const scene = resolveScene({ textures: 'filtered' });
+    expect(sceneDefines(scene, false)).toEqual(sceneDefines(resolveScene({})));
+    expect(sceneDefines(scene, true).header).toContain('#define DISK_TEXTURE_MIPMAPPED');
   });
 
   it('mark each pass, and antialiasing in the rays pass alone', () => {

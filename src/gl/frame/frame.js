@@ -34,10 +34,10 @@ export function createFrameDrawer(gl, stats) {
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindVertexArray(null);
   };
+  const capabilities = splitCapabilities(gl);
   const diskNoise = createDiskTexture(gl, drawTriangle);
   const galaxyDust = createGalaxyTexture(gl, drawTriangle);
   const skyTextures = createSkyTextures(gl);
-  const capabilities = splitCapabilities(gl);
   const geometryTargets = createGeometryTargets(gl);
   const frameTarget = createFrameTarget(gl); // where a sliced frame is drawn before it is shown
   const slices = createSliceScheduler(gl);
@@ -63,7 +63,7 @@ export function createFrameDrawer(gl, stats) {
   function prepare(plan, uniforms, width, height, disk, geometryInputs, camera, sky) {
     Object.assign(uniforms, skyTextures.uniforms(sky.sky, sky.stars, sky.catalog));
     if (plan.bakedDisk) {
-      const baked = diskNoise.update(disk);
+      const baked = diskNoise.update(disk, plan.mipmappedDisk);
       uniforms.uDiskNoise = baked.texture;
       uniforms.uDiskNoiseRange = baked.range;
     }

@@ -42,15 +42,17 @@ export const ANTIALIAS_RAYS = 13;
 export const ANTIALIAS_GENERATOR = 8;
 
 /**
- * textures 'baked': the disk's noise and the procedural galactic band's are
- * fetched from textures baked once (src/gl/textures/diskTexture.js,
- * galaxyTexture.js); the geometry pass reads neither (it is given 'procedural').
+ * textures 'baked' and 'filtered': the disk's noise and the procedural
+ * galactic band's are fetched from textures baked once
+ * (src/gl/textures/diskTexture.js, galaxyTexture.js); the geometry pass reads
+ * neither (it is given 'procedural'). 'filtered' gives the disk's texture mip
+ * levels where the context renders to float (DISK_TEXTURE_MIPMAPPED).
  */
 /**
  * { quality (resolved step rule), cameraModel, kerr, effects, output, moving, … } → { header, key }.
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false }) {
+export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false, floatTargets = false }) {
   const lines = [preamble().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -70,10 +72,14 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   // The sky's shift exists only for a moving camera: at rest nothing of it is compiled, and the key says so.
   const on = EFFECT_NAMES.filter((name) => effects[name] && (name !== 'skyShift' || moving));
   for (const name of on) lines.push(`#define ${effectDefine(name)}`);
-  if (effects.disk && textures === 'baked') lines.push('#define DISK_TEXTURE_BAKED');
+  const baked = textures !== 'procedural';
+  if (effects.disk && baked) lines.push('#define DISK_TEXTURE_BAKED');
+  // 'filtered', where the context renders to float: the disk's texture in RG16F with mip levels, read over the footprint.
+  const diskMipmapped = effects.disk && textures === 'filtered' && floatTargets;
+  if (diskMipmapped) lines.push('#define DISK_TEXTURE_MIPMAPPED');
   const catalogGalaxy = effects.galaxy && galaxy === 'catalog';
   if (catalogGalaxy) lines.push('#define GALAXY_CATALOG'); // the Milky Way's cube map (sky.glsl), not the procedural band
-  if (effects.galaxy && textures === 'baked' && !catalogGalaxy) lines.push('#define GALAXY_TEXTURE_BAKED');
+  if (effects.galaxy && baked && !catalogGalaxy) lines.push('#define GALAXY_TEXTURE_BAKED');
   if (pass !== 'geometry' && pass !== 'single' && turned) lines.push('#define GEOMETRY_TURNED'); // it reads the geometry turned: turn.glsl
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
   if (pass === 'sky') lines.push('#define PASS_SKY');
@@ -81,11 +87,11 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   if (pass === 'rays') lines.push('#define PASS_RAYS', `#define RAYS_BLOCK ${raysBlock}`);
   if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
-  const procedural = textures !== 'baked' && pass !== 'geometry';
-  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
+  const procedural = textures === 'procedural' && pass !== 'geometry';
+  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${diskMipmapped && pass !== 'geometry' ? '/filtered' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
   return { header, key };
 }
 
-/** The defines of a resolved scene (resolveScene in src/physics/scene.js). */
-export const sceneDefines = (scene) =>
-  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures, galaxy: scene.sky.galaxy });
+/** The defines of a resolved scene (resolveScene in src/physics/scene.js) drawn in one pass; `floatTargets`: the context renders to float. */
+export const sceneDefines = (scene, floatTargets = false) =>
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures, galaxy: scene.sky.galaxy, floatTargets });

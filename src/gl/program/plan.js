@@ -28,11 +28,12 @@ export function planScene(scene, capabilities, entryFor) {
       rays: entryFor(defines.raysTurned, raysVertexSource(defines.raysTurned.header)),
     });
   } else {
-    const single = entryFor(sceneDefines(scene));
+    const single = entryFor(sceneDefines(scene, capabilities.floatTargets));
     plan = { path: 'single', reason, single, entries: [single] };
   }
   // Which baked textures the plan's programs read, said once rather than looked up every frame.
   plan.bakedDisk = (plan.shade ?? plan.single).header.includes('#define DISK_TEXTURE_BAKED');
+  plan.mipmappedDisk = plan.bakedDisk && (plan.shade ?? plan.single).header.includes('#define DISK_TEXTURE_MIPMAPPED');
   plan.bakedGalaxy = plan.entries.some((entry) => entry.header.includes('#define GALAXY_TEXTURE_BAKED'));
   return plan;
 }

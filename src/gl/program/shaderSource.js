@@ -35,5 +35,6 @@ export const vertexSource = (sources = SHADER_FILES) => sources['fullscreen.vert
 /** The rays pass's vertex source (rays.vert): the same define header, then the file with its includes. */
 export const raysVertexSource = (header, sources = SHADER_FILES) => header + resolveIncludes('rays.vert', sources);
 
-/** A bake program's fragment source: the preamble, the one effect define its noise needs, then `file`. */
-export const bakeSource = (effectDefine, file, sources = SHADER_FILES) => `${preamble()}#define ${effectDefine}\n${resolveIncludes(file, sources)}`;
+/** A bake program's fragment source: the preamble, the defines its noise needs (a name or a list), then `file`. */
+export const bakeSource = (defines, file, sources = SHADER_FILES) =>
+  `${preamble()}${[defines].flat().map((name) => `#define ${name}\n`).join('')}${resolveIncludes(file, sources)}`;

@@ -3,6 +3,10 @@
 // The phase axis wraps (REPEAT), ln r spans [ln inner, ln outer]; both are
 // sampled bilinearly, so the texture must resolve the finest octave's cells:
 // DISK_TEXELS_PER_CELL texels across each (chosen by measurement, README).
+// With mip levels (textures: 'filtered', where the context renders to float
+// targets): the two layers in RG16F, so that the shading pass reads the
+// texture averaged over each pixel's footprint on the gas; else both packed
+// 16-bit into RGBA8, one level, which cannot be averaged.
 
 import { createProgramInfoFromProgram, setUniforms } from 'twgl.js';
 import { DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS } from '../../physics/constants.js';
@@ -24,31 +28,49 @@ export function diskTextureSize(disk, maxSize = 4096, texelsPerCell = DISK_TEXEL
   };
 }
 
-export function createDiskTexture(gl, drawTriangle, texelsPerCell = DISK_TEXELS_PER_CELL) {
-  let program = null;
-  let programInfo = null;
+/** GPU memory of the disk's texture of `size`: each level's texels × 4 bytes. */
+export function diskTextureBytes({ width, height }, mipmapped) {
+  let bytes = 0;
+  for (let level = 0; level < (mipmapped ? levelsOf(width, height) : 1); level++) bytes += Math.max(1, width >> level) * Math.max(1, height >> level) * 4;
+  return bytes;
+}
+
+/** Mip levels of a full chain for a width × height texture. */
+const levelsOf = (width, height) => Math.floor(Math.log2(Math.max(width, height))) + 1;
+
+export function createDiskTexture(gl, drawTriangle, { texelsPerCell = DISK_TEXELS_PER_CELL } = {}) {
+  const programs = new Map(); // one bake program per format
   let texture = null;
   let framebuffer = null;
   let key = '';
   let size = null;
+  let mipmapped = false;
   let bakes = 0;
   const maxSize = gl.getParameter(gl.MAX_TEXTURE_SIZE); // asked once: a GL query per frame can stall
+  const bakeProgram = () => {
+    if (!programs.has(mipmapped)) {
+      const program = startProgram(gl, vertexSource(), bakeSource(mipmapped ? ['EFFECT_DISK', 'DISK_TEXTURE_MIPMAPPED'] : 'EFFECT_DISK', 'bake.frag'), null).finish();
+      programs.set(mipmapped, { program, info: createProgramInfoFromProgram(gl, program) });
+    }
+    return programs.get(mipmapped);
+  };
   return {
-    /** Bakes the texture for `disk` unless it is baked already; returns { texture, range: [lnInner, 1/span] }. */
-    update(disk) {
+    /**
+     * Bakes the texture for `disk` unless it is baked already, `withMips`
+     * (DISK_TEXTURE_MIPMAPPED in the programs that read it) in RG16F with its
+     * mip levels; returns { texture, range: [lnInner, 1/span], size }.
+     */
+    update(disk, withMips = false) {
       const wanted = diskTextureSize(disk, maxSize, texelsPerCell);
-      const wantedKey = `${wanted.width}x${wanted.height}/${wanted.lnInner}/${wanted.span}`;
+      const wantedKey = `${wanted.width}x${wanted.height}/${wanted.lnInner}/${wanted.span}/${withMips}`;
       if (wantedKey !== key) {
-        if (!program) {
-          program = startProgram(gl, vertexSource(), bakeSource('EFFECT_DISK', 'bake.frag'), null).finish();
-          programInfo = createProgramInfoFromProgram(gl, program);
-        }
-        if (!texture || size.width !== wanted.width || size.height !== wanted.height) {
+        if (!texture || size.width !== wanted.width || size.height !== wanted.height || mipmapped !== withMips) {
+          mipmapped = withMips;
           if (texture) gl.deleteTexture(texture);
           texture = gl.createTexture();
           gl.bindTexture(gl.TEXTURE_2D, texture);
-          gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, wanted.width, wanted.height);
-          gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+          gl.texStorage2D(gl.TEXTURE_2D, mipmapped ? levelsOf(wanted.width, wanted.height) : 1, mipmapped ? gl.RG16F : gl.RGBA8, wanted.width, wanted.height);
+          gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, mipmapped ? gl.LINEAR_MIPMAP_LINEAR : gl.LINEAR);
           gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
           gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
           gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
@@ -57,12 +79,17 @@ export function createDiskTexture(gl, drawTriangle, texelsPerCell = DISK_TEXELS_
           gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
         }
         size = wanted;
+        const { program, info } = bakeProgram();
         gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
         gl.viewport(0, 0, size.width, size.height);
         gl.useProgram(program);
-        setUniforms(programInfo, { uBakeSize: [size.width, size.height], uDiskNoiseBake: [size.lnInner, size.span] });
+        setUniforms(info, { uBakeSize: [size.width, size.height], uDiskNoiseBake: [size.lnInner, size.span] });
         drawTriangle();
         gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        if (mipmapped) {
+          gl.bindTexture(gl.TEXTURE_2D, texture);
+          gl.generateMipmap(gl.TEXTURE_2D);
+        }
         key = wantedKey;
         bakes += 1;
       }
@@ -71,15 +98,16 @@ export function createDiskTexture(gl, drawTriangle, texelsPerCell = DISK_TEXELS_
     get bakes() {
       return bakes;
     },
-    /** GPU memory the texture holds (RGBA8). */
+    /** GPU memory the texture holds: 4 bytes a texel either way (RG16F or RGBA8), and a third more for the mip levels. */
     get bytes() {
-      return texture ? size.width * size.height * 4 : 0;
+      return texture ? diskTextureBytes(size, mipmapped) : 0;
     },
     dispose() {
-      if (program) gl.deleteProgram(program);
+      for (const { program } of programs.values()) gl.deleteProgram(program);
+      programs.clear();
       if (texture) gl.deleteTexture(texture);
       if (framebuffer) gl.deleteFramebuffer(framebuffer);
-      program = texture = framebuffer = null;
+      texture = framebuffer = null;
       key = '';
     },
   };
