@@ -10,6 +10,8 @@
 // first aberrated into the static one; `shift` is then ν_camera/ν_static for
 // this pixel's light (1 for a camera at rest). With KERR (a spinning hole)
 // the pixel measures the ZAMO's frame, and its photon is set up here (kerrCamera.glsl).
+// With CAMERA_RAIN (the 'fall' camera) the pixel measures the rain observer's
+// frame, regular at the horizon and inside it, and rain.glsl sets the ray up.
 
 vec3 localToCoordinate(vec3 position, vec3 n) {
   float r0 = length(position);
@@ -31,6 +33,9 @@ vec3 cameraRay(vec2 pixel, out float shift) {
   s *= uTanHalfFov * vec2(uResolution.x / uResolution.y, 1.0);
   vec3 local = normalize(uCameraForward + s.x * uCameraRight + s.y * uCameraUp);
   shift = 1.0;
+#ifdef CAMERA_RAIN
+  return rainRay(uCameraPosition, local, shift);  // the 'fall' camera, inside the horizon too (rain.glsl)
+#endif
 #ifdef CAMERA_MOVING
   local = aberrateToStatic(local, uCameraVelocity);
   shift = observerShift(local, uCameraVelocity);

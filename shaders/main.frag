@@ -35,6 +35,9 @@ struct March {
 #include "motion.glsl"
 #endif
 #include "kerrCamera.glsl"
+#ifdef CAMERA_RAIN
+#include "rain.glsl"
+#endif
 #include "camera.glsl"
 #include "integrator.glsl"
 #include "color.glsl"

@@ -48,6 +48,25 @@ vec2 firstCrossing(vec3 e1, vec3 e2) {
   return vec2(first, floor((1e-6 - first) / 3.141592653589793) + 1.0);
 }
 
+#ifdef CAMERA_RAIN
+// The azimuth a ray traced back from inside the horizon sweeps as it rises to it
+// (twin: insideSweep in src/physics/plane.js): ∫ du/√P, P = u³ − u² + 1/b² ≥ 1/b²,
+// by 16-point Gauss–Legendre in ln u. RK4 in φ loses the first integral there.
+const float GAUSS_X[8] = float[8](0.0950125098, 0.2816035508, 0.4580167777, 0.6178762444, 0.7554044084, 0.8656312024, 0.9445750231, 0.9894009350);
+const float GAUSS_W[8] = float[8](0.1894506105, 0.1826034150, 0.1691565194, 0.1495959888, 0.1246289713, 0.0951585117, 0.0622535239, 0.0271524594);
+float insideSweep(float u0, float invB2) {
+  float halfSpan = 0.5 * log(u0);
+  float sum = 0.0;
+  for (int i = 0; i < 8; i++) {
+    for (int j = 0; j < 2; j++) {
+      float u = exp(halfSpan * (1.0 + (j == 0 ? -GAUSS_X[i] : GAUSS_X[i])));
+      sum += GAUSS_W[i] * u * inversesqrt(u * u * u - u * u + invB2);
+    }
+  }
+  return halfSpan * sum;
+}
+#endif
+
 March marchPlane(vec3 origin, vec3 d) {
   March m = March(FATE_UNDECIDED, false, vec3(0.0), 1.0, d, 0.0);
   float r0 = length(origin);
@@ -66,6 +85,16 @@ March marchPlane(vec3 origin, vec3 d) {
   vec2 crossings = firstCrossing(e1, e2);
   float first = crossings.x;
   float k = crossings.y;
+#ifdef CAMERA_RAIN
+  // The rain camera's 1/b² (rain.glsl); traced back from inside, the leg up to the horizon by quadrature.
+  state.y = sign(state.y) * sqrt(max(0.0, state.x * state.x * state.x - state.x * state.x + gRainInvB2));
+  if (state.x > 1.0 / R_HORIZON && state.y < 0.0) {
+    phi = insideSweep(state.x, gRainInvB2);
+    state = vec2(1.0 / R_HORIZON, -sqrt(gRainInvB2));
+    // Crossings of y = 0 on that leg lie off the disk: the march starts after them.
+    if (first < 1e29) k = floor((phi + 1e-6 - first) / 3.141592653589793) + 1.0;
+  }
+#endif
   float crossing = first + k * 3.141592653589793;
   for (int i = 0; i < MAX_STEPS; i++) {
     float dphi = planeStep(state.x, state.y);
@@ -99,7 +128,8 @@ March marchPlane(vec3 origin, vec3 d) {
       k += 1.0;
       crossing = first + k * 3.141592653589793;
     }
-    if (state.x > 1.0 / R_HORIZON) {
+    // Falling in: u past the horizon's and rising (a ray traced back from inside first rises through it).
+    if (state.x > 1.0 / R_HORIZON && state.y > 0.0) {
       m.fate = FATE_HORIZON;
       return m;
     }

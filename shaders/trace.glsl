@@ -9,6 +9,9 @@
 March tracePixel(vec2 pixel) {
   vec3 p = uCameraPosition;
   vec3 v = cameraRay(pixel, gObserverShift);
+#ifdef CAMERA_RAIN
+  if (gRainDark) return March(FATE_HORIZON, false, vec3(0.0), 1.0, v, 0.0);  // E ≤ 0: no sky of ours (rain.glsl)
+#endif
 #if !defined(EFFECT_LENSING)
   March m = marchStraight(p, v);
 #elif defined(KERR)
@@ -25,7 +28,12 @@ March tracePixel(vec2 pixel) {
   vec3 hv = cross(p, v);
   float h2 = dot(hv, hv);
   float r0 = length(p);
-  bool fallsIn = exactFate(r0, dot(p, v) < 0.0, sqrt(h2 / (1.0 - h2 / (r0 * r0 * r0))));
+#ifdef CAMERA_RAIN
+  float b = inversesqrt(gRainInvB2);  // the rain frame's own b: inside, 1 − h²/r³ is cancellation (rain.glsl)
+#else
+  float b = sqrt(h2 / (1.0 - h2 / (r0 * r0 * r0)));
+#endif
+  bool fallsIn = exactFate(r0, dot(p, v) < 0.0, b);
   if (m.fate != FATE_UNDECIDED && (m.fate == FATE_HORIZON) != fallsIn) m.fate = FATE_UNDECIDED;
 #endif
   return m;

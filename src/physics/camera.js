@@ -16,6 +16,7 @@ import { R_HORIZON } from './constants.js';
 import { ORBIT_DEFAULTS, orbitPosition } from './orbit.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, sub } from './vec3.js';
 import { aberrateToStatic, checkVelocity, motionVelocity, observerShift } from './motion.js';
+import { rainObserverFactorInv, rainRay } from './rain.js';
 
 export { orbitPosition }; // re-exported: older imports of it from here keep working
 
@@ -83,6 +84,10 @@ export function cameraVelocity(camera) {
  * shift = ν_camera/ν_static for the light this pixel receives (1 unless the
  * camera moves: then the pixel's direction is in the camera's own frame and
  * is aberrated into the static observer's before the static model applies).
+ * The rain camera (camera.rain, as resolveScene sets it, or camera.motion
+ * 'fall' with no velocity) takes its ray from its own frame instead, inside
+ * the horizon too (rain.js); `dark` is then true where the pixel sees no sky
+ * of ours (E ≤ 0), its shift kept at 1, and `invB2` is the ray's 1/b² for the march.
  */
 export function cameraRay(camera, width, height, px, py) {
   const basis = cameraBasis(camera);
@@ -93,6 +98,12 @@ export function cameraRay(camera, width, height, px, py) {
   const sx = ((2 * px) / width - 1) * tanHalf * (width / height);
   const sy = (1 - (2 * py) / height) * tanHalf;
   let local = normalize(addScaled(addScaled(basis.forward, basis.right, sx), basis.up, sy));
+  const rain = camera.rain ?? (camera.motion === 'fall' && (camera.velocity === undefined || camera.velocity === null) && model === 'static');
+  if (rain) {
+    const ray = rainRay(origin, local);
+    // The shift the Doppler switch holds: ε/E less the gravitational share (rain.js).
+    return { origin, direction: ray.direction, shift: ray.dark ? 1 : ray.shift / rainObserverFactorInv(length(origin)), dark: ray.dark, invB2: ray.invB2 };
+  }
   const velocity = cameraVelocity(camera);
   let shift = 1;
   if (dot(velocity, velocity) > 0) {

@@ -136,7 +136,10 @@ export function traceRay(origin, direction, options = {}) {
   const record = Boolean(options.record);
 
   const v = normalize(direction);
-  const { h2, b } = impactParameter(origin, v); // h² is conserved along the ray: computed once
+  const { h2, b: fromDirection } = impactParameter(origin, v); // h² is conserved along the ray: computed once
+  // The rain camera's 1/b², from its own frame (rain.js): inside the horizon the direction's is cancellation.
+  const invB2 = options.invB2;
+  const b = invB2 === undefined ? fromDirection : 1 / Math.sqrt(invB2);
   const r0 = length(origin);
   const inward = dot(origin, v) < 0;
   // Near bc the march's own error decides the outcome (the seed's steps act as
@@ -144,13 +147,14 @@ export function traceRay(origin, direction, options = {}) {
   const guard = (fate) => (rule.fateGuard && fate !== 'undecided' && fate !== exactFate(r0, inward, b) ? 'undecided' : fate);
   const extras = { h: Math.sqrt(h2), b };
 
-  if (r0 < R_HORIZON) {
-    // A start inside the horizon has nowhere to go.
+  if (r0 < R_HORIZON && (rule.method !== 'plane' || options.lensing === false)) {
+    // Inside the horizon only the plane march takes a ray from its start (the rain camera's, rain.js:
+    // the orbit equation holds there too); the Verlet march and straight rays have nowhere to go.
     return { fate: 'horizon', steps: 0, position: [...origin], direction: v, velocity: v, skyDirection: null, diskCrossings: [], path: record ? [[...origin]] : undefined, ...extras };
   }
   if (options.lensing === false) return { ...marchStraight(origin, v, { record }), ...extras };
   const marched = rule.method === 'plane'
-    ? marchPlane(origin, v, rule, { maxSteps, record }) ?? marchRadial(origin, v, record)
+    ? marchPlane(origin, v, rule, { maxSteps, record, invB2 }) ?? marchRadial(origin, v, record)
     : marchVerlet(origin, v, h2, rule, verletDisk(options.disk), { maxSteps, record, escapeRadius });
   return { ...marched, fate: guard(marched.fate), ...extras };
 }

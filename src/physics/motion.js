@@ -12,7 +12,8 @@
 // for light arriving from n̂, which multiplies every g.
 
 import { B_CRIT, MASS, R_HORIZON, R_PHOTON } from './constants.js';
-import { orbitalSpeed } from './orbit.js';
+import { ORBIT_LIMITS, orbitalSpeed } from './orbit.js';
+import { RAIN_FLOOR, rainSpeed } from './rain.js';
 import { shadowAngularRadius } from './shadow.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, scale } from './vec3.js';
 
@@ -25,8 +26,8 @@ export const CAMERA_MOTIONS = Object.freeze(['static', 'orbit', 'orbit-retrograd
 
 const AXIS = [0, 1, 0];
 
-/** Speed at radius r of a fall from rest at infinity, as the static observer there measures it: √(rs/r). */
-export const fallSpeed = (r) => Math.sqrt(R_HORIZON / r);
+/** Speed at radius r of a fall from rest at infinity, as the static observer there measures it: √(rs/r) (outside the horizon; inside, rain.js's river speed). */
+export const fallSpeed = (r) => rainSpeed(r);
 
 /**
  * Speed at radius r of a fall from rest at r0 (energy E = √(1 − rs/r0) per
@@ -42,17 +43,25 @@ export function dropSpeed(r, r0) {
  * β of a named motion at `position`: 'orbit' moves along ŷ × r̂ (as the disk's
  * gas does) at √(M/(r0 − 2M)), only outside the photon sphere and off the
  * axis; 'orbit-retrograde' the other way; 'fall' inwards at √(rs/r0);
- * 'drop' at rest: it starts its fall from there (motionPath runs it).
+ * 'drop' at rest: it starts its fall from there (motionPath runs it). Inside
+ * the horizon, where no one hovers, only 'fall' exists (the rain observer,
+ * down to RAIN_FLOOR), and its velocity is the river's in Painlevé–Gullstrand
+ * coordinates, −√(rs/r) r̂ (faster than light there; rain.js).
  */
 export function motionVelocity(motion, position) {
   if (!CAMERA_MOTIONS.includes(motion)) {
     throw new RangeError(`camera.motion: unknown motion "${motion}"; expected one of ${CAMERA_MOTIONS.map((m) => `'${m}'`).join(', ')}`);
   }
   const r0 = length(position);
-  if (!(r0 > R_HORIZON)) throw new RangeError(`camera.motion: the camera at r = ${r0} is not outside the horizon`);
+  if (motion === 'fall') {
+    if (!(r0 >= RAIN_FLOOR)) throw new RangeError(`camera.motion: the falling camera goes down to r = ${RAIN_FLOOR} (a twentieth of the horizon's radius), not to r = ${r0}`);
+    return scale(position, -fallSpeed(r0) / r0);
+  }
+  if (!(r0 > R_HORIZON)) {
+    throw new RangeError(`camera.motion: the camera at r = ${r0} is inside the horizon, where no observer hovers, orbits or stands still to start a drop; only 'fall' (falling from rest far away) goes on inside`);
+  }
   if (motion === 'static' || motion === 'drop') return [0, 0, 0];
   const rhat = scale(position, 1 / r0);
-  if (motion === 'fall') return scale(rhat, -fallSpeed(r0));
   if (!(r0 > R_PHOTON)) {
     throw new RangeError(`camera.motion: no circular orbit at r = ${r0}; orbits exist only outside the photon sphere, r > ${R_PHOTON}`);
   }
@@ -148,12 +157,14 @@ export const fallingShadowRadius = (r) => movingShadowRadius(shadowAngularRadius
  * start whose velocity there is motionVelocity's, at the angular speed
  * Ω = √(M/r³) seen from far away (τ is then the far observer's time);
  * 'fall' drops radially, r(τ) = (r0^{3/2} − (3/2)√rs τ)^{2/3} in the
- * camera's own time (dr/dτ = −√(rs/r)), until `floor`; 'drop' falls from
- * rest at r0 on the cycloid r = (r0/2)(1 + cos η), τ = √(r0³/(4 rs)) (η + sin η)
- * (dr/dτ = −√(rs/r − rs/r0)), also in the camera's own time, until `floor`. Returns
+ * camera's own time (dr/dτ = −√(rs/r)), through the horizon, until `floor`
+ * (RAIN_FLOOR, r = 0.05); 'drop' falls from rest at r0 on the cycloid
+ * r = (r0/2)(1 + cos η), τ = √(r0³/(4 rs)) (η + sin η) (dr/dτ = −√(rs/r − rs/r0)),
+ * also in the camera's own time, until `floor` (1.05, the orbit's nearest: its
+ * hovering start has no frame inside, so it ends outside the horizon). Returns
  * { position, velocity (β, as motionVelocity would measure it there), done }.
  */
-export function motionPath(motion, start, tau, floor = 1.05) {
+export function motionPath(motion, start, tau, floor = motion === 'fall' ? RAIN_FLOOR : ORBIT_LIMITS.distance.min) {
   const r0 = length(start);
   if (motion === 'static') return { position: [...start], velocity: [0, 0, 0], done: false };
   if (motion === 'drop') {

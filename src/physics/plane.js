@@ -93,22 +93,64 @@ export function skyAt(plane, u, w, phi) {
   return addScaled(scale(plane.e1, Math.cos(phiInf)), plane.e2, Math.sin(phiInf));
 }
 
+/** 16-point Gauss–Legendre on [−1, 1]: the positive nodes and their weights (the rule is symmetric). */
+const GAUSS_16 = [
+  [0.0950125098376374, 0.1894506104550685], [0.2816035507792589, 0.1826034150449236],
+  [0.4580167776572274, 0.1691565193950025], [0.6178762444026438, 0.1495959888165767],
+  [0.7554044083550030, 0.1246289712555339], [0.8656312023878318, 0.0951585116824928],
+  [0.9445750230732326, 0.0622535239386479], [0.9894009349916499, 0.0271524594117541],
+];
+
+/**
+ * The azimuth a ray traced back from inside the horizon sweeps as it rises
+ * from u0 to the horizon (twin: insideSweep): ∫ du / √P(u) over [1, u0],
+ * P(u) = u³ − u² + 1/b² ≥ 1/b² there, so no turning point, by 16-point
+ * Gauss–Legendre in s = ln u (the integrand u/√P is smooth in s from u = 1 to
+ * 1/RAIN_FLOOR). RK4 in φ cannot take this leg: where P ~ u³ is thousands of
+ * times 1/b² its error in the first integral w² − P exceeds 1/b² itself, and
+ * rays that should rise past the photon sphere turn back (at r = 0.05 the
+ * default preset lost rays of b = 2 that way).
+ */
+export function insideSweep(u0, invB2) {
+  const halfSpan = 0.5 * Math.log(u0);
+  let sum = 0;
+  for (const [x, weight] of GAUSS_16) {
+    for (const s of [halfSpan * (1 - x), halfSpan * (1 + x)]) {
+      const u = Math.exp(s);
+      sum += (weight * u) / Math.sqrt(u * u * u - u * u + invB2);
+    }
+  }
+  return halfSpan * sum;
+}
+
 /**
  * March a ray in its plane. Returns the same shape as traceRay's march:
  * { fate, steps, position, direction, skyDirection, diskCrossings, path },
  * plus `orbit`, the last integrated { u, w = du/dφ, φ } (for an escaped
  * ray, the step before it reached infinity).
  */
-export function marchPlane(origin, direction, rule, { maxSteps, record }) {
+export function marchPlane(origin, direction, rule, { maxSteps, record, invB2 }) {
   const plane = planeOf(origin, direction);
   const diskCrossings = [];
   if (!plane) return null;
   const path = record ? [[...origin]] : undefined;
   let { u, w } = plane;
   let phi = 0;
+  // The rain camera gives 1/b² from its own frame (rain.js), free of the cancellation in w² + u² − u³ inside.
+  if (invB2 !== undefined) w = Math.sign(w) * Math.sqrt(Math.max(0, u * u * u - u * u + invB2));
+  if (u > 1 / R_HORIZON && w < 0) {
+    // Traced back from inside the horizon: its first leg, up to the horizon, by quadrature (insideSweep).
+    const inverse = invB2 ?? w * w + u * u - u * u * u;
+    phi = insideSweep(u, inverse);
+    u = 1 / R_HORIZON;
+    w = -Math.sqrt(inverse);
+    if (record) path.push(planeState(plane, u, w, phi).position);
+  }
   const crossings = firstCrossing(plane.e1, plane.e2);
   let k = crossings?.k ?? 0;
   const crossingAt = (index) => (crossings ? crossings.first + index * Math.PI : Infinity);
+  // Crossings of the plane y = 0 on the leg inside the horizon lie off the disk: the march starts after them.
+  while (crossingAt(k) <= phi) k += 1;
   let crossing = crossingAt(k);
   const finish = (fate, steps, state, sky = null) => ({
     fate, steps, position: state.position, direction: sky ?? state.direction, velocity: sky ?? state.direction,
@@ -126,7 +168,8 @@ export function marchPlane(origin, direction, rule, { maxSteps, record }) {
     w = wn;
     phi += dphi;
     // The 3-D state costs a sine and a cosine: build it only where something needs it.
-    const done = u > 1 / R_HORIZON;
+    // Falling in: u past the horizon's and rising (a ray traced back from inside first rises through it).
+    const done = u > 1 / R_HORIZON && w > 0;
     if (record || landing || done) {
       const state = planeState(plane, u, w, phi);
       if (record) path.push(state.position);

@@ -13,6 +13,7 @@ import { resolveQuality } from './presets.js';
 import { observerFactor } from './redshift.js';
 import { length } from './vec3.js';
 import { SKY_DEFAULTS, resolveSky } from './skyFrame.js';
+import { RAIN_FLOOR, rainObserverFactorInv } from './rain.js';
 
 /**
  * Effect switches; each one becomes an EFFECT_* define when on, and the code
@@ -173,12 +174,20 @@ export function validateOptions(options) {
   const cameraModel = resolveCameraModel(camera, quality, spin);
   const basis = cameraBasis(camera);
   const r0 = length(camera.position);
+  // The rain camera ('fall') is the one that goes on inside (rain.js); it needs a velocity no option overrides.
+  const rain = camera.motion === 'fall' && (camera.velocity === undefined || camera.velocity === null);
   if (spin !== 0) {
     const { outer } = kerrHorizons(spin);
     const { r } = boyerLindquist(camera.position, spin);
-    if (!(r > outer)) throw new RangeError(`camera.position: Boyer–Lindquist r = ${r} is inside the horizon (r+ = ${outer} at spin ${spin}); a camera must stay outside it`);
+    if (!(r > outer)) throw new RangeError(`camera.position: Boyer–Lindquist r = ${r} is inside the horizon (r+ = ${outer} at spin ${spin}); a spinning hole's interior (its inner, Cauchy horizon) is not drawn: a camera must stay outside it`);
   } else if (!(r0 > R_HORIZON)) {
-    throw new RangeError(`camera.position: r = ${r0} is inside the horizon (r ≤ ${R_HORIZON}); a camera must stay outside it`);
+    if (!rain) {
+      const given = camera.velocity !== undefined && camera.velocity !== null ? 'camera.velocity is a speed measured by a hovering observer, and no one hovers there' : 'no observer can hover or orbit there';
+      throw new RangeError(`camera.position: r = ${r0} is inside the horizon (r ≤ ${R_HORIZON}); ${given}: only camera.motion 'fall' (falling from rest far away) goes on inside`);
+    }
+    if (!(r0 >= RAIN_FLOOR)) throw new RangeError(`camera.position: the falling camera goes down to r = ${RAIN_FLOOR} (a twentieth of the horizon's radius), not to r = ${r0}`);
+    if (!options.effects.lensing) throw new RangeError('effects.lensing: straight rays have no inside of the horizon to start from; a camera inside needs lensing on');
+    if (quality.method !== 'plane') throw new RangeError(`quality: the ${quality.name} preset (method '${quality.method}') marches in 3-D coordinates that start only outside the horizon; a camera inside takes the plane march of the presets ${PLANE_PRESETS}`);
   }
   checkNumber(camera.fov, 'camera.fov', { min: 0, max: 180, open: true });
   for (const name of EFFECT_NAMES) {
@@ -220,7 +229,7 @@ export function validateOptions(options) {
     throw new RangeError(`camera.velocity: a moving camera needs the 'static' camera model (the ${quality.name} preset implies '${cameraModel}'); set camera.model: 'static'`);
   }
   const sky = resolveSky(options.sky);
-  return { quality, cameraModel, basis, r0, velocity, moving, disk, sky };
+  return { quality, cameraModel, basis, r0, velocity, moving, rain: rain && moving, disk, sky };
 }
 
 /**
@@ -239,30 +248,35 @@ export const KERR_MARCH_AT_REST = Symbol.for('interstellar-black-hole: the Kerr 
  * r0, spin, kerr (null at spin 0, else the ZAMO camera's constants: kerrCamera
  * in kerrMarch.js; non-null exactly when the Kerr march draws the scene), diskShape (the disk's geometry, its inner edge resolved),
  * disk (diskShape, or null when the disk is off), observerFactorInv
- * (1/√(1 − 1/r0), the static camera's share of every g), sky (the sky
+ * (1/√(1 − 1/r0), the static camera's share of every g; 1 for the rain
+ * camera inside the horizon), rain (the 'fall' camera: its own frame,
+ * regular through the horizon, sets each pixel's ray up: rain.js), sky (the sky
  * option checked, with its stars' key: resolveSky in skyFrame.js) }. Throws like
  * validateOptions.
  */
 export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
   const options = mergeOptions(base, partial);
-  const { quality, cameraModel: model, basis, r0, velocity, moving, disk, sky } = validateOptions(options);
+  const { quality, cameraModel: model, basis, r0, velocity, moving, rain: rainCamera, disk, sky } = validateOptions(options);
   const kerrAtRest = options.spin === 0 && options[KERR_MARCH_AT_REST] === true;
   if (kerrAtRest && !takesSpin(quality)) throw new RangeError(`the Kerr march takes the presets ${PLANE_PRESETS}, not ${quality.name}`);
+  if (kerrAtRest && !(r0 > R_HORIZON)) throw new RangeError('the Kerr march starts outside the horizon only');
   const cameraModel = kerrAtRest ? 'zamo' : model;
+  const rain = rainCamera && cameraModel === 'static'; // the ZAMO of the test-only Kerr march keeps its own frame
   return {
     options,
     quality,
     cameraModel,
-    camera: { ...options.camera, model: cameraModel, velocity, motion: undefined },
+    camera: { ...options.camera, model: cameraModel, velocity, motion: undefined, rain },
     velocity,
     moving,
+    rain,
     basis,
     r0,
     spin: options.spin,
     kerr: options.spin === 0 && !kerrAtRest ? null : kerrCamera(options.spin, options.camera.position),
     diskShape: disk,
     disk: options.effects.disk ? disk : null,
-    observerFactorInv: 1 / observerFactor(r0),
+    observerFactorInv: rain ? rainObserverFactorInv(r0) : 1 / observerFactor(r0),
     sky,
   };
 }

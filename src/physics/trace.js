@@ -46,7 +46,7 @@ export function crossingShift(scene, crossing, shift, photon) {
  * path in it) }. For a fan of rays that are not pixels (the accuracy
  * figure's); tracePixel is the pixel's.
  */
-export function traceDirection(scene, local, shift = 1, { record = false } = {}) {
+export function traceDirection(scene, local, shift = 1, { record = false, invB2 } = {}) {
   const lensing = scene.options.effects.lensing;
   let march;
   let fate;
@@ -59,7 +59,7 @@ export function traceDirection(scene, local, shift = 1, { record = false } = {})
     sky = fate === 'escaped' ? march.direction : null;
     photon = march;
   } else {
-    march = traceRay(scene.camera.position, local, { quality: scene.quality, disk: scene.disk, lensing, record });
+    march = traceRay(scene.camera.position, local, { quality: scene.quality, disk: scene.disk, lensing, record, invB2 });
     fate = march.fate;
     sky = march.skyDirection;
     crossings = march.diskCrossings;
@@ -84,8 +84,10 @@ export function traceDirection(scene, local, shift = 1, { record = false } = {})
  * scene's camera model and motion), marched by traceDirection.
  */
 export function tracePixel(scene, width, height, px, py, options) {
-  const { direction, shift } = cameraRay(scene.camera, width, height, px, py);
-  return traceDirection(scene, direction, shift, options);
+  const { direction, shift, dark, invB2 } = cameraRay(scene.camera, width, height, px, py);
+  // The rain camera's pixels with E ≤ 0 see no sky of ours (rain.js): the horizon's class, unmarched.
+  if (dark) return { fate: 'horizon', steps: 0, direction: null, crossings: [], crossedDisk: false, shift, g: null, march: null };
+  return traceDirection(scene, direction, shift, { ...options, invB2 });
 }
 
 /** Every pixel of a width×height image of `scene`, row by row from the top: tracePixel's results. */

@@ -37,6 +37,8 @@ const SCENES = {
   'no lensing (straight rays)': { effects: { lensing: false }, camera: { position: orbitPosition(8, 70), fov: 70 } },
   'no disk': { quality: 'seed', effects: { disk: false }, camera: { position: orbitPosition(12, 40), fov: 60 } },
   'falling camera r0 = 6': { camera: { position: orbitPosition(6, 80, 20), motion: 'fall', fov: 80 } },
+  'falling camera inside the horizon, r0 = 0.5': { camera: { position: orbitPosition(0.5, 80, 20), target: [2, 0, 0], motion: 'fall', fov: 110 } },
+  'falling camera near the centre, r0 = 0.05': { camera: { position: orbitPosition(0.05, 80, 20), target: [3, 0, 0], motion: 'fall', fov: 120 } },
   'orbiting camera r0 = 10, high': { quality: 'high', camera: { position: orbitPosition(10, 88), motion: 'orbit', fov: 60 } },
   'budget runs out (undecided), Verlet': { quality: { stepFactor: 0.12, minStep: 0.02, maxStep: 0.7, diskStep: 0.085, maxSteps: 120 }, camera: { position: orbitPosition(20, 85) } },
   'budget runs out (undecided), plane': { quality: { method: 'plane', maxSteps: 25 }, camera: { position: orbitPosition(20, 85) } },

@@ -28,6 +28,21 @@ export const MOVING_CAMERAS = {
 };
 
 /**
+ * The falling camera through the horizon and on inside (rain.js): at r = 1 ± 1e-4, where the
+ * hovering observer's frame it no longer uses would be singular; halfway; and near the centre,
+ * where v = √(rs/r) reaches 4.5 and 1 + v cos ψ vanishes at the black cap's edge.
+ */
+export const INSIDE_CAMERAS = {
+  'falling at r0 = 1 + 1e-4, looking in': { camera: { position: orbitPosition(1.0001, 84), motion: 'fall', fov: 120 } },
+  'falling at r0 = 1 − 1e-4, looking in': { camera: { position: orbitPosition(0.9999, 84), motion: 'fall', fov: 120 } },
+  'falling at r0 = 1 − 1e-4, looking out': { camera: { position: [0, 0, 0.9999], target: [0, 0.5, 5], motion: 'fall', fov: 120 } },
+  'falling at r0 = 0.5, looking across the fall': { camera: { position: orbitPosition(0.5, 84), target: [3, 0, 0], motion: 'fall', fov: 120 } },
+  'falling at r0 = 0.1, looking in': { camera: { position: orbitPosition(0.1, 84), motion: 'fall', fov: 160 } },
+  'falling at r0 = 0.05, looking across the fall': { camera: { position: orbitPosition(0.05, 84), target: [3, 0, 0], motion: 'fall', fov: 120 } },
+  'falling at r0 = 0.05, looking out': { camera: { position: [0, 0, 0.05], target: [0, 0.5, 5], motion: 'fall', fov: 120 } },
+};
+
+/**
  * A spinning hole's hard cases: the near-extremal spin 0.998 and
  * its frame dragging, cameras inside the ergosphere (r < 2M = 1 at the
  * equator) and on or near the spin axis, rays grazing the prograde and

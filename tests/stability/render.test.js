@@ -8,7 +8,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { renderInPage, usePage } from '../browser/harness.js';
-import { HARD_CAMERAS, KERR_CAMERAS, MOVING_CAMERAS } from './cases.js';
+import { HARD_CAMERAS, INSIDE_CAMERAS, KERR_CAMERAS, MOVING_CAMERAS } from './cases.js';
 import { scanColor, scanFate } from './scan.js';
 
 const WIDTH = 96;
@@ -40,16 +40,19 @@ describe('hard cases render without broken pixels or speckles', () => {
   const cases = [
     ...Object.keys(HARD_CAMERAS).flatMap((name) => qualities.map((q) => [name, q])),
     ...Object.keys(MOVING_CAMERAS).flatMap((name) => ['default', 'high'].map((q) => [name, q])),
+    // Inside the horizon: the plane presets' march (the Verlet one is refused there).
+    ...Object.keys(INSIDE_CAMERAS).flatMap((name) => ['draft', 'default'].map((q) => [name, q])),
     // The Kerr march is the plane presets' (no 'seed'): its cheapest and its default.
     ...Object.keys(KERR_CAMERAS).flatMap((name) => ['draft', 'default'].map((q) => [name, q])),
   ];
 
   it.each(cases)('%s (%s)', async (name, quality) => {
-    const options = { ...(HARD_CAMERAS[name] ?? MOVING_CAMERAS[name] ?? KERR_CAMERAS[name]), quality };
+    const options = { ...(HARD_CAMERAS[name] ?? MOVING_CAMERAS[name] ?? INSIDE_CAMERAS[name] ?? KERR_CAMERAS[name]), quality };
     const fateImage = await renderInPage(context.page, WIDTH, HEIGHT, { ...options, output: 'fate' });
     fateImage.data = Buffer.from(fateImage.data);
     const fate = scanFate(fateImage);
     expect(fate.broken).toBe(0);
+    if (name in INSIDE_CAMERAS) expect(fate.counts.undecided, 'an undecided ray inside').toBe(0);
     expect(inUniformRegions(fate.speckles, fateImage)).toEqual([]);
     const color = scanColor(await renderInPage(context.page, WIDTH, HEIGHT, { ...options, time: 5, effects: { stars: false } }), { contrast: SPECKLE_CONTRAST });
     expect(color.broken).toBe(0);

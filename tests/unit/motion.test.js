@@ -13,6 +13,7 @@ import { orbitPosition } from '../../src/physics/orbit.js';
 import { diskRedshift } from '../../src/physics/redshift.js';
 import { NUMBERS } from '../../src/page/numbers.js';
 import { shadowAngularRadius } from '../../src/physics/shadow.js';
+import { RAIN_FLOOR } from '../../src/physics/rain.js';
 import { traceRay } from '../../src/physics/integrator.js';
 import { addScaled, angleBetween, cross, dot, length, normalize, scale } from '../../src/physics/vec3.js';
 
@@ -133,9 +134,16 @@ describe('a moving camera', () => {
       expect((r(tau + h) - r(tau - h)) / (2 * h)).toBeCloseTo(-Math.sqrt(1 / r(tau)), 6);
       expect(length(motionPath('fall', fallStart, tau).velocity)).toBeCloseTo(Math.sqrt(1 / r(tau)), 12);
     }
+    // Through the horizon, not stopped at it: r = 0.5 after (2/3)(20^{3/2} − 0.5^{3/2}), still falling.
+    const inside = motionPath('fall', fallStart, (2 / 3) * (20 ** 1.5 - 0.5 ** 1.5));
+    expect(length(inside.position)).toBeCloseTo(0.5, 9);
+    expect(inside.done).toBe(false);
     const end = motionPath('fall', fallStart, (2 / 3) * 20 ** 1.5);
     expect(end.done).toBe(true);
-    expect(length(end.position)).toBe(1.05);
+    expect(length(end.position)).toBe(RAIN_FLOOR);
+    expect(RAIN_FLOOR).toBe(0.05);
+    // The drop starts at rest, which no one can inside: it ends outside, at the orbit's nearest.
+    expect(length(motionPath('drop', fallStart, 1e4).position)).toBe(1.05);
   });
 
   it('drops from rest at its own radius: dr/dτ = −√(rs/r − rs/r0), its energy E = √(1 − rs/r0) kept, the floor at τ short of π r0^{3/2}/2', () => {

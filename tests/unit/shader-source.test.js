@@ -74,12 +74,13 @@ describe('define header', () => {
 
 describe('the GLSL twin', () => {
   // File for file and function for function: each GLSL file of the physics, its JS twin module, and
-  // the functions defined under the same name in both (12 files; the Kerr march's disk redshift is
+  // the functions defined under the same name in both (13 files; the Kerr march's disk redshift is
   // diskRedshift in redshift.glsl under KERR, kerrDiskRedshift in kerrMarch.js).
   const TWINS = {
     'integrator.glsl': ['integrator.js', ['accel', 'insideDiskSlab', 'stepSize', 'distanceToSphere', 'enterSphere', 'exactFate']],
     'verlet.glsl': ['integrator.js', ['marchVerlet']],
-    'plane.glsl': ['plane.js', ['rk4Step', 'planeStep', 'firstCrossing', 'skyAt', 'marchPlane']],
+    'plane.glsl': ['plane.js', ['rk4Step', 'planeStep', 'firstCrossing', 'skyAt', 'insideSweep', 'marchPlane']],
+    'rain.glsl': ['rain.js', ['rainRay']],
     'straight.glsl': ['straight.js', ['marchStraight']],
     'camera.glsl': ['camera.js', ['localToCoordinate', 'coordinateToLocal', 'cameraRay']],
     'redshift.glsl': ['redshift.js', ['orbitalSpeed', 'diskRedshift']],

@@ -25,8 +25,8 @@ describe('tracePixel', () => {
         if (quality === 'seed' && camera.motion) continue; // a moving camera needs the static model
         const scene = resolveScene({ quality, camera });
         for (const [x, y] of [[3.5, 2.5], [12.5, 7.5], [20.5, 11.5]]) {
-          const { origin, direction, shift } = cameraRay(scene.camera, W, H, x, y);
-          const expected = traceRay(origin, direction, { quality: scene.quality, disk: scene.disk });
+          const { origin, direction, shift, invB2 } = cameraRay(scene.camera, W, H, x, y);
+          const expected = traceRay(origin, direction, { quality: scene.quality, disk: scene.disk, invB2 });
           const t = tracePixel(scene, W, H, x, y);
           expect([t.fate, t.steps, t.direction, t.crossings, t.shift]).toEqual([expected.fate, expected.steps, expected.skyDirection, expected.diskCrossings, shift]);
         }

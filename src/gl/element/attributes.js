@@ -154,7 +154,7 @@ export const ELEMENT_EVENTS = Object.freeze([
   { name: 'black-hole-error', type: 'CustomEvent<Error>', description: 'The same moment as error; detail is the Error.' },
   { name: 'camera-change', type: 'CustomEvent<{ distance: number, inclination: number, azimuth: number, source: \'user-interaction\' | \'none\' | \'motion\' }>', description: 'The camera moved: by the reader (source "user-interaction"), by an attribute or property (source "none"), or along its path under play() (source "motion").' },
   { name: 'black-hole-camera', type: 'CustomEvent<{ distance: number, inclination: number, azimuth: number }>', description: 'The reader moved the camera (drag, pinch, Ctrl + wheel, keys).' },
-  { name: 'motion-end', type: 'CustomEvent<{ distance: number }>', description: 'A fall run by play() reached r = 1.05 and stopped there.' },
+  { name: 'motion-end', type: 'CustomEvent<{ distance: number }>', description: 'A fall run by play() reached its end and stopped there: \'fall\' at r = 0.05, through the horizon; \'drop\' at r = 1.05.' },
 ]);
 
 /** The shadow parts a page can style with ::part(). */

@@ -228,7 +228,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       this.renderer.set({ camera: step.camera });
       this.announceCamera('motion');
       if (step.done) {
-        this.clock = null; // the fall has reached r = 1.05: stay there, still moving inwards
+        this.clock = null; // the fall has reached its end ('fall' r = 0.05, 'drop' 1.05): stay there, still moving inwards
         this.dispatchEvent(new CustomEvent('motion-end', { detail: { distance: this.view.distance } }));
       }
     }

@@ -18,6 +18,8 @@ export function tickMotionClock(clock, now, timeScale = 1) {
   if (clock.last !== null) clock.tau += ((now - clock.last) / 1000) * DISK_TIME_SCALE * timeScale;
   clock.last = now;
   const path = motionPath(clock.motion, clock.start, clock.tau);
-  clock.camera = { position: path.position, target: [0, 0, 0], up: [0, 1, 0], motion: undefined, velocity: path.velocity };
+  // The fall is the rain camera's (through the horizon, where no velocity measured by a hovering observer exists); the others carry the path's velocity.
+  const moving = clock.motion === 'fall' ? { motion: 'fall', velocity: undefined } : { motion: undefined, velocity: path.velocity };
+  clock.camera = { position: path.position, target: [0, 0, 0], up: [0, 1, 0], ...moving };
   return { camera: clock.camera, position: path.position, done: path.done };
 }

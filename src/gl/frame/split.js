@@ -46,7 +46,7 @@ export function singlePassReason(scene, capabilities) {
  * when a camera first turns).
  */
 export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
-  const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving, galaxy: scene.sky.galaxy, floatTargets: true };
+  const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving, rain: scene.rain, galaxy: scene.sky.galaxy, floatTargets: true };
   const effects = scene.options.effects;
   const only = (test) => Object.fromEntries(Object.keys(effects).map((name) => [name, test(name) && effects[name]]));
   const geometryEffects = only((name) => GEOMETRY_EFFECTS.includes(name));

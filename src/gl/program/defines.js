@@ -52,7 +52,7 @@ export const ANTIALIAS_GENERATOR = 8;
  * { quality (resolved step rule), cameraModel, kerr, effects, output, moving, … } → { header, key }.
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false, floatTargets = false }) {
+export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, rain = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false, floatTargets = false }) {
   const lines = [preamble().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -68,6 +68,7 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
   if (kerr) lines.push('#define KERR'); // the Kerr march, shaders/kerr.glsl: a spinning hole's (the scene's kerr constants)
   if (moving) lines.push('#define CAMERA_MOVING');
+  if (moving && rain) lines.push('#define CAMERA_RAIN'); // the 'fall' camera's own frame, regular through the horizon (rain.glsl)
   if (output !== 'color') lines.push(`#define OUTPUT_${output.toUpperCase()}`);
   // The sky's shift exists only for a moving camera: at rest nothing of it is compiled, and the key says so.
   const on = EFFECT_NAMES.filter((name) => effects[name] && (name !== 'skyShift' || moving));
@@ -88,10 +89,10 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
   const procedural = textures === 'procedural' && pass !== 'geometry';
-  const key = `${quality.name}/${cameraModel}${moving ? '+moving' : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${diskMipmapped && pass !== 'geometry' ? '/filtered' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
+  const key = `${quality.name}/${cameraModel}${moving ? (rain ? '+rain' : '+moving') : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${diskMipmapped && pass !== 'geometry' ? '/filtered' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
   return { header, key };
 }
 
 /** The defines of a resolved scene (resolveScene in src/physics/scene.js) drawn in one pass; `floatTargets`: the context renders to float. */
 export const sceneDefines = (scene, floatTargets = false) =>
-  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, textures: scene.options.textures, galaxy: scene.sky.galaxy, floatTargets });
+  buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, rain: scene.rain, textures: scene.options.textures, galaxy: scene.sky.galaxy, floatTargets });
