@@ -13,7 +13,7 @@
 
 import { B_CRIT, MASS, R_HORIZON, R_PHOTON } from './constants.js';
 import { ORBIT_LIMITS, orbitalSpeed } from './orbit.js';
-import { RAIN_FLOOR, rainSpeed } from './rain.js';
+import { RAIN_FLOOR, onRainPath, rainSpeed } from './rain.js';
 import { shadowAngularRadius } from './shadow.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, scale } from './vec3.js';
 
@@ -54,7 +54,7 @@ export function motionVelocity(motion, position) {
   }
   const r0 = length(position);
   if (motion === 'fall') {
-    if (!(r0 >= RAIN_FLOOR)) throw new RangeError(`camera.motion: the falling camera goes down to r = ${RAIN_FLOOR} (a twentieth of the horizon's radius), not to r = ${r0}`);
+    if (!onRainPath(r0)) throw new RangeError(`camera.motion: the falling camera goes down to r = ${RAIN_FLOOR} (a twentieth of the horizon's radius), not to r = ${r0}`);
     return scale(position, -fallSpeed(r0) / r0);
   }
   if (!(r0 > R_HORIZON)) {

@@ -38,6 +38,9 @@ import { addScaled, dot, length, normalize, scale } from './vec3.js';
 /** The rain camera goes down to a twentieth of the horizon's radius (v ≈ 4.5 there), no further. */
 export const RAIN_FLOOR = 0.05 * R_HORIZON;
 
+/** r is on the rain camera's path: at or above RAIN_FLOOR (a rounding of it, as orbitPosition(0.05, …) gives, included). */
+export const onRainPath = (r) => r >= RAIN_FLOOR * (1 - 1e-12);
+
 /** The river's speed at r, √(rs/r): the rain observer's through the flat space of these coordinates. */
 export const rainSpeed = (r) => Math.sqrt(R_HORIZON / r);
 

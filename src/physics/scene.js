@@ -13,7 +13,7 @@ import { resolveQuality } from './presets.js';
 import { observerFactor } from './redshift.js';
 import { length } from './vec3.js';
 import { SKY_DEFAULTS, resolveSky } from './skyFrame.js';
-import { RAIN_FLOOR, rainObserverFactorInv } from './rain.js';
+import { RAIN_FLOOR, onRainPath, rainObserverFactorInv } from './rain.js';
 
 /**
  * Effect switches; each one becomes an EFFECT_* define when on, and the code
@@ -185,7 +185,7 @@ export function validateOptions(options) {
       const given = camera.velocity !== undefined && camera.velocity !== null ? 'camera.velocity is a speed measured by a hovering observer, and no one hovers there' : 'no observer can hover or orbit there';
       throw new RangeError(`camera.position: r = ${r0} is inside the horizon (r ≤ ${R_HORIZON}); ${given}: only camera.motion 'fall' (falling from rest far away) goes on inside`);
     }
-    if (!(r0 >= RAIN_FLOOR)) throw new RangeError(`camera.position: the falling camera goes down to r = ${RAIN_FLOOR} (a twentieth of the horizon's radius), not to r = ${r0}`);
+    if (!onRainPath(r0)) throw new RangeError(`camera.position: the falling camera goes down to r = ${RAIN_FLOOR} (a twentieth of the horizon's radius), not to r = ${r0}`);
     if (!options.effects.lensing) throw new RangeError('effects.lensing: straight rays have no inside of the horizon to start from; a camera inside needs lensing on');
     if (quality.method !== 'plane') throw new RangeError(`quality: the ${quality.name} preset (method '${quality.method}') marches in 3-D coordinates that start only outside the horizon; a camera inside takes the plane march of the presets ${PLANE_PRESETS}`);
   }

@@ -304,7 +304,7 @@ describe('<black-hole-view> interaction', () => {
     expect(result.shadow[0] + result.shadow[1] + result.shadow[2]).toBeLessThan(30); // and the shadow just above its middle
   });
 
-  it('plays a motion along its path: an orbit keeps its radius, a fall ends at r = 1.05; a drag or pause() stops it', async () => {
+  it('plays a motion along its path: an orbit keeps its radius, a fall goes through the horizon and ends at r = 0.05; a drag or pause() stops it', async () => {
     const { page } = context;
     const orbit = await page.evaluate(async () => {
       const view = document.getElementById('orbiter');
@@ -336,15 +336,30 @@ describe('<black-hole-view> interaction', () => {
     const fall = await page.evaluate(async () => {
       const view = document.getElementById('faller');
       view.scrollIntoView({ block: 'center' });
+      const seen = [];
+      const record = (e) => e.detail.source === 'motion' && seen.push({ distance: e.detail.distance, frames: view.renderer.stats.frames, state: view.dataset.state });
+      view.addEventListener('camera-change', record);
       const ended = new Promise((resolve) => view.addEventListener('motion-end', (e) => resolve(e.detail), { once: true }));
       view.play();
       const detail = await ended;
-      return { detail, playing: view.playing, distance: view.distance, speed: Math.hypot(...view.renderer.options.camera.velocity) };
+      view.removeEventListener('camera-change', record);
+      // At the end the view draws the camera where it stopped (its program compiled in the background first).
+      const framesAtEnd = view.renderer.stats.frames;
+      await new Promise((resolve) => {
+        const check = () => (view.renderer.stats.frames > framesAtEnd && view.renderer.stats.programKey.includes('+rain') ? resolve() : requestAnimationFrame(check));
+        check();
+      });
+      const inside = seen.filter((s) => s.distance < 1);
+      return { detail, playing: view.playing, distance: view.distance, camera: view.renderer.options.camera, seenInside: inside.length, states: [...new Set([...seen.map((s) => s.state), view.dataset.state])], key: view.renderer.stats.programKey };
     });
-    expect(fall.detail.distance).toBe(1.05);
+    expect(fall.detail.distance).toBeCloseTo(0.05, 12);
     expect(fall.playing).toBe(false);
-    expect(fall.distance).toBe(1.05);
-    expect(fall.speed).toBeCloseTo(Math.sqrt(1 / 1.05), 9);
+    expect(fall.distance).toBeCloseTo(0.05, 12);
+    // Inside it is the rain camera, its motion named (no hovering observer there measures a velocity).
+    expect([fall.camera.motion, fall.camera.velocity]).toEqual(['fall', undefined]);
+    expect(fall.seenInside).toBeGreaterThanOrEqual(1); // its path went on inside the horizon, not stopped at it
+    expect(fall.key).toContain('+rain'); // and drew there
+    expect(fall.states).not.toContain('error');
 
     // A drag takes over from the clock.
     await page.evaluate(() => document.getElementById('orbiter').scrollIntoView({ block: 'center' }));

@@ -40,8 +40,8 @@ describe('hard cases render without broken pixels or speckles', () => {
   const cases = [
     ...Object.keys(HARD_CAMERAS).flatMap((name) => qualities.map((q) => [name, q])),
     ...Object.keys(MOVING_CAMERAS).flatMap((name) => ['default', 'high'].map((q) => [name, q])),
-    // Inside the horizon: the plane presets' march (the Verlet one is refused there).
-    ...Object.keys(INSIDE_CAMERAS).flatMap((name) => ['draft', 'default'].map((q) => [name, q])),
+    // Inside the horizon: the plane presets' march (the Verlet one is refused there), as for the other moving cameras.
+    ...Object.keys(INSIDE_CAMERAS).flatMap((name) => ['default', 'high'].map((q) => [name, q])),
     // The Kerr march is the plane presets' (no 'seed'): its cheapest and its default.
     ...Object.keys(KERR_CAMERAS).flatMap((name) => ['draft', 'default'].map((q) => [name, q])),
   ];
