@@ -2,7 +2,7 @@
 // the worst error of the sky direction, for the seed's Verlet march and for
 // RK4 in the ray's plane over a sweep of step factors, with each preset
 // marked and the current one ringed, and the Kerr march's sweep at spin
-// 0.998 (§8). Numbers from figures/accuracyData.js, computed when the page is built.
+// 0.998 (§9). Numbers from figures/accuracyData.js, computed when the page is built.
 
 import baked from 'virtual:figure-data';
 import { logScale, pathData, svgEl } from './svg.js';

@@ -50,7 +50,7 @@ export function measureRule(rule, rays = fan()) {
 }
 
 /**
- * The spinning hole's fan (section 8): from a ZAMO camera at r0 = 20 in the
+ * The spinning hole's fan (section 9): from a ZAMO camera at r0 = 20 in the
  * disk's plane, rays in that plane with ξ the same multiples of the critical
  * ξ of each sense (with the spin and against it), where the camera can see
  * them (|n_φ| < 1), each with its direction at infinity from the reference

@@ -22,7 +22,7 @@ export const BAKED = Object.freeze({
   impactFan: () => FAN.map((ratio) => photonPath(ratio * B_CRIT)),
   rayPlane: () => rayInPlane(),
   lensedStar: lensedStarCurves,
-  // §10's numbers: the exact total magnification at u = 1 (bisections of the lens map), and the catalogue's size.
+  // §11's numbers: the exact total magnification at u = 1 (bisections of the lens map), and the catalogue's size.
   lensU1: () => starImages(20, einsteinAngle(20)).total,
   einsteinRing20: () => einsteinRing(20),
   lensU1At1000: () => starImages(1000, einsteinAngle(1000)).total,

@@ -1,4 +1,4 @@
-// Figure: where things are round a spinning hole (article §8), against its
+// Figure: where things are round a spinning hole (article §9), against its
 // spin (negative: turning against the disk): the horizon, the circular
 // photon orbits and the innermost stable circular orbits, for gas and light
 // moving with the disk's gas (thick) and against it (thin); the page's spin

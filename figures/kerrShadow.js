@@ -1,4 +1,4 @@
-// Figure: the shadow's edge of a spinning hole (article §8). Bardeen's
+// Figure: the shadow's edge of a spinning hole (article §9). Bardeen's
 // critical curve, seen from far away at the chosen inclination, for spins
 // 0, 0.5, 0.9 and 0.998 (thin), and for the page's spin (thick): the side
 // where the hole's surface comes towards us is pushed in and flattened, the

@@ -1,4 +1,4 @@
-// Figure: a star's light as the camera passes it (article §10). The camera at
+// Figure: a star's light as the camera passes it (article §11). The camera at
 // r0 moves sideways so that a star behind the hole passes CLOSEST Einstein
 // angles from the axis; its total light (both images, by the exact lens map)
 // against the point lens of weak-field lensing, for the camera distance the

@@ -1,4 +1,4 @@
-// The numbers behind the lensed-star figure (article §10): a star's light as a
+// The numbers behind the lensed-star figure (article §11): a star's light as a
 // static camera passes it, by the exact lens map (src/physics/lensMap.js) and
 // by the point lens, for cameras from r0 = 20 to 10⁴; baked at build time.
 

@@ -254,7 +254,7 @@ export interface BlackHoleViewElement extends HTMLElement {
   readonly renderer: BlackHole | null;
   /** The current frame as an image (PNG by default), at full resolution; { antialias: true } refines its edges. */
   toBlob(type?: string, quality?: number, request?: { antialias?: boolean }): Promise<Blob>;
-  /** Runs the camera along its motion's path (an orbit, or the fall until r = 1.05); a drag pauses it. */
+  /** Runs the camera along its motion's path (an orbit; the fall through the horizon to r = 0.05; the drop to r = 1.05); a drag pauses it. */
   play(): void;
   pause(): void;
   addEventListener<K extends keyof BlackHoleViewEventMap>(type: K, listener: (this: BlackHoleViewElement, ev: BlackHoleViewEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;

@@ -21,6 +21,7 @@ import * as lensedStarFigure from '../../figures/lensedStar.js';
 import * as rayPlaneFigure from '../../figures/rayPlane.js';
 import * as diskShiftsFigure from '../../figures/diskShifts.js';
 import * as shadowMotionFigure from '../../figures/shadowMotion.js';
+import * as horizonFigure from '../../figures/horizon.js';
 import * as kerrShadowFigure from '../../figures/kerrShadow.js';
 import * as kerrOrbitsFigure from '../../figures/kerrOrbits.js';
 import { fillNumbers } from './numbers.js';
@@ -52,6 +53,15 @@ function setState(change) {
   for (const { figure } of mounted) figure.update(state);
   announceDrawn(mounted.map(({ element }) => element));
   fillNumbers(state);
+  placeFallingCamera();
+}
+
+/** Figure 19's falling camera goes where the slider says (pausing its fall), once per new value. */
+function placeFallingCamera() {
+  const view = document.getElementById('horizon-view');
+  if (view.getAttribute('distance') === String(state.fallRadius)) return;
+  if (view.playing) view.pause();
+  view.setAttribute('distance', state.fallRadius);
 }
 
 /**
@@ -170,6 +180,7 @@ mountWhenVisible(document.getElementById('figure-ray-plane-plot'), rayPlaneFigur
 mountWhenVisible(document.getElementById('figure-disk-shifts-plot'), diskShiftsFigure);
 mountWhenVisible(document.getElementById('figure-disk-map-plot'), diskMapFigure);
 mountWhenVisible(document.getElementById('figure-shadow-motion-plot'), shadowMotionFigure);
+mountWhenVisible(document.getElementById('figure-horizon-plot'), horizonFigure);
 mountWhenVisible(document.getElementById('figure-kerr-orbits-plot'), kerrOrbitsFigure);
 mountWhenVisible(document.getElementById('figure-kerr-shadow-plot'), kerrShadowFigure);
 mountWhenVisible(document.getElementById('figure-accuracy-plot'), accuracyFigure);
@@ -195,3 +206,13 @@ document.getElementById('motion-controls').addEventListener('click', (event) => 
   motionView.azimuth = 0;
   motionView.play();
 });
+
+// Through the horizon: the slider puts the falling camera at its radius, the button plays the fall on from there,
+// and the figure's marker follows the camera while it falls (without writing each step into the URL).
+const horizonView = document.getElementById('horizon-view');
+const horizonPlot = () => mounted.find(({ element }) => element.id === 'figure-horizon-plot')?.figure;
+document.getElementById('horizon-play').addEventListener('click', () => horizonView.play());
+horizonView.addEventListener('camera-change', (event) => {
+  if (event.detail.source === 'motion') horizonPlot()?.update({ ...state, fallRadius: event.detail.distance });
+});
+horizonView.addEventListener('motion-end', (event) => setState({ fallRadius: Math.max(event.detail.distance, horizonFigure.HORIZON_RANGE.min) }));

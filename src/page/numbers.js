@@ -17,6 +17,7 @@ import baked from 'virtual:figure-data';
 import { IMPACT } from '../../figures/flatCurvedData.js';
 import { angleBetween } from '../physics/vec3.js';
 import { einsteinAngle, pointLensMagnification } from '../physics/lensMap.js';
+import { RAIN_FLOOR, rainShadowRadius, rainSkyShift, rainSpeed, rainTimeLeft } from '../physics/rain.js';
 
 const DEG = 180 / Math.PI;
 const HERO_R0 = 20;
@@ -91,13 +92,22 @@ export const NUMBERS = {
   'fall-shadow-20': () => (fallingShadowRadius(HERO_R0) * DEG).toFixed(1),
   'fall-shadow-20-rest': () => (shadowAngularRadius(HERO_R0) * DEG).toFixed(1),
   'fall-shadow-horizon': () => (fallingShadowAtHorizon() * DEG).toFixed(1),
+  // §8, through the horizon (rain.js): the black cap, the sky overhead, the river's speed and the time left.
+  'rain-floor': () => String(RAIN_FLOOR),
+  'rain-cap-half': () => (rainShadowRadius(0.5) * DEG).toFixed(1),
+  'rain-cap-floor': () => (rainShadowRadius(RAIN_FLOOR) * DEG).toFixed(1),
+  'rain-speed-floor': () => rainSpeed(RAIN_FLOOR).toFixed(1),
+  'rain-overhead-horizon': () => rainSkyShift(R_HORIZON, Math.PI).toFixed(2),
+  'rain-overhead-floor': () => rainSkyShift(RAIN_FLOOR, Math.PI).toFixed(2),
+  'rain-time-horizon': () => rainTimeLeft(R_HORIZON).toFixed(2),
+  'rain-edge-shift-half': () => rainSkyShift(0.5, rainShadowRadius(0.5)).toFixed(1),
   // With the renderer's bent rays (bentShift.js), and along straight paths as Figure 15 draws them.
   'contrast-map': (state) => bentContrast(state.inclination, 3).toFixed(1),
   'contrast-map-bolometric': (state) => bentContrast(state.inclination, 4).toFixed(0),
   'contrast-map-straight': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination).toFixed(1),
   'contrast-map-bolometric-straight': (state) => beamingContrast(DISK_DEFAULTS.inner, state.inclination, 4).toFixed(0),
   'contrast-edge-on-bent-offset': () => (baked.edgeOnBent.max.phi - 180).toFixed(0),
-  // A spinning hole (§8), at the spins the text names.
+  // A spinning hole (§9), at the spins the text names.
   'kerr-horizon-0998': () => kerrHorizons(0.998).outer.toFixed(2),
   'kerr-isco-09': () => kerrDiskIsco(0.9).toFixed(2),
   'kerr-isco-0998': () => kerrDiskIsco(0.998).toFixed(2),

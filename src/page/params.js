@@ -17,6 +17,8 @@ export const PARAMETERS = [
   { name: 'v', label: 'Source speed v/c', type: 'range', default: 0.5, min: 0, max: 0.95, step: 0.01, fineStep: 0.01, fineWithin: 0, unit: 'c', group: 'doppler-controls' },
   { name: 'kerrInclination', label: 'Inclination of the view (90° is edge on)', type: 'range', default: 90, min: 5, max: 90, step: 1, fineStep: 1, fineWithin: 0, unit: '°', group: 'kerr-shadow-controls' },
   { name: 'inclination', label: 'Camera inclination from the disk’s axis (90° is edge on)', type: 'range', default: 70, min: 5, max: 89, step: 1, fineStep: 1, fineWithin: 0, unit: '°', group: 'disk-map-controls' },
+  // Where Figure 19's falling camera is, from outside down to the end of its fall (figures/horizon.js).
+  { name: 'fallRadius', label: 'Radius of the falling camera r', type: 'range', default: 3, min: 0.05, max: 3, step: 0.01, fineStep: 0.01, fineWithin: 0, unit: 'rs', group: 'horizon-controls' },
   { name: 'lensDistance', label: 'Camera distance r₀', type: 'select', default: '20', options: ['20', '100', '1000', '10000'], group: 'lens-controls' },
   // The main renderer's camera, set by orbiting it (no control of its own): in the URL so a view can be shared.
   { name: 'distance', label: 'Camera distance', type: 'range', default: ORBIT_DEFAULTS.distance, ...ORBIT_LIMITS.distance, group: null },

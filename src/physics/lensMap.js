@@ -9,7 +9,7 @@
 // (footprint.js, exactMagnification). Far from the hole this tends to the
 // point lens of weak-field lensing (Einstein 1936; Paczyński 1986), a source u
 // Einstein angles θE = √(2 rs / r0) off the axis brightened by
-// A = (u² + 2) / (u √(u² + 4)); close in the two part, and the figure of §10
+// A = (u² + 2) / (u √(u² + 4)); close in the two part, and the figure of §11
 // shows where. (Higher images, after whole turns round the hole, are left out:
 // each is e^(−2π) ≈ 1/535 of the one before.)
 

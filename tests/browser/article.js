@@ -42,3 +42,6 @@ export async function openArticle(page, viewport, query = '', { webgl = true } =
   await page.goto(`${inject('serverUrl')}/dist/index.html${query}`);
   await page.evaluate(() => document.querySelectorAll('details.aside').forEach((d) => { d.open = true; }));
 }
+
+/** The article's SVG figures (the live cost figure aside: its numbers are timings), in their order on the page. */
+export const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion', 'figure-horizon', 'figure-kerr-orbits', 'figure-kerr-shadow', 'figure-lensed-star'];

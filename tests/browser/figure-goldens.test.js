@@ -9,12 +9,11 @@ import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
 import { connect, throttleIfAsked } from './harness.js';
-import { DESKTOP, PHONE, drawFigures, openArticle } from './article.js';
+import { DESKTOP, PHONE, drawFigures, openArticle, FIGURES } from './article.js';
 import { ROOT } from './server.js';
 
 const PIXEL_THRESHOLD = 0.1;
 const MAX_MISMATCH_FRACTION = 0.005;
-const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion', 'figure-kerr-orbits', 'figure-kerr-shadow', 'figure-lensed-star'];
 const SIZES = [
   { name: 'desktop', viewport: DESKTOP, ids: FIGURES, suffix: '' },
   { name: 'phone', viewport: PHONE, ids: ['figure-impact', 'figure-shadow-size', 'figure-disk-shifts', 'figure-disk-map', 'figure-kerr-orbits', 'figure-kerr-shadow'], suffix: '-phone' },

@@ -6,10 +6,9 @@
 import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { bentBeamingContrast } from '../../src/physics/bentShift.js';
-import { withoutWebGL } from './article.js';
+import { withoutWebGL, FIGURES } from './article.js';
 import { connect } from './harness.js';
 
-const FIGURES = ['figure-sphere', 'figure-flat-curved', 'figure-impact', 'figure-shadow-size', 'figure-ray-plane', 'figure-accuracy', 'figure-side', 'figure-wavefronts', 'figure-aberration', 'figure-disk-shifts', 'figure-disk-map', 'figure-shadow-motion', 'figure-kerr-orbits', 'figure-kerr-shadow', 'figure-lensed-star'];
 
 describe('the page’s figures', () => {
   it('all mount, with finite geometry and a text alternative, and follow their controls', async () => {
@@ -51,7 +50,7 @@ describe('the page’s figures', () => {
       expect(await page.$eval('[data-number="contrast-map-straight"]', (el) => el.textContent)).toBe((((1 + 0.5 * Math.sin(Math.PI / 6)) / (1 - 0.5 * Math.sin(Math.PI / 6))) ** 3).toFixed(1));
       expect(await page.$eval('[data-number="contrast-map"]', (el) => el.textContent)).toBe(bentBeamingContrast(3, 30).contrast.toFixed(1));
       expect(await page.evaluate(() => location.search)).toBe('?height=2.5&v=0.8&inclination=30');
-      // The hero's spin slider turns the hero's hole and redraws §8's figures; the shadow figure has its own inclination.
+      // The hero's spin slider turns the hero's hole and redraws §9's figures; the shadow figure has its own inclination.
       await set('spin', 0.9);
       expect(await title('figure-kerr-orbits')).toMatch(/spin 0\.900: horizon 0\.718 rs/);
       expect(await title('figure-kerr-shadow')).toMatch(/for spin 0\.900/);
@@ -71,13 +70,24 @@ describe('the page’s figures', () => {
       await page.waitForFunction(() => document.getElementById('motion-view').state === 'ready', {});
       await page.click('#motion-controls [data-motion="fall"]');
       await page.waitForFunction(() => document.getElementById('motion-view').distance < 19.9, {});
-      expect(await page.$eval('#motion-view', (el) => [el.playing, el.getAttribute('motion'), el.renderer.stats.programKey.includes('+moving')])).toEqual([true, 'fall', true]);
+      expect(await page.$eval('#motion-view', (el) => [el.playing, el.getAttribute('motion'), el.renderer.stats.programKey.includes('+rain')])).toEqual([true, 'fall', true]); // the rain camera's frame (rain.js)
       // The drop from rest at r = 20: it starts at rest, and plays inwards.
       await page.click('#motion-controls [data-motion="drop"]');
       await page.waitForFunction(() => document.getElementById('motion-view').distance < 19.99, {});
       expect(await page.$eval('#motion-view', (el) => [el.playing, el.getAttribute('motion')])).toEqual([true, 'drop']);
       await page.click('#motion-controls [data-motion="pause"]');
       expect(await page.$eval('#motion-view', (el) => el.playing)).toBe(false);
+      // Through the horizon: the slider puts the falling camera inside, the plot and the view follow, the button plays on.
+      await page.evaluate(() => document.getElementById('figure-horizon').scrollIntoView({ block: 'center' }));
+      await set('fallRadius', 0.5);
+      expect(await page.$eval('#figure-horizon svg', (el) => el.dataset.radius)).toBe('0.5000');
+      expect(await title('figure-horizon')).toMatch(/now at r = 0\.50, 53\.3°/);
+      expect(await page.$eval('#horizon-view', (el) => [el.getAttribute('distance'), el.distance])).toEqual(['0.5', 0.5]);
+      await page.waitForFunction(() => document.getElementById('horizon-view').state === 'ready', {});
+      await page.click('#horizon-play');
+      await page.waitForFunction(() => document.getElementById('horizon-view').distance < 0.49, {});
+      expect(await page.$eval('#horizon-view', (el) => [el.playing, el.renderer.stats.programKey.includes('+rain')])).toEqual([true, true]);
+      await page.evaluate(() => document.getElementById('horizon-view').pause());
       expect(problems).toEqual([]);
     } finally {
       await page.close();

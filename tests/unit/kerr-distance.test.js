@@ -1,4 +1,4 @@
-// Two facts §8 quotes about a spinning hole's disk, from the physics core
+// Two facts §9 quotes about a spinning hole's disk, from the physics core
 // against independent forms: the energy radiated by gas that reaches the
 // innermost stable orbit, 1 − E_ISCO, and how far apart in proper distance
 // the radii are that crowd together in Boyer–Lindquist r near maximal spin.

@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 // The spinning hole's figures (19, 20), the accuracy figure's Kerr curve and
-// the numbers §8 quotes, against the exact Kerr oracle: the radii and the
+// the numbers §9 quotes, against the exact Kerr oracle: the radii and the
 // shadow's extent come out as the oracle has them, the figures draw them
 // without NaN and follow the page's spin.
 
@@ -21,7 +21,7 @@ import { B_CRIT } from '../../src/physics/constants.js';
 const spins = oracle.spins.filter((s) => s.a_star > 0);
 
 describe('the spinning hole’s figures and numbers', () => {
-  it('Figure 19’s radii are the oracle’s, with the disk’s sense swapped for a hole turning against it', () => {
+  it('Figure 20’s radii are the oracle’s, with the disk’s sense swapped for a hole turning against it', () => {
     for (const s of spins) {
       const plus = orbitRadii(s.a_star);
       expect(plus.horizon).toBeCloseTo(s.r_plus, 12);
@@ -41,7 +41,7 @@ describe('the spinning hole’s figures and numbers', () => {
     expect(isco.at(-1)).toBeLessThan(0.6);
   });
 
-  it('Figure 20’s edge is the oracle’s critical curve: a circle of radius bc at rest, the D at 0.998', () => {
+  it('Figure 21’s edge is the oracle’s critical curve: a circle of radius bc at rest, the D at 0.998', () => {
     const rest = shadowEdge(0, 90);
     expect(rest.shift).toBeCloseTo(0, 12);
     expect(rest.width / 2).toBeCloseTo(B_CRIT, 12);
@@ -57,7 +57,7 @@ describe('the spinning hole’s figures and numbers', () => {
     }
   });
 
-  it('§8 quotes the oracle’s radii and shadow, to the digits it shows', () => {
+  it('§9 quotes the oracle’s radii and shadow, to the digits it shows', () => {
     const s998 = oracle.spins.find((s) => s.a_star === 0.998);
     const s9 = oracle.spins.find((s) => s.a_star === 0.9);
     expect(NUMBERS['kerr-horizon-0998']()).toBe(s998.r_plus.toFixed(2));

@@ -1,6 +1,6 @@
-// A star behind the hole (src/physics/lensMap.js, article §10): its images by
+// A star behind the hole (src/physics/lensMap.js, article §11): its images by
 // the exact lens map against independent results (the closed-form sweep of
-// exact.js, the point lens far out), the light curve of Figure 21, and the
+// exact.js, the point lens far out), the light curve of Figure 22, and the
 // numbers the article quotes.
 
 import fs from 'node:fs';
@@ -41,7 +41,7 @@ describe('a star behind the hole', () => {
     }
   });
 
-  it('Figure 21’s light curve: symmetric, brightest at the closest approach, the point lens far out and dimmer close in', () => {
+  it('Figure 22’s light curve: symmetric, brightest at the closest approach, the point lens far out and dimmer close in', () => {
     const far = lightCurve(1e6, CLOSEST, TIMES);
     for (const p of far) expect(Math.abs(p.exact / p.point - 1)).toBeLessThan(3e-3);
     const curves = lensedStarCurves();
@@ -58,7 +58,7 @@ describe('a star behind the hole', () => {
   });
 });
 
-describe('the numbers §10 quotes', () => {
+describe('the numbers §11 quotes', () => {
   it('are the physics core’s', () => {
     const stars = JSON.parse(fs.readFileSync(require.resolve('d3-celestial/data/stars.8.json'), 'utf8')).features.length;
     expect(NUMBERS['catalog-stars']({})).toBe(String(stars).replace(/\B(?=(\d{3})+(?!\d))/g, ' '));
@@ -71,7 +71,7 @@ describe('the numbers §10 quotes', () => {
   });
 });
 
-describe('the constants §10 and Figure 21 quote', () => {
+describe('the constants §11 and Figure 22 quote', () => {
   it('are the code’s', async () => {
     const html = fs.readFileSync(new URL('../../index.html', import.meta.url), 'utf8');
     const { STAR_MAGNITUDE_UNIT } = await import('../../src/physics/skyFrame.js');

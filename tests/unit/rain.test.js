@@ -204,3 +204,31 @@ describe('a camera inside the horizon', () => {
     for (const [options, message] of cases) expect(() => resolveScene(options), JSON.stringify(options)).toThrow(message);
   });
 });
+
+describe('the numbers §8 quotes', () => {
+  it('from the closed forms, each against what does not share them', async () => {
+    const { NUMBERS } = await import('../../src/page/numbers.js');
+    const deg = 180 / Math.PI;
+    // The cap's edge by bisection on b(ψ) = r sin ψ / (1 − v cos ψ) = bc, from the E = 0 side.
+    const edgeByBisection = (r) => {
+      const v = rainSpeed(r);
+      let [lo, hi] = [Math.acos(Math.min(1, 1 / v)) + 1e-12, Math.PI];
+      for (let i = 0; i < 200; i++) {
+        const mid = (lo + hi) / 2;
+        if ((r * Math.sin(mid)) / (1 - v * Math.cos(mid)) > B_CRIT) lo = mid;
+        else hi = mid;
+      }
+      return (lo + hi) / 2;
+    };
+    expect(NUMBERS['rain-cap-half']()).toBe((edgeByBisection(0.5) * deg).toFixed(1));
+    expect(NUMBERS['rain-cap-half']()).toBe('53.3');
+    expect(NUMBERS['rain-cap-floor']()).toBe((edgeByBisection(0.05) * deg).toFixed(1));
+    expect(NUMBERS['rain-floor']()).toBe('0.05');
+    expect(NUMBERS['rain-speed-floor']()).toBe(Math.sqrt(20).toFixed(1));
+    expect(NUMBERS['rain-overhead-horizon']()).toBe('0.50'); // 1/(1 + v), v = 1
+    expect(NUMBERS['rain-overhead-floor']()).toBe((1 / (1 + Math.sqrt(20))).toFixed(2));
+    expect(NUMBERS['rain-time-horizon']()).toBe('0.67'); // ∫₀¹ √r dr
+    // At the edge, 1 − v cos ψ = r sin ψ / bc: the shift there is bc / (r sin ψ).
+    expect(NUMBERS['rain-edge-shift-half']()).toBe((B_CRIT / (0.5 * Math.sin(edgeByBisection(0.5)))).toFixed(1));
+  });
+});
