@@ -16,6 +16,8 @@ const DEG = 180 / Math.PI;
 /** The fall the figure shows, from its slider's top to the camera's end. */
 export const HORIZON_RANGE = Object.freeze({ min: RAIN_FLOOR, max: 3 });
 const Y_MAX = 90;
+/** The moments of the fall the figure's buttons go to, and their names. */
+export const FALL_MOMENTS = Object.freeze([[3, 'Outside, 3 rs'], [R_HORIZON, 'At the horizon'], [0.5, 'Halfway in'], [RAIN_FLOOR, 'Near the centre']]);
 
 /** What the reader reads at radius r: the cap's radius (°), the proper time left (rs/c), the river's speed and the sky's shift overhead. */
 export function fallAt(r) {
@@ -46,6 +48,8 @@ export function mount(element, state) {
   svgEl('text', { x: x(R_HORIZON) + 6, y: H - M.bottom - 8, class: 'curve-label' }, svg).textContent = 'horizon';
   const curve = capCurve();
   svgEl('path', { d: pathData(curve.map((p) => [x(p.r), y(p.cap)])), class: 'curve', stroke: '#ffd27a', 'data-curve': 'cap' }, svg);
+  // The four moments the figure's buttons go to.
+  for (const [r] of FALL_MOMENTS) svgEl('circle', { cx: x(r), cy: y(fallAt(r).cap), r: 2.5, fill: '#ffd27a', 'data-moment': r }, svg);
   const marker = svgEl('circle', { r: 5, fill: '#7cc7ff', class: 'marker' }, svg);
   // Below the curve, where it leaves room: the right half under 45°.
   const readout = svgEl('text', { x: W - M.right - 8, y: y(42), class: 'curve-label legend', 'text-anchor': 'end' }, svg);

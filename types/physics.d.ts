@@ -130,7 +130,10 @@ export interface Orbit {
 }
 export const ORBIT_DEFAULTS: Readonly<Orbit>;
 export const ORBIT_LIMITS: Readonly<{ distance: Readonly<{ min: number; max: number }>; inclination: Readonly<{ min: number; max: number }> }>;
-export function clampOrbit(orbit: Orbit): Orbit;
+/** `minDistance`: the nearest the camera may come (nearestDistance of its motion); ORBIT_LIMITS' by default. */
+export function clampOrbit(orbit: Orbit, minDistance?: number): Orbit;
+/** The nearest an orbit view's camera with this motion may come: 1.05, or for 'fall' (which goes on inside the horizon) RAIN_FLOOR. */
+export function nearestDistance(motion: CameraMotion): number;
 export function orbitPosition(distance: number, inclination: number, azimuth?: number): Vec3;
 export function orbitOf(position: ReadonlyVec3): Orbit;
 export interface Camera {
@@ -153,7 +156,8 @@ export interface MovingCamera extends Camera {
   motion?: CameraMotion;
 }
 export function cameraVelocity(camera: MovingCamera): Vec3;
-export function cameraRay(camera: MovingCamera, width: number, height: number, px: number, py: number): { origin: Vec3; direction: Vec3; shift: number };
+/** `dark` and `invB2` come with the falling camera's rays (rain.js): a pixel that sees no sky of ours, and the ray's 1/b² for the march. */
+export function cameraRay(camera: MovingCamera, width: number, height: number, px: number, py: number): { origin: Vec3; direction: Vec3; shift: number; dark?: boolean; invB2?: number };
 export const CAMERA_MOTIONS: readonly CameraMotion[];
 export function motionVelocity(motion: CameraMotion, position: ReadonlyVec3): Vec3;
 export function fallSpeed(r: number): number;
@@ -170,6 +174,18 @@ export function fallingShadowAtHorizon(): number;
 /** The shadow's angular radius (rad) seen by a camera falling from rest at infinity as it passes r. */
 export function fallingShadowRadius(r: number): number;
 export function motionPath(motion: CameraMotion, start: ReadonlyVec3, tau: number, floor?: number): { position: Vec3; velocity: Vec3; done: boolean };
+/** The falling camera's end: r = 0.05, inside the horizon. */
+export const RAIN_FLOOR: number;
+/** The river's speed √(rs/r) in Painlevé–Gullstrand coordinates (the fall's speed; above 1 inside the horizon). */
+export function rainSpeed(r: number): number;
+/** The falling camera's own time left at r until r = 0: (2/3) r^{3/2}, in rs/c. */
+export function rainTimeLeft(r: number): number;
+/** The ray the falling camera at `position` receives from `n` (its own frame): the march's coordinate direction, E/ε, b, 1/b², whether it rises traced back, ε/E, and whether it is dark (E ≤ 0). */
+export function rainRay(position: ReadonlyVec3, n: ReadonlyVec3): { direction: Vec3; energy: number; b: number; invB2: number; outward: boolean; shift: number; dark: boolean };
+/** The angular radius (rad), from straight down, of what the falling camera at r sees black: outside the horizon its shadow, inside the cap. */
+export function rainShadowRadius(r: number): number;
+/** ν_camera/ν_∞ of sky light reaching the falling camera at r from ψ (rad) off straight down: 1/(1 − v cos ψ). */
+export function rainSkyShift(r: number, psi: number): number;
 export function localToCoordinate(position: ReadonlyVec3, n: ReadonlyVec3): Vec3;
 export function coordinateToLocal(position: ReadonlyVec3, d: ReadonlyVec3): Vec3;
 

@@ -212,6 +212,16 @@ document.getElementById('motion-controls').addEventListener('click', (event) => 
 const horizonView = document.getElementById('horizon-view');
 const horizonPlot = () => mounted.find(({ element }) => element.id === 'figure-horizon-plot')?.figure;
 document.getElementById('horizon-play').addEventListener('click', () => horizonView.play());
+const horizonControls = document.getElementById('horizon-controls');
+for (const [radius, name] of horizonFigure.FALL_MOMENTS) {
+  const moment = Object.assign(document.createElement('button'), { type: 'button', textContent: name });
+  moment.dataset.radius = String(radius);
+  horizonControls.insertBefore(moment, document.getElementById('horizon-play'));
+}
+horizonControls.addEventListener('click', (event) => {
+  const radius = event.target.closest('button')?.dataset.radius;
+  if (radius) setState({ fallRadius: Number(radius) });
+});
 horizonView.addEventListener('camera-change', (event) => {
   if (event.detail.source === 'motion') horizonPlot()?.update({ ...state, fallRadius: event.detail.distance });
 });

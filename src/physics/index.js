@@ -4,7 +4,7 @@
 export * from './constants.js';
 export { QUALITY_PRESETS, PRESET_NAMES, resolveQuality } from './presets.js';
 export { traceRay, accel, stepSize, insideDiskSlab, distanceToSphere, enterSphere, exactFate, impactParameter, crossesDiskAnnulus } from './integrator.js';
-export { ORBIT_DEFAULTS, ORBIT_LIMITS, clampOrbit, orbitOf, orbitPosition } from './orbit.js';
+export { ORBIT_DEFAULTS, ORBIT_LIMITS, clampOrbit, nearestDistance, orbitOf, orbitPosition } from './orbit.js';
 export { cameraRay, cameraBasis, cameraVelocity, localToCoordinate, coordinateToLocal, CAMERA_MODELS, CAMERA_DEFAULTS } from './camera.js';
 export { diskRedshift, diskRedshiftParts, orbitalSpeed, observerFactor } from './redshift.js';
 export { shadowAngularRadius } from './shadow.js';
@@ -20,6 +20,7 @@ export { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS, mergeOptions, 
 export { CAMERA_MOTIONS, fallSpeed, dropSpeed, motionPath, motionVelocity, checkVelocity, aberrateToStatic, observerShift, movingShadowRadius, movingShadowCircle, fallingShadowAtHorizon, fallingShadowRadius } from './motion.js';
 export { kerrHorizons, kerrIscoRadii, kerrDiskIsco, kerrPhotonOrbitRadii, zamo, keplerOmega, circularOrbitSpeed, circularOrbitEnergy, properRadialDistance, visiblePhotonShell, criticalCurve, boyerLindquist, renderPoint } from './kerr.js';
 export { NO_TURN, axialTurn, turnAbout } from './symmetry.js';
+export { RAIN_FLOOR, rainSpeed, rainTimeLeft, rainRay, rainShadowRadius, rainSkyShift } from './rain.js';
 export { bentBeamingContrast, bentRingShift, directImage } from './bentShift.js';
 export { kerrCamera, marchKerr, kerrDiskRedshift } from './kerrMarch.js';
 export { traceKerrRay } from './kerrRay.js';

@@ -5,6 +5,7 @@
 // orbit, shared by the disk's gas and an orbiting camera.
 
 import { MASS } from './constants.js';
+import { RAIN_FLOOR } from './rain.js';
 
 /** The classic view: 20 rs out, 5° above the disk plane. */
 export const ORBIT_DEFAULTS = Object.freeze({ distance: 20, inclination: 85, azimuth: 0 });
@@ -25,10 +26,17 @@ const clamp = (x, lo, hi) => Math.min(hi, Math.max(lo, x));
 /** Speed of a circular orbit (the disk's gas, an orbiting camera) measured by a static observer at radius r: √(M/(r − 2M)). */
 export const orbitalSpeed = (r) => Math.sqrt(MASS / (r - 2 * MASS));
 
-/** An orbit brought inside ORBIT_LIMITS, azimuth wrapped into (−360°, 360°). */
-export function clampOrbit({ distance, inclination, azimuth }) {
+/**
+ * The nearest an orbit view's camera with `motion` may come: outside the
+ * horizon by ORBIT_LIMITS' margin, but the falling camera goes on inside, to
+ * the end of its fall (RAIN_FLOOR), so a reader turning it there keeps it there.
+ */
+export const nearestDistance = (motion) => (motion === 'fall' ? RAIN_FLOOR : ORBIT_LIMITS.distance.min);
+
+/** An orbit brought inside ORBIT_LIMITS (its nearest distance `minDistance`), azimuth wrapped into (−360°, 360°). */
+export function clampOrbit({ distance, inclination, azimuth }, minDistance = ORBIT_LIMITS.distance.min) {
   const { distance: d, inclination: i } = ORBIT_LIMITS;
-  return { distance: clamp(distance, d.min, d.max), inclination: clamp(inclination, i.min, i.max), azimuth: azimuth % 360 };
+  return { distance: clamp(distance, minDistance, d.max), inclination: clamp(inclination, i.min, i.max), azimuth: azimuth % 360 };
 }
 
 /**

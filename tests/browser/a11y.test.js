@@ -78,7 +78,7 @@ describe('the article’s accessibility', () => {
         message: view.shadowRoot.querySelector('.message').textContent,
         visible: getComputedStyle(view.shadowRoot.querySelector('.message')).display !== 'none',
       })));
-      expect(views).toHaveLength(6);
+      expect(views).toHaveLength(7);
       for (const view of views) {
         expect(view.state).toBe('error');
         expect(view.visible).toBe(true);

@@ -83,11 +83,17 @@ describe('the page’s figures', () => {
       expect(await page.$eval('#figure-horizon svg', (el) => el.dataset.radius)).toBe('0.5000');
       expect(await title('figure-horizon')).toMatch(/now at r = 0\.50, 53\.3°/);
       expect(await page.$eval('#horizon-view', (el) => [el.getAttribute('distance'), el.distance])).toEqual(['0.5', 0.5]);
+      await page.click('#horizon-controls button[data-radius="1"]'); // a moment of the fall: at the horizon
+      expect(await page.$eval('#figure-horizon svg', (el) => el.dataset.radius)).toBe('1.0000');
+      await page.click('#horizon-controls button[data-radius="0.5"]');
+      expect(await page.$eval('#horizon-view', (el) => el.distance)).toBe(0.5);
       await page.waitForFunction(() => document.getElementById('horizon-view').state === 'ready', {});
+      // The button plays the fall on from there to its end; the plot's marker follows it down.
+      const ended = page.evaluate(() => new Promise((resolve) => document.getElementById('horizon-view').addEventListener('motion-end', (e) => resolve(e.detail.distance), { once: true })));
       await page.click('#horizon-play');
-      await page.waitForFunction(() => document.getElementById('horizon-view').distance < 0.49, {});
-      expect(await page.$eval('#horizon-view', (el) => [el.playing, el.renderer.stats.programKey.includes('+rain')])).toEqual([true, true]);
-      await page.evaluate(() => document.getElementById('horizon-view').pause());
+      expect(await ended).toBeCloseTo(0.05, 9);
+      expect(await page.$eval('#horizon-view', (el) => [el.playing, el.renderer.stats.programKey.includes('+rain')])).toEqual([false, true]);
+      expect(await page.$eval('#figure-horizon svg', (el) => el.dataset.radius)).toBe('0.0500');
       expect(problems).toEqual([]);
     } finally {
       await page.close();

@@ -63,7 +63,7 @@ describe('gestures on the article page', () => {
     const { page, problems } = await openArticle(browser, { width: 1000, height: 800 });
     try {
       const count = await page.evaluate(() => document.querySelectorAll('black-hole-view').length);
-      expect(count).toBe(6);
+      expect(count).toBe(7);
       for (let i = 0; i < count; i++) {
         const at = await bringIntoView(page, i);
         const before = await scrollY(page);

@@ -10,7 +10,7 @@ import { describe, expect, it } from 'vitest';
 import { ATTRIBUTE_TABLE, ELEMENT_EVENTS, VIEW_ATTRIBUTES, parseAttributes } from '../../src/gl/element/attributes.js';
 import { DEFAULT_OPTIONS } from '../../src/physics/scene.js';
 import { CAMERA_DEFAULTS } from '../../src/physics/camera.js';
-import { ORBIT_DEFAULTS, clampOrbit, orbitPosition } from '../../src/physics/orbit.js';
+import { ORBIT_DEFAULTS, clampOrbit, nearestDistance, orbitPosition } from '../../src/physics/orbit.js';
 import { manifestText } from '../../scripts/manifest.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -86,6 +86,10 @@ describe('the element’s attribute table', () => {
   it('clamps an orbit to its limits', () => {
     expect(clampOrbit({ distance: 0.5, inclination: -10, azimuth: 725 })).toEqual({ distance: 1.05, inclination: 0.5, azimuth: 5 });
     expect(clampOrbit({ distance: 1e9, inclination: 200, azimuth: -30 })).toEqual({ distance: 1e4, inclination: 179.5, azimuth: -30 });
+    // The falling camera, which goes on inside the horizon, keeps a place there, down to the end of its fall.
+    expect(clampOrbit({ distance: 0.5, inclination: 80, azimuth: 10 }, nearestDistance('fall'))).toEqual({ distance: 0.5, inclination: 80, azimuth: 10 });
+    expect(clampOrbit({ distance: 0.01, inclination: 80, azimuth: 10 }, nearestDistance('fall')).distance).toBe(0.05);
+    expect(nearestDistance('orbit')).toBe(1.05);
   });
 });
 

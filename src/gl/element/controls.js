@@ -3,7 +3,7 @@
 // the hint a wheel or one finger gets, and a step of the reader's orbit. Methods of the element (mixed into
 // its prototype by element.js), so that `this` is the view.
 
-import { clampOrbit } from '../../physics/orbit.js';
+import { clampOrbit, nearestDistance } from '../../physics/orbit.js';
 import { parseControls } from './attributes.js';
 import { isMac, listenForGestures } from './gestures.js';
 
@@ -22,7 +22,7 @@ export const CONTROLS_METHODS = {
       distance: v.distance * (change.zoom ?? 1),
       inclination: v.inclination + (change.inclination ?? 0),
       azimuth: v.azimuth + (change.azimuth ?? 0),
-    });
+    }, nearestDistance(this.getAttribute('motion') ?? 'static'));
     // A step about the axis alone, on a renderer that keeps its marched rays across such a turn
     // (the split frame), redraws from them at full size: a smaller buffer would march them all again.
     // Any other step draws at MOTION_SCALE until the reader stops.
