@@ -62,6 +62,8 @@ function placeFallingCamera() {
   if (view.getAttribute('distance') === String(state.fallRadius)) return;
   if (view.playing) view.pause();
   view.setAttribute('distance', state.fallRadius);
+  const slider = document.querySelector('#horizon-controls input[name="fallRadius"]');
+  if (slider && Number(slider.value) !== state.fallRadius) slider.value = String(state.fallRadius); // a button moved it
 }
 
 /**

@@ -18,7 +18,8 @@ export const PARAMETERS = [
   { name: 'kerrInclination', label: 'Inclination of the view (90° is edge on)', type: 'range', default: 90, min: 5, max: 90, step: 1, fineStep: 1, fineWithin: 0, unit: '°', group: 'kerr-shadow-controls' },
   { name: 'inclination', label: 'Camera inclination from the disk’s axis (90° is edge on)', type: 'range', default: 70, min: 5, max: 89, step: 1, fineStep: 1, fineWithin: 0, unit: '°', group: 'disk-map-controls' },
   // Where Figure 19's falling camera is, from outside down to the end of its fall (figures/horizon.js).
-  { name: 'fallRadius', label: 'Radius of the falling camera r', type: 'range', default: 3, min: 0.05, max: 3, step: 0.01, fineStep: 0.01, fineWithin: 0, unit: 'rs', group: 'horizon-controls' },
+  // `reversed`: the slider runs from 3 rs on the left inwards to the right, as the fall and the figure's plot do.
+  { name: 'fallRadius', label: 'Radius of the falling camera r', type: 'range', default: 3, min: 0.05, max: 3, step: 0.01, fineStep: 0.01, fineWithin: 0, unit: 'rs', reversed: true, group: 'horizon-controls' },
   { name: 'lensDistance', label: 'Camera distance r₀', type: 'select', default: '20', options: ['20', '100', '1000', '10000'], group: 'lens-controls' },
   // The main renderer's camera, set by orbiting it (no control of its own): in the URL so a view can be shared.
   { name: 'distance', label: 'Camera distance', type: 'range', default: ORBIT_DEFAULTS.distance, ...ORBIT_LIMITS.distance, group: null },
@@ -59,10 +60,12 @@ function rangeControl(parameter, value, onChange, label) {
     type: 'range', name: parameter.name, min: parameter.min, max: parameter.max, step: 'any', value,
   });
   input.setAttribute('aria-label', parameter.label);
+  if (parameter.reversed) input.dir = 'rtl'; // the larger values on the left
   input.addEventListener('input', () => onChange(Number(input.value)));
   input.addEventListener('keydown', (event) => {
-    const direction = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1 }[event.key];
-    if (!direction) return;
+    const arrow = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1 }[event.key];
+    if (!arrow) return;
+    const direction = parameter.reversed && /Left|Right/.test(event.key) ? -arrow : arrow; // sideways keys move the knob their way
     event.preventDefault();
     const current = Number(input.value);
     const next = Math.min(parameter.max, Math.max(parameter.min, current + direction * keyStep(parameter, current)));
