@@ -30,8 +30,9 @@ export function crossingShift(scene, crossing, shift, photon) {
   if (scene.kerr) {
     return kerrDiskRedshift(crossing.r, scene.spin, photon.xi, photon.Ecam, { gravitational: gravitationalRedshift, doppler }) * (doppler ? shift : 1);
   }
-  const parts = diskRedshiftParts(crossing.point, crossing.direction, scene.r0);
-  return (gravitationalRedshift ? parts.gravitational : 1) * (doppler ? parts.doppler * shift : 1);
+  // The gas's parts as seen from far away; the camera's gravitational share is the scene's (1 inside the horizon: rain.js).
+  const parts = diskRedshiftParts(crossing.point, crossing.direction);
+  return (gravitationalRedshift ? parts.gravitational * scene.observerFactorInv : 1) * (doppler ? parts.doppler * shift : 1);
 }
 
 /**

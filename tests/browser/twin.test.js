@@ -7,7 +7,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { orbitPosition } from '../../src/physics/camera.js';
-import { decodeDirection, decodeShift } from '../../src/physics/encode.js';
+import { SHIFT_RANGE, decodeDirection, decodeShift } from '../../src/physics/encode.js';
 import { cross, dot } from '../../src/physics/vec3.js';
 import { compareFates, expectedFateImage } from './fate.js';
 import { usePage, renderInPage } from './harness.js';
@@ -83,6 +83,8 @@ const SHIFT_SCENES = {
   'falling camera r0 = 8': { camera: { position: orbitPosition(8, 80, 20), motion: 'fall', fov: 70 } },
   'orbiting camera r0 = 10': { camera: { position: orbitPosition(10, 86), motion: 'orbit', fov: 60 } },
   'retrograde orbit r0 = 6': { camera: { position: orbitPosition(6, 84, -30), motion: 'orbit-retrograde', fov: 80 } },
+  // Inside the horizon the camera's whole factor ε/E = 1/(1 + v n_r) is the motion's (rain.js), in every g.
+  'falling camera inside the horizon r0 = 0.5, looking down at the disk': { camera: { position: orbitPosition(0.5, 30), target: [0, -1, 0], motion: 'fall', fov: 120 } },
 };
 
 describe('GLSL twin of the disk’s g, the camera’s motion included', () => {
@@ -98,7 +100,8 @@ describe('GLSL twin of the disk’s g, the camera’s motion included', () => {
     traces.forEach((trace, index) => {
       const i = index * 4;
       const shader = decodeShift(image.data[i], image.data[i + 1], image.data[i + 2]);
-      if (trace.g === null || !shader.crossed) return;
+      // The output holds g over [0, 4]; inside the horizon, near the black cap's edge, the gas is blueshifted past it.
+      if (trace.g === null || !shader.crossed || trace.g >= SHIFT_RANGE) return;
       crossedBoth++;
       differences.push(Math.abs(shader.g - trace.g));
     });
@@ -132,7 +135,8 @@ describe('the shader’s g for a camera riding its own orbit', () => {
     traces.forEach((trace, index) => {
       const i = index * 4;
       const shader = decodeShift(image.data[i], image.data[i + 1], image.data[i + 2]);
-      if (trace.g === null || !shader.crossed) return;
+      // The output holds g over [0, 4]; inside the horizon, near the black cap's edge, the gas is blueshifted past it.
+      if (trace.g === null || !shader.crossed || trace.g >= SHIFT_RANGE) return;
       expect(Math.abs(trace.g - 1)).toBeLessThan(2e-2); // the ring is thin: the CPU's g is 1 to its width
       off.push(Math.abs(shader.g - 1) - Math.abs(trace.g - 1));
     });
