@@ -10,8 +10,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChrome } from '../tests/browser/chrome.js';
-import { startServer } from '../tests/browser/server.js';
+import { timeVariants } from './harness.js';
 import { orbitPosition } from '../src/physics/orbit.js';
 
 const ROUNDS = Number(process.env.BENCH_FRAMES ?? 7) * 2 + 1;
@@ -29,32 +28,7 @@ const VARIANTS = {
 };
 const REFERENCE = 'at rest, r0 = 20';
 
-const { server, url } = await startServer();
-const { browser } = await launchChrome();
-const page = await browser.newPage();
-page.on('pageerror', (error) => console.error('page error:', error.message));
-await page.goto(`${url}/tests/pages/bench-sky.html`);
-await page.waitForFunction('window.harnessReady === true');
-const rows = {};
-for (const [name, options] of Object.entries(VARIANTS)) {
-  for (const mode of ['moved', 'still']) {
-    const made = await page.evaluate((n, m, w, h, o) => window.makeRenderer(n, m, w, h, o), `${name}/${mode}`, '/dist/lib/black-hole.js', SIZE.width, SIZE.height, options);
-    rows[`${name}/${mode}`] = { name, mode, ...made, times: [], kinds: new Set() };
-  }
-}
-for (let round = 0; round < ROUNDS; round++) {
-  for (const row of Object.values(rows)) {
-    const frame = await page.evaluate((n, m) => window.timeFrame(n, m), `${row.name}/${row.mode}`, row.mode);
-    row.times.push(frame.ms);
-    if (round > 0) row.kinds.add(frame.kind);
-  }
-}
-await page.evaluate(() => window.disposeAll());
-await browser.close();
-server.close();
-
-const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-for (const row of Object.values(rows)) Object.assign(row, { frameMs: median(row.times), kinds: [...row.kinds] });
+const rows = await timeVariants(Object.fromEntries(Object.entries(VARIANTS).map(([name, options]) => [name, { module: '/dist/lib/black-hole.js', options }])), SIZE, ROUNDS);
 const lines = [
   `Machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, SwiftShader. ${SIZE.width}×${SIZE.height}, fov 120°, one frame of each in turn, median of ${ROUNDS}; × at rest: against the camera at rest at r0 = 20, same kind of frame, same rounds.`,
   '',

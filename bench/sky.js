@@ -10,8 +10,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChrome } from '../tests/browser/chrome.js';
-import { startServer } from '../tests/browser/server.js';
+import { timeVariants } from './harness.js';
 import { BASELINE, buildBaseline } from './baseline.mjs';
 import { BENCH_SCENES } from './scenes.js';
 
@@ -19,13 +18,6 @@ const ROUNDS = Number(process.env.BENCH_FRAMES ?? 7) * 2 + 1;
 const SIZE = { width: 960, height: 540 };
 const here = path.dirname(fileURLToPath(import.meta.url));
 const baseline = path.relative(path.join(here, '..'), buildBaseline());
-
-const { server, url } = await startServer();
-const { browser } = await launchChrome();
-const page = await browser.newPage();
-page.on('pageerror', (error) => console.error('page error:', error.message));
-await page.goto(`${url}/tests/pages/bench-sky.html`);
-await page.waitForFunction('window.harnessReady === true');
 
 const full = { ...BENCH_SCENES['full disk, r0 = 20'], quality: 'default' };
 const starsOnly = { ...full, effects: { disk: false } };
@@ -39,22 +31,7 @@ const VARIANTS = {
   [`no disk, ${BASELINE}`]: { module: `/${baseline}`, options: starsOnly },
   'no disk, the real sky': { module: '/dist/lib/black-hole.js', options: starsOnly, against: `no disk, ${BASELINE}` },
 };
-const rows = {};
-for (const [name, v] of Object.entries(VARIANTS)) {
-  for (const mode of ['moved', 'still']) {
-    const made = await page.evaluate((n, m, w, h, o) => window.makeRenderer(n, m, w, h, o), `${name}/${mode}`, v.module, SIZE.width, SIZE.height, v.options);
-    rows[`${name}/${mode}`] = { name, mode, ...made, times: [] };
-  }
-}
-for (let round = 0; round < ROUNDS; round++) {
-  for (const row of Object.values(rows)) row.times.push((await page.evaluate((n, m) => window.timeFrame(n, m), `${row.name}/${row.mode}`, row.mode)).ms);
-}
-await page.evaluate(() => window.disposeAll());
-await browser.close();
-server.close();
-
-const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-for (const row of Object.values(rows)) row.frameMs = median(row.times);
+const rows = await timeVariants(VARIANTS, SIZE, ROUNDS);
 const lines = [
   `Machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, SwiftShader. ${SIZE.width}×${SIZE.height}, one frame of each in turn, median of ${ROUNDS}; × against: the row named, in the same rounds.`,
   '',
