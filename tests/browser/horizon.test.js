@@ -57,7 +57,8 @@ describe('the falling camera inside the horizon', () => {
   it('moves the stars across the horizon as it moves them on either side of it', async () => {
     // Near the black cap's edge the lensed sky is squeezed, and a step of 2e-4 rs moves a star's
     // image and its light between pixels: that change, not a jump, is what the frames show
-    // (measured: the largest pixel change 65/255 across, 47 and 60 on either side).
+    // (measured: the summed change of every channel 3079/255 across, 2903 and 3504 on either side;
+    // the largest pixel change 65/255 across, 47 and 60 on either side).
     const radii = [1.0003, 1.0001, 0.9999, 0.9997];
     const frames = [];
     for (const r of radii) frames.push(await frame(r));
