@@ -10,6 +10,13 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { connect, trackProblems } from './harness.js';
 
+/**
+ * How long the article may take to show the hero's first frames. Alone that is a few seconds; in the
+ * whole suite every view on the page compiles its programs at once, in the one GPU process the other
+ * test files also draw in, and one fresh-clone run waited past 100 s. A bound for a hang, not a timing.
+ */
+const FIRST_FRAMES_LIMIT_MS = 280000;
+
 describe('the article while the hero animates', () => {
   let browser;
   let page;
@@ -20,10 +27,10 @@ describe('the article while the hero animates', () => {
     problems = trackProblems(page);
     await page.setViewport({ width: 1280, height: 800 });
     await page.goto(`${inject('serverUrl')}/dist/index.html`);
-    await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', {});
+    await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', { timeout: FIRST_FRAMES_LIMIT_MS });
     // Animating: frames keep coming, each sliced to the budget.
-    await page.waitForFunction(() => document.getElementById('hero-view').renderer.stats.frames >= 3, { polling: 100 });
-  });
+    await page.waitForFunction(() => document.getElementById('hero-view').renderer.stats.frames >= 3, { polling: 100, timeout: FIRST_FRAMES_LIMIT_MS });
+  }, FIRST_FRAMES_LIMIT_MS + 20000);
   afterAll(async () => {
     await page?.close();
     await browser?.disconnect();
