@@ -40,12 +40,13 @@ vec3 skyAt(vec3 e1, vec3 e2, vec2 s, float phi) {
 
 // Where the orbital plane meets y = 0: y(φ) ∝ e₁.y cos φ + e₂.y sin φ vanishes at
 // φ = first + kπ (twin: firstCrossing in src/physics/plane.js). Returns
-// (first, k), k the index of the first crossing after the start; an orbit in
-// the disk plane never crosses it: first = 1e30, so no step ever lands.
-vec2 firstCrossing(vec3 e1, vec3 e2) {
+// (first, k), k the index of the first crossing after the march's start at
+// φ = `after`; an orbit in the disk plane never crosses it: first = 1e30, so
+// no step ever lands.
+vec2 firstCrossing(vec3 e1, vec3 e2, float after) {
   if (length(vec2(e1.y, e2.y)) < 1e-7) return vec2(1e30, 0.0);
   float first = atan(e2.y, e1.y) + 1.5707963267948966;
-  return vec2(first, floor((1e-6 - first) / 3.141592653589793) + 1.0);
+  return vec2(first, floor((after + 1e-6 - first) / 3.141592653589793) + 1.0);
 }
 
 #ifdef CAMERA_RAIN
@@ -82,19 +83,18 @@ March marchPlane(vec3 origin, vec3 d) {
   vec3 e2 = t / s;
   vec2 state = vec2(1.0 / r0, -(vr / s) / r0);
   float phi = 0.0;
-  vec2 crossings = firstCrossing(e1, e2);
-  float first = crossings.x;
-  float k = crossings.y;
 #ifdef CAMERA_RAIN
   // The rain camera's 1/b² (rain.glsl); traced back from inside, the leg up to the horizon by quadrature.
   state.y = sign(state.y) * sqrt(max(0.0, state.x * state.x * state.x - state.x * state.x + gRainInvB2));
   if (state.x > 1.0 / R_HORIZON && state.y < 0.0) {
     phi = insideSweep(state.x, gRainInvB2);
     state = vec2(1.0 / R_HORIZON, -sqrt(gRainInvB2));
-    // Crossings of y = 0 on that leg lie off the disk: the march starts after them.
-    if (first < 1e29) k = floor((phi + 1e-6 - first) / 3.141592653589793) + 1.0;
   }
 #endif
+  // Crossings of y = 0 on the leg inside the horizon lie off the disk: the march starts after them.
+  vec2 crossings = firstCrossing(e1, e2, phi);
+  float first = crossings.x;
+  float k = crossings.y;
   float crossing = first + k * 3.141592653589793;
   for (int i = 0; i < MAX_STEPS; i++) {
     float dphi = planeStep(state.x, state.y);

@@ -16,7 +16,7 @@ import { R_HORIZON } from './constants.js';
 import { ORBIT_DEFAULTS, orbitPosition } from './orbit.js';
 import { addScaled, cross, dot, isFiniteVec3, length, normalize, sub } from './vec3.js';
 import { aberrateToStatic, checkVelocity, motionVelocity, observerShift } from './motion.js';
-import { rainObserverFactorInv, rainRay } from './rain.js';
+import { isRainCamera, rainObserverFactorInv, rainRay } from './rain.js';
 
 export { orbitPosition }; // re-exported: older imports of it from here keep working
 
@@ -98,7 +98,7 @@ export function cameraRay(camera, width, height, px, py) {
   const sx = ((2 * px) / width - 1) * tanHalf * (width / height);
   const sy = (1 - (2 * py) / height) * tanHalf;
   let local = normalize(addScaled(addScaled(basis.forward, basis.right, sx), basis.up, sy));
-  const rain = camera.rain ?? (camera.motion === 'fall' && (camera.velocity === undefined || camera.velocity === null) && model === 'static');
+  const rain = camera.rain ?? isRainCamera(camera, model);
   if (rain) {
     const ray = rainRay(origin, local);
     // The shift the Doppler switch holds: ε/E less the gravitational share (rain.js).

@@ -60,13 +60,14 @@ export function planeOf(origin, direction) {
 /**
  * Where the orbital plane meets y = 0: y(φ) ∝ e₁.y cos φ + e₂.y sin φ vanishes
  * at φ = first + kπ (twin: firstCrossing). Returns { first, k } with k the
- * index of the first crossing after the start, or null when the orbit lies in
- * the disk plane (then it never crosses it).
+ * index of the first crossing after the march's start at φ = `after` (0, or
+ * where a ray from inside the horizon reaches it), or null when the orbit lies
+ * in the disk plane (then it never crosses it).
  */
-export function firstCrossing(e1, e2, margin = 1e-9) {
+export function firstCrossing(e1, e2, after = 0, margin = 1e-9) {
   if (Math.hypot(e1[1], e2[1]) < 1e-12) return null;
   const first = Math.atan2(e2[1], e1[1]) + Math.PI / 2;
-  return { first, k: Math.floor((margin - first) / Math.PI) + 1 };
+  return { first, k: Math.floor((after + margin - first) / Math.PI) + 1 };
 }
 
 /** Position and unit direction at (u, w, φ) in the plane. */
@@ -146,11 +147,10 @@ export function marchPlane(origin, direction, rule, { maxSteps, record, invB2 })
     w = -Math.sqrt(inverse);
     if (record) path.push(planeState(plane, u, w, phi).position);
   }
-  const crossings = firstCrossing(plane.e1, plane.e2);
+  // Crossings of the plane y = 0 on the leg inside the horizon lie off the disk: the march starts after them.
+  const crossings = firstCrossing(plane.e1, plane.e2, phi);
   let k = crossings?.k ?? 0;
   const crossingAt = (index) => (crossings ? crossings.first + index * Math.PI : Infinity);
-  // Crossings of the plane y = 0 on the leg inside the horizon lie off the disk: the march starts after them.
-  while (crossingAt(k) <= phi) k += 1;
   let crossing = crossingAt(k);
   const finish = (fate, steps, state, sky = null) => ({
     fate, steps, position: state.position, direction: sky ?? state.direction, velocity: sky ?? state.direction,

@@ -38,6 +38,14 @@ import { addScaled, dot, length, normalize, scale } from './vec3.js';
 /** The rain camera goes down to a twentieth of the horizon's radius (v ≈ 4.5 there), no further. */
 export const RAIN_FLOOR = 0.05 * R_HORIZON;
 
+/**
+ * A camera option is the rain camera: motion 'fall' with no velocity of its
+ * own, on the static camera model (whose pixels the rain frame reads; the
+ * test-only Kerr march at rest keeps its ZAMO).
+ */
+export const isRainCamera = (camera, model = 'static') =>
+  camera.motion === 'fall' && (camera.velocity === undefined || camera.velocity === null) && model === 'static';
+
 /** r is on the rain camera's path: at or above RAIN_FLOOR (a rounding of it, as orbitPosition(0.05, …) gives, included). */
 export const onRainPath = (r) => r >= RAIN_FLOOR * (1 - 1e-12);
 

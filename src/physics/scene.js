@@ -13,7 +13,7 @@ import { resolveQuality } from './presets.js';
 import { observerFactor } from './redshift.js';
 import { length } from './vec3.js';
 import { SKY_DEFAULTS, resolveSky } from './skyFrame.js';
-import { RAIN_FLOOR, onRainPath, rainObserverFactorInv } from './rain.js';
+import { RAIN_FLOOR, isRainCamera, onRainPath, rainObserverFactorInv } from './rain.js';
 
 /**
  * Effect switches; each one becomes an EFFECT_* define when on, and the code
@@ -174,8 +174,8 @@ export function validateOptions(options) {
   const cameraModel = resolveCameraModel(camera, quality, spin);
   const basis = cameraBasis(camera);
   const r0 = length(camera.position);
-  // The rain camera ('fall') is the one that goes on inside (rain.js); it needs a velocity no option overrides.
-  const rain = camera.motion === 'fall' && (camera.velocity === undefined || camera.velocity === null);
+  // The rain camera ('fall') is the one that goes on inside (rain.js); its model is checked with the other moving cameras' below.
+  const rain = isRainCamera(camera);
   if (spin !== 0) {
     const { outer } = kerrHorizons(spin);
     const { r } = boyerLindquist(camera.position, spin);
@@ -229,7 +229,7 @@ export function validateOptions(options) {
     throw new RangeError(`camera.velocity: a moving camera needs the 'static' camera model (the ${quality.name} preset implies '${cameraModel}'); set camera.model: 'static'`);
   }
   const sky = resolveSky(options.sky);
-  return { quality, cameraModel, basis, r0, velocity, moving, rain: rain && moving, disk, sky };
+  return { quality, cameraModel, basis, r0, velocity, moving, disk, sky };
 }
 
 /**
@@ -256,12 +256,12 @@ export const KERR_MARCH_AT_REST = Symbol.for('interstellar-black-hole: the Kerr 
  */
 export function resolveScene(partial = {}, base = DEFAULT_OPTIONS) {
   const options = mergeOptions(base, partial);
-  const { quality, cameraModel: model, basis, r0, velocity, moving, rain: rainCamera, disk, sky } = validateOptions(options);
+  const { quality, cameraModel: model, basis, r0, velocity, moving, disk, sky } = validateOptions(options);
   const kerrAtRest = options.spin === 0 && options[KERR_MARCH_AT_REST] === true;
   if (kerrAtRest && !takesSpin(quality)) throw new RangeError(`the Kerr march takes the presets ${PLANE_PRESETS}, not ${quality.name}`);
   if (kerrAtRest && !(r0 > R_HORIZON)) throw new RangeError('the Kerr march starts outside the horizon only');
   const cameraModel = kerrAtRest ? 'zamo' : model;
-  const rain = rainCamera && cameraModel === 'static'; // the ZAMO of the test-only Kerr march keeps its own frame
+  const rain = isRainCamera(options.camera, cameraModel);
   return {
     options,
     quality,
