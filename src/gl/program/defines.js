@@ -89,7 +89,7 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
   const procedural = textures === 'procedural' && pass !== 'geometry';
-  const key = `${quality.name}/${cameraModel}${moving ? (rain ? '+rain' : '+moving') : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${diskMipmapped && pass !== 'geometry' ? '/filtered' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
+  const key = `${quality.name}/${cameraModel}${moving ? (rain ? '+rain' : '+moving') : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${diskMipmapped ? '/filtered' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
   return { header, key };
 }
 
