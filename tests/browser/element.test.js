@@ -279,7 +279,7 @@ describe('<black-hole-view> interaction', () => {
     expect(result.ratios.every((ratio) => ratio === result.base)).toBe(true);
     expect(result.kinds.at(-1)).toBe('rotated');
     // A bound for a hang: until the turned programs compile each step marches, and under the whole suite's
-    // load (one GPU process for every Chromium test) one fresh-clone run passed 120 s here (alone: 2–5 s).
+    // load (one GPU process for every Chromium test) one fresh-clone run passed 120 s here (28 s in an earlier one).
   }, 300000);
 
   it('saves the current frame as a full-resolution PNG, even in the middle of a move', async () => {
