@@ -144,7 +144,10 @@ export interface BlackHole {
   readonly ready: Promise<BlackHole>;
   readonly options: Readonly<ResolvedOptions>;
   readonly stats: Readonly<RendererStats>;
+  /** The WebGL2 context it draws with: the canvas's own, or for a <black-hole-view> the page's, shared by every view. */
   readonly gl: WebGL2RenderingContext;
+  /** The canvas its frames are shown on (a <black-hole-view>'s own, not gl.canvas). */
+  readonly canvas: HTMLCanvasElement | OffscreenCanvas;
   /** The short key of the program the current options ask for. */
   readonly programKey: string;
   /** The complete sources of that program (define header included). */
@@ -214,6 +217,8 @@ export interface BlackHoleViewEventMap extends HTMLElementEventMap {
   'black-hole-camera': CustomEvent<Omit<CameraChangeDetail, 'source'>>;
   'black-hole-error': CustomEvent<Error>;
   'motion-end': CustomEvent<{ distance: number }>;
+  'black-hole-context-lost': CustomEvent<null>;
+  'black-hole-context-restored': CustomEvent<null>;
 }
 
 /** <black-hole-view>: every attribute is also a property (README, "The element"). */

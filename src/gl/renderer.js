@@ -5,48 +5,45 @@
 // is a geometry pass into float targets, redone only when the geometry
 // changes, and a shading pass; with a frame budget (advance(), the element)
 // the work is cut into slices that each fit it. The passes themselves and
-// what they draw with are src/gl/frame/frame.js's.
+// what they draw with are src/gl/frame/frame.js's; where the picture goes (a
+// canvas's own context, or a view on the page's shared one) src/gl/surface/'s.
 
 import { sceneDefines } from './program/defines.js';
 import { resolveScene } from '../physics/scene.js';
-import { PROGRAM_CACHE_SIZE, createProgramCache } from './program/program.js';
 import { createProgramEntry } from './program/programEntry.js';
 import { fragmentSource, vertexSource } from './program/shaderSource.js';
 import { sceneUniforms } from './frame/uniforms.js';
 import { createGpuTimer } from './frame/gpuTimer.js';
 import { createFrameDrawer } from './frame/frame.js';
-import { encodeCanvas, readCanvasPixels } from './frame/readback.js';
+import { encodeCanvas } from './frame/readback.js';
 import { planScene } from './program/plan.js';
 import { createSkyState } from './frame/skyState.js';
-import { createStats } from './frame/stats.js';
+import { createStats, describeFrame } from './frame/stats.js';
+import { createCanvasSurface } from './surface/canvasSurface.js';
+import { createViewSurface } from './surface/viewSurface.js';
 
-/** Thrown when the browser offers no WebGL2 context. */
-export class WebGLUnavailableError extends Error {
-  constructor() {
-    super('WebGL2 is not available in this browser (or is disabled); the black hole renderer needs it.');
-    this.name = 'WebGLUnavailableError';
-  }
-}
+export { WebGLUnavailableError } from './surface/contextAttributes.js';
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
-export function createBlackHole(canvas, options = {}) {
+const checkCanvas = (canvas) => {
   if (!canvas || typeof canvas.getContext !== 'function') {
     throw new TypeError('createBlackHole: the first argument must be a <canvas> element');
   }
-  let scene = resolveScene(options);
+};
+
+/** A renderer with a WebGL2 context of its own, on `canvas`. */
+export const createBlackHole = (canvas, options = {}) => createRenderer(canvas, options, createCanvasSurface);
+
+/** A renderer drawing with the page's one shared context, its frames shown on `canvas` (a 2D copy): the element's. */
+export const createViewRenderer = (canvas, options = {}) => createRenderer(canvas, options, createViewSurface);
+
+function createRenderer(canvas, options, createSurface) {
+  checkCanvas(canvas);
+  let scene = resolveScene(options); // bad options throw before a context is taken
   let opts = scene.options;
-  const gl = canvas.getContext('webgl2', {
-    // An alpha channel the 'direction' output can use; colour frames write alpha = 1.
-    alpha: true,
-    premultipliedAlpha: false,
-    antialias: false,
-    depth: false,
-    stencil: false,
-    preserveDrawingBuffer: true, // readPixels() works at any time, and the last frame stays while a program compiles
-    powerPreference: 'high-performance',
-  });
-  if (!gl) throw new WebGLUnavailableError();
+  const surface = createSurface(canvas);
+  const { gl } = surface;
 
   const stats = createStats();
   // Everything that lives on the GL context, made again after a context loss.
@@ -57,9 +54,9 @@ export function createBlackHole(canvas, options = {}) {
   let version = 0; // set() calls so far: a sliced frame shown after one is already out of date
   function createResources() {
     timer = createGpuTimer(gl);
-    parallel = gl.getExtension('KHR_parallel_shader_compile');
-    cache = createProgramCache(gl, PROGRAM_CACHE_SIZE);
-    drawer = createFrameDrawer(gl, stats);
+    let flight;
+    ({ cache, parallel, flight } = surface.resources());
+    drawer = createFrameDrawer(gl, stats, { output: surface.output, flight });
   }
   createResources();
 
@@ -78,7 +75,6 @@ export function createBlackHole(canvas, options = {}) {
   canvas.addEventListener('webglcontextrestored', onRestored);
 
   const clockStart = now();
-  const syncPixel = new Uint8Array(4);
 
   // The programs the options ask for, looked up (and compiled) only when a
   // frame or `ready` needs them: a burst of set() calls costs no compiles.
@@ -106,7 +102,9 @@ export function createBlackHole(canvas, options = {}) {
   function entryFor(defines, vertex = vertexSource()) {
     const cached = cache.get(defines.header);
     if (cached) return cached;
-    const entry = createProgramEntry(gl, defines, vertex, { parallel, isDisposed: () => disposed, value: renderer });
+    // A program of the page's is shared: one view's dispose() does not end its compile.
+    const isDisposed = surface.ownsPrograms ? () => disposed : () => false;
+    const entry = createProgramEntry(gl, defines, vertex, { parallel, isDisposed, value: renderer });
     cache.set(defines.header, entry);
     return entry;
   }
@@ -137,24 +135,12 @@ export function createBlackHole(canvas, options = {}) {
     const { camera } = opts;
     const disk = scene.diskShape;
     const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity }, sky.input(scene));
-    frameStats(frame);
+    describeFrame(stats, frame, scene, currentDefines().key);
     return frame;
   }
 
-  /** What a frame is, said in stats as soon as it starts (a sliced frame shows later). */
-  function frameStats(frame) {
-    const { plan, width, height } = frame;
-    const key = plan.path === 'split' ? plan.rays.key : plan.single.key;
-    Object.assign(stats, {
-      programKey: currentDefines().key, compileMs: plan.entries.reduce((sum, entry) => sum + (entry.compileMs ?? 0), 0), width, height,
-      quality: scene.quality.name, cameraModel: scene.cameraModel, path: plan.path, pathReason: plan.reason, antialias: key.endsWith('+aa'), frameKind: frame.kind,
-    });
-  }
-
   /** A frame is on the canvas. */
-  function shownStats(slicesShown) {
-    Object.assign(stats, { frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown, bytesHeld: drawer.bytes });
-  }
+  const shownStats = (slicesShown) => Object.assign(stats, { frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown, bytesHeld: drawer.bytes + surface.bytes });
 
   /** A whole frame now, straight to the canvas. */
   function render() {
@@ -169,9 +155,10 @@ export function createBlackHole(canvas, options = {}) {
     const query = timer.begin();
     drawer.drawWhole(frame);
     timer.end(query);
+    surface.present(frame.width, frame.height);
     // A one-off frame is timed to completion: reading one pixel waits for the
     // GPU (gl.finish() need not). The loop times frame intervals instead.
-    if (!loop) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
+    if (!loop) surface.sync();
     shownStats(1);
     if (!loop) stats.frameMs = now() - started;
     return true;
@@ -192,10 +179,11 @@ export function createBlackHole(canvas, options = {}) {
       return plan ? prepareFrame(plan) : null;
     }, canvas.width, canvas.height);
     if (result.presented) {
+      surface.present(canvas.width, canvas.height);
       shownStats(result.slices);
       stats.frameMs = result.frameMs;
     }
-    return { presented: result.presented, pending: result.pending };
+    return { presented: result.presented, pending: result.pending, work: result.work };
   }
 
   /** Draws the current options with antialiasing, hands the canvas to `read`, and puts the options back. */
@@ -221,6 +209,8 @@ export function createBlackHole(canvas, options = {}) {
     },
     stats,
     gl,
+    /** The canvas the frames are shown on (under a shared context, not gl.canvas). */
+    canvas,
     set(partial) {
       const resolved = resolveScene(partial, opts); // throws before anything changes
       scene = resolved;
@@ -247,7 +237,7 @@ export function createBlackHole(canvas, options = {}) {
      */
     readPixels(request) {
       if (request?.antialias) return refined(() => renderer.readPixels());
-      return readCanvasPixels(gl, canvas);
+      return surface.readPixels();
     },
     /**
      * The current options drawn now and encoded by the canvas (PNG unless
@@ -287,9 +277,9 @@ export function createBlackHole(canvas, options = {}) {
       disposed = true;
       canvas.removeEventListener('webglcontextlost', onLost);
       canvas.removeEventListener('webglcontextrestored', onRestored);
-      cache.clear();
       timer.dispose();
       drawer.dispose();
+      surface.dispose(); // a canvas of its own: its programs too
       current = null;
     },
   };

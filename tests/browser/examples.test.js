@@ -68,7 +68,7 @@ describe('examples/', () => {
       const saved = await page.evaluate(() => {
         const view = document.getElementById('view');
         const img = document.getElementById('preview');
-        return { width: img.naturalWidth, height: img.naturalHeight, canvas: [view.renderer.gl.canvas.width, view.renderer.gl.canvas.height], download: document.getElementById('download').hidden };
+        return { width: img.naturalWidth, height: img.naturalHeight, canvas: [view.renderer.canvas.width, view.renderer.canvas.height], download: document.getElementById('download').hidden };
       });
       expect([saved.width, saved.height]).toEqual(saved.canvas);
       expect(saved.width).toBe(448); // the view's CSS width (480 − 2 rem of padding) × device pixel ratio 1

@@ -46,9 +46,10 @@ export function trackProblems(page, { warnings = false } = {}) {
   return problems;
 }
 
-/** Opens `page` (a path under the repository root); `errors` collects page errors and console errors. */
-export async function openPage(browser, pagePath = '/tests/pages/render.html') {
+/** Opens `page` (a path under the repository root; at `viewport`'s size if given); `errors` collects page errors and console errors. */
+export async function openPage(browser, pagePath = '/tests/pages/render.html', { viewport } = {}) {
   const page = await browser.newPage();
+  if (viewport) await page.setViewport(viewport);
   const errors = [];
   page.on('pageerror', (error) => errors.push(`pageerror: ${error.message}`));
   page.on('console', (message) => {
@@ -64,11 +65,11 @@ export async function openPage(browser, pagePath = '/tests/pages/render.html') {
  * Registers the suite's page: opened before its tests on the shared browser,
  * closed after them. Returns { page, errors } filled in once it is open.
  */
-export function usePage(pagePath) {
+export function usePage(pagePath, { viewport } = {}) {
   const context = { browser: null, page: null, errors: [] };
   beforeAll(async () => {
     context.browser = await connect();
-    Object.assign(context, await openPage(context.browser, pagePath));
+    Object.assign(context, await openPage(context.browser, pagePath, { viewport }));
     await throttleIfAsked(context.page);
   });
   afterAll(async () => {
@@ -76,6 +77,32 @@ export function usePage(pagePath) {
     await context.browser?.disconnect();
   });
   return context;
+}
+
+/**
+ * Evaluates `expression` (a promise of the page's: 'window.makeGallery(24)')
+ * and waits for what it settles to, up to `limitMs`. The page keeps the
+ * promise and the wait polls for it in calls of a minute at most, so that a
+ * long wait is not cut by the DevTools protocol's own limit on one call (180 s).
+ */
+export async function evaluateLong(page, expression, limitMs = 280000) {
+  await page.evaluate(`window.longSettled = undefined; Promise.resolve(${expression}).then(
+    (value) => { window.longSettled = { value }; },
+    (error) => { window.longSettled = { error: String(error && error.stack || error) }; })`);
+  const deadline = Date.now() + limitMs;
+  for (;;) {
+    const left = deadline - Date.now();
+    if (left <= 0) throw new Error(`evaluateLong: ${expression} did not settle in ${limitMs} ms`);
+    try {
+      await page.waitForFunction('window.longSettled !== undefined', { timeout: Math.min(left, 60000), polling: 200 });
+      break;
+    } catch (error) {
+      if (error.name !== 'TimeoutError') throw error;
+    }
+  }
+  const settled = await page.evaluate(() => window.longSettled);
+  if (settled.error) throw new Error(settled.error);
+  return settled.value;
 }
 
 /**

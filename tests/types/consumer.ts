@@ -76,6 +76,8 @@ view.addEventListener('camera-change', (event) => {
 });
 view.addEventListener('load', (event) => console.log(event.detail.programKey));
 view.addEventListener('error', (event) => console.log(event.error, event.message));
+view.addEventListener('black-hole-context-lost', (event) => console.log(event.type));
+const shownOn: HTMLCanvasElement | OffscreenCanvas = hole.canvas;
 const picture: Promise<Blob> = view.toBlob();
 view.frameBudget = 0;
 view.antialias = true;

@@ -155,6 +155,8 @@ export const ELEMENT_EVENTS = Object.freeze([
   { name: 'camera-change', type: 'CustomEvent<{ distance: number, inclination: number, azimuth: number, source: \'user-interaction\' | \'none\' | \'motion\' }>', description: 'The camera moved: by the reader (source "user-interaction"), by an attribute or property (source "none"), or along its path under play() (source "motion").' },
   { name: 'black-hole-camera', type: 'CustomEvent<{ distance: number, inclination: number, azimuth: number }>', description: 'The reader moved the camera (drag, pinch, Ctrl + wheel, keys).' },
   { name: 'motion-end', type: 'CustomEvent<{ distance: number }>', description: 'A fall run by play() reached its end and stopped there: \'fall\' at r = 0.05, through the horizon; \'drop\' at r = 1.05.' },
+  { name: 'black-hole-context-lost', type: 'CustomEvent<null>', description: 'The page’s WebGL context (every view’s) was lost; the view says so and draws again, unasked, once the browser restores it.' },
+  { name: 'black-hole-context-restored', type: 'CustomEvent<null>', description: 'The context is back and the view’s programs compiled again; it draws its frame.' },
 ]);
 
 /** The shadow parts a page can style with ::part(). */

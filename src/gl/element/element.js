@@ -5,15 +5,18 @@
 // +/− when focused. Each attribute is also a property, and changing one
 // changes that one thing: the reader's orbit survives. While the camera moves
 // the view renders at half resolution and refines when it stops; off screen
-// it stops rendering.
+// it stops rendering. Every view of a page draws with the page's one context
+// (src/gl/page/) and takes its turn in the page's frame budget.
 
 import { ORBIT_LIMITS, orbitOf, orbitPosition } from '../../physics/orbit.js';
 import { ATTRIBUTE_TABLE, ORBIT_ATTRIBUTES, VIEW_ATTRIBUTES, defineAttributeProperties, parseAttributes } from './attributes.js';
-import { createBlackHole } from '../renderer.js';
+import { createViewRenderer } from '../renderer.js';
+import { cancelViewFrame, requestViewFrame } from '../page/pageScheduler.js';
 import { READOUT_HTML, createReadout } from './readout.js';
 import { createMotionClock, tickMotionClock } from './motionClock.js';
 import { ELEMENT_STYLE, elementStyleSheet } from './elementStyle.js';
 import { CONTROLS_METHODS, MOTION_SCALE } from './controls.js';
+import { listenForContext } from './contextEvents.js';
 
 const clamp = (x, lo, hi) => Math.min(hi, Math.max(lo, x));
 const propertyOf = Object.fromEntries(ATTRIBUTE_TABLE.map((a) => [a.attribute, a.property]));
@@ -52,7 +55,9 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       this.moving = false;
       this.reduced = false; // drawing at MOTION_SCALE while the reader moves
       this.visible = true;
-      this.frame = 0;
+      this.frame = 0; // 1 while the view waits for its turn in the page's frame loop
+      // What the page's frame loop sees of this view.
+      this.turn = { step: () => this.drawTurn(), budget: () => this.renderer?.options.frameBudget ?? 0 };
     }
 
     connectedCallback() {
@@ -71,11 +76,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       };
       this.motionQuery?.addEventListener?.('change', this.onMotionPreference);
       this.internal = new AbortController();
-      // After a context loss the renderer rebuilds itself on 'webglcontextrestored';
-      // the element then draws again (a task later, once the renderer's own listener has run).
-      this.canvas.addEventListener('webglcontextrestored', () => {
-        setTimeout(() => this.renderer?.ready.then(() => this.schedule(), (error) => this.fail(error)));
-      }, { signal: this.internal.signal });
+      listenForContext(this, this.internal.signal);
       this.observer = typeof IntersectionObserver === 'function'
         ? new IntersectionObserver(([entry]) => { this.visible = entry.isIntersecting; this.schedule(); })
         : null;
@@ -91,7 +92,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
 
     disconnectedCallback() {
       this.clock = null;
-      cancelAnimationFrame(this.frame);
+      cancelViewFrame(this.turn);
       this.frame = 0;
       clearTimeout(this.refine);
       clearTimeout(this.hintTimer);
@@ -157,7 +158,7 @@ export function defineBlackHoleView(name = 'black-hole-view') {
           camera: { ...options.camera, ...(this.clock?.camera ?? this.cameraFor(this.view)) },
           pixelRatio: this.basePixelRatio * (this.reduced ? MOTION_SCALE : 1),
         };
-        if (!this.renderer) this.renderer = createBlackHole(this.canvas, all);
+        if (!this.renderer) this.renderer = createViewRenderer(this.canvas, all);
         else this.renderer.set(all);
         this.timeFixed = options.time !== null;
         this.updateAnimated();
@@ -233,25 +234,31 @@ export function defineBlackHoleView(name = 'black-hole-view') {
       }
     }
 
-    /** Coalesce every reason to draw into one animation frame. */
+    /** Coalesce every reason to draw into one turn in the page's frame loop (page/pageScheduler.js). */
     schedule() {
       if (this.frame || !this.renderer) return;
-      this.frame = requestAnimationFrame(() => {
-        this.frame = 0;
-        if (this.clock && !this.visible) this.clock.last = null; // off screen the path waits, with no jump on return
-        if (!this.renderer || !this.visible || this.dataset.state === 'error') return;
-        let pending = false;
-        try {
-          if (this.clock) this.advanceClock(performance.now());
-          // At most the frame budget of GPU work per animation frame; a frame that costs more is sliced.
-          ({ pending } = this.renderer.advance());
-        } catch (error) {
-          this.fail(error);
-          return;
-        }
-        this.updateReadout();
-        if (this.animated || this.clock || pending) this.schedule();
-      });
+      this.frame = 1;
+      requestViewFrame(this.turn);
+    }
+
+    /** This view's turn: the clock moves on, at most its frame budget of GPU work; returns the work submitted, ms. */
+    drawTurn() {
+      this.frame = 0;
+      if (this.clock && !this.visible) this.clock.last = null; // off screen the path waits, with no jump on return
+      if (!this.renderer || !this.visible || this.dataset.state === 'error') return 0;
+      let pending = false;
+      let work = 0;
+      try {
+        if (this.clock) this.advanceClock(performance.now());
+        // At most the frame budget of GPU work per turn; a frame that costs more is sliced.
+        ({ pending, work = 0 } = this.renderer.advance());
+      } catch (error) {
+        this.fail(error);
+        return 0;
+      }
+      this.updateReadout();
+      if (this.animated || this.clock || pending) this.schedule();
+      return work;
     }
 
     /** The current frame as an image (PNG unless `type` says otherwise), at full resolution; { antialias: true } refines its edges. */

@@ -17,10 +17,13 @@ import { NO_TURN, axialTurn } from '../../physics/symmetry.js';
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 /**
- * `stats`: the renderer's stats, whose pass counters this advances.
+ * `stats`: the renderer's stats, whose pass counters this advances;
+ * `output(width, height)`: the framebuffer a frame's picture goes to (null:
+ * the canvas; a view on the page's context has its own: src/gl/surface/);
+ * `flight`: the context's band in flight when views share it (slices.js).
  * Returns { capabilities, prepare, drawWhole, advance, abandon, dispose }.
  */
-export function createFrameDrawer(gl, stats) {
+export function createFrameDrawer(gl, stats, { output = () => null, flight = null } = {}) {
   const bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
   const vertexArray = gl.createVertexArray();
   gl.bindVertexArray(vertexArray);
@@ -40,7 +43,7 @@ export function createFrameDrawer(gl, stats) {
   const skyTextures = createSkyTextures(gl);
   const geometryTargets = createGeometryTargets(gl);
   const frameTarget = createFrameTarget(gl); // where a sliced frame is drawn before it is shown
-  const slices = createSliceScheduler(gl);
+  const slices = createSliceScheduler(gl, flight);
   // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
   const raysQuery = createRaysQuery(gl);
   let geometryKey = null; // what the geometry targets hold now
@@ -174,9 +177,10 @@ export function createFrameDrawer(gl, stats) {
       return geometryTargets.bytes + frameTarget.bytes + diskNoise.bytes + galaxyDust.bytes + skyTextures.bytes;
     },
     prepare,
-    /** Every pass of `frame`, whole, straight to the canvas (a sliced frame under way is dropped). */
+    /** Every pass of `frame`, whole, straight to the picture (a sliced frame under way is dropped). */
     drawWhole(frame) {
-      for (const [kind, entry] of framePasses(frame)) drawPass(frame, kind, entry, 0, frame.height, null);
+      const target = output(frame.width, frame.height);
+      for (const [kind, entry] of framePasses(frame)) drawPass(frame, kind, entry, 0, frame.height, target);
     },
     abandon,
     /**
@@ -188,25 +192,28 @@ export function createFrameDrawer(gl, stats) {
      * flight, and shown when its last band is done; a frame under way keeps
      * the options it started with. Returns { presented, pending, slices,
      * frameMs }: pending when there is more to draw (a frame under way, or
-     * options newer than the frame just shown).
+     * options newer than the frame just shown), work the GPU work it
+     * submitted, ms (the learnt cost; the budget where nothing is learnt yet).
      */
     advance(budgetMs, version, startFrame, width, height) {
-      if (slices.busy()) return { presented: false, pending: true };
+      if (slices.busy()) return { presented: false, pending: true, work: 0 };
       // A frame under way finishes with the options it started with (so that a drag still shows
       // frames on a slow GPU), unless the canvas changed size or one of its programs was evicted.
       if (pending && (pending.width !== width || pending.height !== height
         || !pending.frame.entries.every((entry) => gl.isProgram(entry.program)))) abandon();
       if (!pending) {
         const frame = startFrame();
-        if (!frame) return { presented: false, pending: true };
+        if (!frame) return { presented: false, pending: true, work: 0 };
         const passes = framePasses(frame);
         const pixels = frame.width * frame.height;
         const costs = passes.map(([kind]) => slices.cost(kind, pixels));
         if (costs.every((c) => c !== undefined) && costs.reduce((a, b) => a + b, 0) <= budgetMs) {
-          for (const [kind, entry] of passes) drawPass(frame, kind, entry, 0, frame.height, null);
+          const target = output(frame.width, frame.height);
+          for (const [kind, entry] of passes) drawPass(frame, kind, entry, 0, frame.height, target);
           slices.submitted(passes.map(([kind]) => [kind, pixels]));
           // frameMs: the learnt cost; this frame has not been waited for.
-          return { presented: true, pending: false, slices: 1, frameMs: costs.reduce((a, b) => a + b, 0) };
+          const cost = costs.reduce((a, b) => a + b, 0);
+          return { presented: true, pending: false, slices: 1, frameMs: cost, work: cost };
         }
         pending = { frame, passes, index: 0, y: 0, lastRows: 0, count: 0, width: frame.width, height: frame.height, wroteGeometry: false, started: now(), version };
       }
@@ -217,19 +224,20 @@ export function createFrameDrawer(gl, stats) {
       if (kind === 'geometry') p.wroteGeometry = true;
       if (kind === 'sky') p.wroteSky = true;
       slices.submitted([[kind, rows * p.width]]);
+      const work = slices.cost(kind, rows * p.width) ?? budgetMs;
       p.count += 1;
       p.y += rows;
       p.lastRows = rows;
-      if (p.y < p.height) return { presented: false, pending: true };
+      if (p.y < p.height) return { presented: false, pending: true, work };
       p.index += 1;
       p.y = 0;
       p.lastRows = 0;
-      if (p.index < p.passes.length) return { presented: false, pending: true };
+      if (p.index < p.passes.length) return { presented: false, pending: true, work };
       // The last band is in: show the frame.
-      frameTarget.show();
+      frameTarget.show(output(p.width, p.height));
       pending = null;
       // frameMs: from its first slice to the canvas; pending when options changed while it was drawn.
-      return { presented: true, pending: p.version !== version, slices: p.count, frameMs: now() - p.started };
+      return { presented: true, pending: p.version !== version, slices: p.count, frameMs: now() - p.started, work };
     },
     dispose() {
       for (const part of [diskNoise, galaxyDust, skyTextures, geometryTargets, slices, raysQuery, frameTarget]) part.dispose();

@@ -16,3 +16,13 @@ export const createStats = () => ({
   path: '', pathReason: null, frameKind: '', bytesHeld: 0, geometryPasses: 0, skyPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
   sky: '', skyError: null, stars: 0,
 });
+
+/** What `frame` (frame.js's prepare()) of `scene` is, said in `stats` as soon as it starts (a sliced frame shows later). */
+export function describeFrame(stats, frame, scene, programKey) {
+  const { plan, width, height } = frame;
+  const key = plan.path === 'split' ? plan.rays.key : plan.single.key;
+  Object.assign(stats, {
+    programKey, compileMs: plan.entries.reduce((sum, entry) => sum + (entry.compileMs ?? 0), 0), width, height,
+    quality: scene.quality.name, cameraModel: scene.cameraModel, path: plan.path, pathReason: plan.reason, antialias: key.endsWith('+aa'), frameKind: frame.kind,
+  });
+}

@@ -2,7 +2,7 @@
 // a sliced frame is drawn into before it is shown, and the occlusion query
 // that tells whether the rays pass draws anything for the geometry at hand.
 
-/** An RGBA8 target at the canvas's size; show() copies it to the canvas. */
+/** An RGBA8 target at the canvas's size; show() copies it to where the picture goes. */
 export function createFrameTarget(gl) {
   let target = null; // { framebuffer, texture, width, height }
   const free = () => {
@@ -26,11 +26,11 @@ export function createFrameTarget(gl) {
       target = { framebuffer, texture, width, height };
       return framebuffer;
     },
-    /** Copies the finished picture to the canvas. */
-    show() {
+    /** Copies the finished picture into `destination` (null: the canvas). */
+    show(destination = null) {
       const { framebuffer, width, height } = target;
       gl.bindFramebuffer(gl.READ_FRAMEBUFFER, framebuffer);
-      gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+      gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, destination);
       gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     },

@@ -1,0 +1,87 @@
+// One WebGL2 context for every <black-hole-view> of a page, as <model-viewer>
+// shares one among its elements: a browser keeps about 16 live contexts a
+// page and drops the oldest, and each context compiles its own programs. The
+// context draws on a canvas outside the document; each view keeps its picture
+// in a framebuffer of its own and shows it on its own canvas (a 2D copy:
+// viewSurface.js). Programs are compiled once for the page, in one cache, and
+// one band of work is in flight at a time (frame/slices.js).
+// A lost context is every view's: each view's canvas is told (the same
+// 'webglcontextlost' / 'webglcontextrestored' events a canvas of its own
+// would get), after the page has made its cache again.
+
+import { CONTEXT_ATTRIBUTES, WebGLUnavailableError } from '../surface/contextAttributes.js';
+import { createProgramCache } from '../program/program.js';
+import { createFlight } from '../frame/slices.js';
+
+/**
+ * Programs the page keeps compiled: a split frame has four (a turned camera
+ * three more), and an article's or a gallery's views use a few dozen.
+ */
+export const PAGE_PROGRAM_CACHE_SIZE = 64;
+
+let page = null;
+
+/** The page's context, made the first time a view asks for it. */
+export function pageContext() {
+  if (page) return page;
+  const canvas = document.createElement('canvas');
+  Object.assign(canvas, { width: 1, height: 1 });
+  // Each picture is copied out in the task that drew it: nothing need be kept.
+  const gl = canvas.getContext('webgl2', { ...CONTEXT_ATTRIBUTES, preserveDrawingBuffer: false });
+  if (!gl) throw new WebGLUnavailableError();
+  const views = new Set(); // the canvases of the views drawing with it
+  let cache = createProgramCache(gl, PAGE_PROGRAM_CACHE_SIZE);
+  let parallel = gl.getExtension('KHR_parallel_shader_compile');
+  let flight = createFlight(gl); // one band in flight for every view (frame/slices.js)
+  canvas.addEventListener('webglcontextlost', (event) => {
+    event.preventDefault(); // asks the browser to restore it
+    for (const view of views) view.dispatchEvent(new Event('webglcontextlost', { cancelable: true }));
+  });
+  canvas.addEventListener('webglcontextrestored', () => {
+    cache = createProgramCache(gl, PAGE_PROGRAM_CACHE_SIZE); // the old programs went with the context
+    parallel = gl.getExtension('KHR_parallel_shader_compile');
+    flight = createFlight(gl);
+    for (const view of [...views]) view.dispatchEvent(new Event('webglcontextrestored'));
+  });
+  page = {
+    canvas,
+    gl,
+    get cache() {
+      return cache;
+    },
+    get parallel() {
+      return parallel;
+    },
+    get flight() {
+      return flight;
+    },
+    /** How many views draw with it. */
+    get views() {
+      return views.size;
+    },
+    join(viewCanvas) {
+      views.add(viewCanvas);
+    },
+    leave(viewCanvas) {
+      views.delete(viewCanvas);
+      // The last view gone: the drawing buffer shrinks back (a large view's copy area is not kept).
+      if (views.size === 0) Object.assign(canvas, { width: 1, height: 1 });
+    },
+    /**
+     * Shows the picture in `framebuffer` (`width` × `height`) on a view's
+     * canvas through its 2D context: blitted to the drawing buffer's bottom
+     * rows (grown to the largest view), then copied out.
+     */
+    show(framebuffer, width, height, context2d) {
+      if (canvas.width < width) canvas.width = width;
+      if (canvas.height < height) canvas.height = height;
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, framebuffer);
+      gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+      gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      context2d.globalCompositeOperation = 'copy';
+      context2d.drawImage(canvas, 0, canvas.height - height, width, height, 0, 0, width, height);
+    },
+  };
+  return page;
+}

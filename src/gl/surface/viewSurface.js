@@ -1,0 +1,61 @@
+// Where a <black-hole-view>'s frames go: the page's shared context
+// (src/gl/page/pageContext.js), a picture framebuffer of the view's own, and
+// a 2D copy of it on the view's canvas after each frame. The same interface
+// as canvasSurface.js; readPixels() reads the view's framebuffer, exactly what
+// was drawn (the 2D copy premultiplies alpha), never another view's.
+
+import { pageContext } from '../page/pageContext.js';
+import { createFrameTarget } from '../frame/targets.js';
+import { flipRows } from '../frame/readback.js';
+
+export function createViewSurface(canvas) {
+  const page = pageContext();
+  const { gl } = page;
+  const context2d = canvas.getContext('2d');
+  if (!context2d) throw new Error('<black-hole-view>: its canvas gives no 2D context (another context was asked of it)');
+  page.join(canvas);
+  let picture = createFrameTarget(gl);
+  let size = null; // the picture's, once drawn
+  const syncPixel = new Uint8Array(4);
+  const read = (x, y, width, height, data) => {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, picture.ensure(size.width, size.height));
+    gl.readPixels(x, y, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  };
+  return {
+    gl,
+    canvas,
+    /** The programs are the page's, shared with its other views. */
+    ownsPrograms: false,
+    resources() {
+      picture = createFrameTarget(gl); // after a lost context the old one is gone with it
+      size = null;
+      return { cache: page.cache, parallel: page.parallel, flight: page.flight };
+    },
+    output(width, height) {
+      size = { width, height };
+      return picture.ensure(width, height);
+    },
+    present(width, height) {
+      page.show(picture.ensure(width, height), width, height, context2d);
+    },
+    readPixels() {
+      if (!size) return { width: canvas.width, height: canvas.height, data: new Uint8Array(canvas.width * canvas.height * 4) };
+      const { width, height } = size;
+      const data = new Uint8Array(width * height * 4);
+      read(0, 0, width, height, data);
+      return { width, height, data: flipRows(data, width, height) };
+    },
+    sync() {
+      if (size) read(0, 0, 1, 1, syncPixel);
+    },
+    /** GPU memory the picture holds (RGBA8). */
+    get bytes() {
+      return picture.bytes;
+    },
+    dispose() {
+      picture.dispose();
+      page.leave(canvas);
+    },
+  };
+}

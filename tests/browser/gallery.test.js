@@ -1,0 +1,37 @@
+// Many views on one page (tests/pages/gallery.html): every <black-hole-view>
+// draws with the page's one WebGL2 context, so a gallery past the browser's
+// ~16 live contexts draws every view, each its own frame; and a lost context
+// is every view's, said on each and drawn again after the restore, unasked.
+
+import { describe, expect, it } from 'vitest';
+import { evaluateLong, usePage } from './harness.js';
+
+describe('a gallery of views on one context', () => {
+  const context = usePage('/tests/pages/gallery.html', { viewport: { width: 2400, height: 1200 } });
+
+  it('draws all 24 views at 400×300 with one context, none lost, each its own frame', async () => {
+    const views = await evaluateLong(context.page, 'window.makeGallery(24)');
+    expect(context.errors).toEqual([]);
+    expect(views).toHaveLength(24);
+    for (const view of views) {
+      expect(view).toMatchObject({ state: 'ready', width: 400, height: 300, lost: false, message: '' });
+      expect(view.lit).toBeGreaterThan(0.02); // the disk (or the sky) is in the picture
+    }
+    expect(await context.page.evaluate(() => window.contextCount())).toBe(1);
+    expect(await context.page.evaluate(() => window.ownFrames())).toBe(4); // four scenes, four pictures
+  }, 300000);
+
+  it('loses and restores the context: every view says so, fires its events, and draws again', async () => {
+    const result = await evaluateLong(context.page, 'window.loseAndRestore()');
+    expect(context.errors).toEqual([]);
+    expect(result.events).toEqual({ lost: 24, restored: 24 });
+    for (const view of result.during) {
+      expect(view.lost).toBe(true);
+      expect(view.message).toMatch(/context was lost/);
+    }
+    for (const view of result.after) {
+      expect(view).toMatchObject({ lost: false, message: '' });
+      expect(view.lit).toBeGreaterThan(0.02);
+    }
+  }, 300000);
+});
