@@ -104,12 +104,25 @@ export function engineSuite(engine) {
             // Bounded below the drivers' own script limit (110 s), so that a view that never draws is named
             // (a view waits its turn on the GPU behind the other test files of the same browser).
             if (drawn || performance.now() - started > 100000) {
-              resolve({ id: element.id || element.getAttribute('alt').slice(0, 12), state: drawn ? element.state : `${element.state}, ${element.renderer?.stats.frames} frames, visible: ${element.visible}` });
+              // What the view's canvas shows is the frame it drew (the page's context hands each view its picture):
+              // the share of pixels within 2/255 of readPixels(), read in one task, so no frame comes between.
+              let shown = null;
+              if (element.state === 'ready' && drawn) {
+                const frame = element.renderer.readPixels();
+                const copy = Object.assign(document.createElement('canvas'), { width: frame.width, height: frame.height }).getContext('2d');
+                copy.drawImage(element.canvas, 0, 0);
+                const seen = copy.getImageData(0, 0, frame.width, frame.height).data;
+                let same = 0;
+                for (let p = 0; p < seen.length; p += 4) if ([0, 1, 2].every((c) => Math.abs(seen[p + c] - frame.data[p + c]) <= 2)) same++;
+                shown = same / (frame.width * frame.height);
+              }
+              resolve({ id: element.id || element.getAttribute('alt').slice(0, 12), shown, state: drawn ? element.state : `${element.state}, ${element.renderer?.stats.frames} frames, visible: ${element.visible}` });
             } else setTimeout(check, 50);
           };
           check();
         }), index);
         expect(view.state, view.id).toBe('ready');
+        expect(view.shown, view.id).toBeGreaterThan(0.99);
       }
       expect([...driver.errors(), ...await driver.run(() => window.pageErrors ?? [])]).toEqual([]);
     }, 240000);

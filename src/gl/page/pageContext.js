@@ -2,8 +2,11 @@
 // shares one among its elements: a browser keeps about 16 live contexts a
 // page and drops the oldest, and each context compiles its own programs. The
 // context draws on a canvas outside the document; each view keeps its picture
-// in a framebuffer of its own and shows it on its own canvas (a 2D copy:
-// viewSurface.js). Programs are compiled once for the page, in one cache, and
+// in a framebuffer of its own and shows it on its own canvas (viewSurface.js):
+// where the browser can, the context is an OffscreenCanvas's and the picture
+// is handed over as an ImageBitmap (transferToImageBitmap: the buffer moves,
+// no copy), else blitted to a canvas and copied by the view's 2D context.
+// The hand-over costs 0.30–0.58 of the 2D copy (npm run bench:copy). Programs are compiled once for the page, in one cache, and
 // one band of work is in flight at a time (frame/slices.js).
 // A lost context is every view's: each view's canvas is told (the same
 // 'webglcontextlost' / 'webglcontextrestored' events a canvas of its own
@@ -21,13 +24,25 @@ export const PAGE_PROGRAM_CACHE_SIZE = 64;
 
 let page = null;
 
+// Each picture is handed over or copied out in the task that drew it: nothing need be kept.
+const ATTRIBUTES = { ...CONTEXT_ATTRIBUTES, preserveDrawingBuffer: false };
+
+/** { canvas, gl, viewContext ('bitmaprenderer' | '2d') }: an OffscreenCanvas's context if the browser has one and views can take its bitmaps. */
+function makeContext() {
+  const bitmaps = typeof OffscreenCanvas === 'function' && document.createElement('canvas').getContext('bitmaprenderer');
+  if (bitmaps) {
+    const canvas = new OffscreenCanvas(1, 1);
+    const gl = canvas.getContext('webgl2', ATTRIBUTES);
+    if (gl && typeof canvas.transferToImageBitmap === 'function') return { canvas, gl, viewContext: 'bitmaprenderer' };
+  }
+  const canvas = Object.assign(document.createElement('canvas'), { width: 1, height: 1 });
+  return { canvas, gl: canvas.getContext('webgl2', ATTRIBUTES), viewContext: '2d' };
+}
+
 /** The page's context, made the first time a view asks for it. */
 export function pageContext() {
   if (page) return page;
-  const canvas = document.createElement('canvas');
-  Object.assign(canvas, { width: 1, height: 1 });
-  // Each picture is copied out in the task that drew it: nothing need be kept.
-  const gl = canvas.getContext('webgl2', { ...CONTEXT_ATTRIBUTES, preserveDrawingBuffer: false });
+  const { canvas, gl, viewContext } = makeContext();
   if (!gl) throw new WebGLUnavailableError();
   const views = new Set(); // the canvases of the views drawing with it
   let cache = createProgramCache(gl, PAGE_PROGRAM_CACHE_SIZE);
@@ -46,6 +61,8 @@ export function pageContext() {
   page = {
     canvas,
     gl,
+    /** The context a view's canvas shows its frames with. */
+    viewContext,
     get cache() {
       return cache;
     },
@@ -69,18 +86,27 @@ export function pageContext() {
     },
     /**
      * Shows the picture in `framebuffer` (`width` × `height`) on a view's
-     * canvas through its 2D context: blitted to the drawing buffer's bottom
-     * rows (grown to the largest view), then copied out.
+     * canvas through `context` (its viewContext): blitted to the drawing
+     * buffer (the view's size, for a bitmap; else grown to the largest
+     * view, its bottom rows), then handed over or copied out.
      */
-    show(framebuffer, width, height, context2d) {
-      if (canvas.width < width) canvas.width = width;
-      if (canvas.height < height) canvas.height = height;
+    show(framebuffer, width, height, context) {
+      if (viewContext === 'bitmaprenderer') {
+        if (canvas.width !== width || canvas.height !== height) Object.assign(canvas, { width, height });
+      } else {
+        if (canvas.width < width) canvas.width = width;
+        if (canvas.height < height) canvas.height = height;
+      }
       gl.bindFramebuffer(gl.READ_FRAMEBUFFER, framebuffer);
       gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
       gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      context2d.globalCompositeOperation = 'copy';
-      context2d.drawImage(canvas, 0, canvas.height - height, width, height, 0, 0, width, height);
+      if (viewContext === 'bitmaprenderer') {
+        context.transferFromImageBitmap(canvas.transferToImageBitmap());
+      } else {
+        context.globalCompositeOperation = 'copy';
+        context.drawImage(canvas, 0, canvas.height - height, width, height, 0, 0, width, height);
+      }
     },
   };
   return page;

@@ -1,8 +1,8 @@
 // Where a <black-hole-view>'s frames go: the page's shared context
 // (src/gl/page/pageContext.js), a picture framebuffer of the view's own, and
-// a 2D copy of it on the view's canvas after each frame. The same interface
-// as canvasSurface.js; readPixels() reads the view's framebuffer, exactly what
-// was drawn (the 2D copy premultiplies alpha), never another view's.
+// after each frame that picture on the view's canvas (an ImageBitmap handed
+// over, or a 2D copy). The same interface as canvasSurface.js; readPixels()
+// reads the view's framebuffer, exactly what was drawn, never another view's.
 
 import { pageContext } from '../page/pageContext.js';
 import { createFrameTarget } from '../frame/targets.js';
@@ -11,8 +11,8 @@ import { flipRows } from '../frame/readback.js';
 export function createViewSurface(canvas) {
   const page = pageContext();
   const { gl } = page;
-  const context2d = canvas.getContext('2d');
-  if (!context2d) throw new Error('<black-hole-view>: its canvas gives no 2D context (another context was asked of it)');
+  const context = canvas.getContext(page.viewContext);
+  if (!context) throw new Error(`<black-hole-view>: its canvas gives no ${page.viewContext} context (another context was asked of it)`);
   page.join(canvas);
   let picture = createFrameTarget(gl);
   let size = null; // the picture's, once drawn
@@ -37,7 +37,7 @@ export function createViewSurface(canvas) {
       return picture.ensure(width, height);
     },
     present(width, height) {
-      page.show(picture.ensure(width, height), width, height, context2d);
+      page.show(picture.ensure(width, height), width, height, context);
     },
     readPixels() {
       if (!size) return { width: canvas.width, height: canvas.height, data: new Uint8Array(canvas.width * canvas.height * 4) };
