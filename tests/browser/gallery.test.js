@@ -21,6 +21,12 @@ describe('a gallery of views on one context', () => {
     expect(await context.page.evaluate(() => window.ownFrames())).toBe(4); // four scenes, four pictures
   }, 300000);
 
+  it('draws nothing off screen, and scrolled back shows a change at once from its kept geometry', async () => {
+    const result = await evaluateLong(context.page, 'window.outAndBack()');
+    expect(result.whileOut).toEqual({ frames: 0, waiting: 0 });
+    expect(result).toMatchObject({ kind: 'reshade', geometryPasses: 0, frames: 1 });
+  }, 300000);
+
   it('loses and restores the context: every view says so, fires its events, and draws again', async () => {
     const result = await evaluateLong(context.page, 'window.loseAndRestore()');
     expect(context.errors).toEqual([]);
