@@ -23,10 +23,13 @@ export async function drawFigures(page, ids) {
 /** Makes `page` behave as a browser with WebGL disabled does, from its next navigation on: no context of either kind. */
 export async function withoutWebGL(page) {
   await page.evaluateOnNewDocument(() => {
-    const getContext = HTMLCanvasElement.prototype.getContext;
-    HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
-      return /webgl/i.test(kind) ? null : getContext.call(this, kind, ...rest);
-    };
+    // A canvas's and an OffscreenCanvas's (the page's shared context is one where the browser has it).
+    for (const type of [globalThis.HTMLCanvasElement, globalThis.OffscreenCanvas].filter(Boolean)) {
+      const getContext = type.prototype.getContext;
+      type.prototype.getContext = function (kind, ...rest) {
+        return /webgl/i.test(kind) ? null : getContext.call(this, kind, ...rest);
+      };
+    }
   });
 }
 

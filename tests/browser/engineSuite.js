@@ -86,6 +86,8 @@ export function engineSuite(engine) {
     });
 
     it('loads the article with no error, and every view draws', async () => {
+      // Bounded at 360 s, a bound for a hang: in Chromium the article shares one GPU process with the other files of
+      // the suite, and one fresh run, beside the 24-view gallery, passed 240 s (alone it takes 20-35 s).
       await driver.open('/dist/index.html');
       // Waits poll on a timer: a page busy compiling may hold its animation frames back.
       const count = await driver.run(() => new Promise((resolve) => {
@@ -125,7 +127,7 @@ export function engineSuite(engine) {
         expect(view.shown, view.id).toBeGreaterThan(0.99);
       }
       expect([...driver.errors(), ...await driver.run(() => window.pageErrors ?? [])]).toEqual([]);
-    }, 240000);
+    }, 360000);
 
     it('answers a drag on a view: the camera orbits', async () => {
       await driver.open('/tests/pages/element.html');

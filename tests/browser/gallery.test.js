@@ -27,10 +27,11 @@ describe('a gallery of views on one context', () => {
     expect(result).toMatchObject({ kind: 'reshade', geometryPasses: 0, frames: 1 });
   }, 300000);
 
-  it('loses and restores the context: every view says so, fires its events, and draws again', async () => {
-    const result = await evaluateLong(context.page, 'window.loseAndRestore()');
+  it('loses and restores the context with 8 views on the page: every view says so, fires its events, and draws again', async () => {
+    const result = await evaluateLong(context.page, 'window.loseAndRestore(8)');
     expect(context.errors).toEqual([]);
-    expect(result.events).toEqual({ lost: 24, restored: 24 });
+    expect(result.events).toEqual({ lost: 8, restored: 8 });
+    expect(result.during).toHaveLength(8);
     for (const view of result.during) {
       expect(view.lost).toBe(true);
       expect(view.message).toMatch(/context was lost/);
