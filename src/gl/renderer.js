@@ -35,7 +35,7 @@ const checkCanvas = (canvas) => {
 /** A renderer with a WebGL2 context of its own, on `canvas`. */
 export const createBlackHole = (canvas, options = {}) => createRenderer(canvas, options, createCanvasSurface);
 
-/** A renderer drawing with the page's one shared context, its frames shown on `canvas` (a 2D copy): the element's. */
+/** A renderer drawing with the page's one shared context, its frames shown on `canvas` (surface/viewSurface.js): the element's. */
 export const createViewRenderer = (canvas, options = {}) => createRenderer(canvas, options, createViewSurface);
 
 function createRenderer(canvas, options, createSurface) {

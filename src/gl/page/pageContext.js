@@ -6,8 +6,9 @@
 // where the browser can, the context is an OffscreenCanvas's and the picture
 // is handed over as an ImageBitmap (transferToImageBitmap: the buffer moves,
 // no copy), else blitted to a canvas and copied by the view's 2D context.
-// The hand-over costs 0.30–0.58 of the 2D copy (npm run bench:copy). Programs are compiled once for the page, in one cache, and
-// one band of work is in flight at a time (frame/slices.js).
+// The hand-over costs 0.30–0.58 of the 2D copy (npm run bench:copy).
+// Programs are compiled once for the page, in one cache, and one band of work
+// is in flight at a time (frame/slices.js).
 // A lost context is every view's: each view's canvas is told (the same
 // 'webglcontextlost' / 'webglcontextrestored' events a canvas of its own
 // would get), after the page has made its cache again.
@@ -71,10 +72,6 @@ export function pageContext() {
     },
     get flight() {
       return flight;
-    },
-    /** How many views draw with it. */
-    get views() {
-      return views.size;
     },
     join(viewCanvas) {
       views.add(viewCanvas);

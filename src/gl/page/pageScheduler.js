@@ -36,6 +36,3 @@ export function requestViewFrame(view) {
 export function cancelViewFrame(view) {
   queue = queue.filter((other) => other !== view);
 }
-
-/** Whether `view` is waiting for its turn. */
-export const viewFrameRequested = (view) => queue.includes(view);
