@@ -79,7 +79,7 @@ function createRenderer(canvas, options, createSurface) {
   // The programs the options ask for, looked up (and compiled) only when a
   // frame or `ready` needs them: a burst of set() calls costs no compiles.
   let current = null;
-  const program = () => (current ??= planFor());
+  const program = () => (current && !current.evicted() ? current : (current = planFor()));
   let loop = null;
   let disposed = false;
 

@@ -8,7 +8,7 @@ import { raysVertexSource } from './shaderSource.js';
 
 /**
  * { path, reason, entries, geometry?, sky?, shade?, rays?, turned?(), single?,
- * bakedDisk, bakedGalaxy } for `scene` on a context offering `capabilities`
+ * evicted(), bakedDisk, bakedGalaxy } for `scene` on a context offering `capabilities`
  * (split.js); `entryFor(defines, vertex?)` gives the cached program entry.
  */
 export function planScene(scene, capabilities, entryFor) {
@@ -22,15 +22,22 @@ export function planScene(scene, capabilities, entryFor) {
     const rays = entryFor(defines.rays, raysVertexSource(defines.rays.header));
     plan = { path: 'split', reason, geometry, sky, shade, rays, entries: [geometry, sky, shade, rays] };
     let turned = null;
-    plan.turned = () => (turned ??= {
-      sky: entryFor(defines.skyTurned),
-      shade: entryFor(defines.shadeTurned),
-      rays: entryFor(defines.raysTurned, raysVertexSource(defines.raysTurned.header)),
-    });
+    plan.turned = () => {
+      if (!turned || [turned.sky, turned.shade, turned.rays].some((entry) => entry.evicted)) {
+        turned = {
+          sky: entryFor(defines.skyTurned),
+          shade: entryFor(defines.shadeTurned),
+          rays: entryFor(defines.raysTurned, raysVertexSource(defines.raysTurned.header)),
+        };
+      }
+      return turned;
+    };
   } else {
     const single = entryFor(sceneDefines(scene, capabilities.floatTargets));
     plan = { path: 'single', reason, single, entries: [single] };
   }
+  // A program the cache deleted (program.js) cannot be drawn with: the renderer plans again.
+  plan.evicted = () => plan.entries.some((entry) => entry.evicted);
   // Which baked textures the plan's programs read, said once rather than looked up every frame.
   plan.bakedDisk = (plan.shade ?? plan.single).header.includes('#define DISK_TEXTURE_BAKED');
   plan.mipmappedDisk = plan.bakedDisk && (plan.shade ?? plan.single).header.includes('#define DISK_TEXTURE_MIPMAPPED');

@@ -74,7 +74,11 @@ export function startProgram(gl, vertexSource, fragmentSource, parallel) {
  */
 export const PROGRAM_CACHE_SIZE = 12;
 
-/** A bounded map of compiled programs; the least recently used is deleted beyond `capacity`. */
+/**
+ * A bounded map of compiled programs; the least recently used is deleted
+ * beyond `capacity`, its entry marked `evicted` (on the page's shared context
+ * another view may still hold it in its plan).
+ */
 export function createProgramCache(gl, capacity = PROGRAM_CACHE_SIZE) {
   const entries = new Map();
   return {
@@ -92,6 +96,7 @@ export function createProgramCache(gl, capacity = PROGRAM_CACHE_SIZE) {
       while (entries.size > capacity) {
         const [oldKey, old] = entries.entries().next().value;
         entries.delete(oldKey);
+        old.evicted = true; // a plan that holds it makes itself again (plan.js)
         if (old.program) gl.deleteProgram(old.program);
       }
     },
@@ -99,7 +104,10 @@ export function createProgramCache(gl, capacity = PROGRAM_CACHE_SIZE) {
       return entries.size;
     },
     clear() {
-      for (const entry of entries.values()) if (entry.program) gl.deleteProgram(entry.program);
+      for (const entry of entries.values()) {
+        entry.evicted = true;
+        if (entry.program) gl.deleteProgram(entry.program);
+      }
       entries.clear();
     },
   };
