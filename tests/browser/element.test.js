@@ -320,11 +320,14 @@ describe('<black-hole-view> interaction', () => {
       await frames(8);
       const playing = view.playing;
       const camera = view.renderer.options.camera;
+      // The program the playing camera asks for: the frame that draws it waits its turn on the page's one
+      // context (behind the other views' bands), so no frame need have started within these eight frames.
+      const programKey = view.renderer.programKey;
       const radial = camera.position.reduce((sum, c, i) => sum + c * camera.velocity[i], 0);
       view.pause();
       const paused = { ...view.view };
       await frames(4);
-      return { before, playing, moved: { ...view.view }, paused, radial, speed: Math.hypot(...camera.velocity), sources: window.cameraEvents.orbiter.map((e) => e.source), programKey: view.renderer.stats.programKey };
+      return { before, playing, moved: { ...view.view }, paused, radial, speed: Math.hypot(...camera.velocity), sources: window.cameraEvents.orbiter.map((e) => e.source), programKey };
     });
     expect(orbit.playing).toBe(true);
     expect(orbit.paused.distance).toBeCloseTo(10, 9);
