@@ -102,7 +102,7 @@ describe(`the packed package, installed as ${pkg.name}`, () => {
     expect(installed.version).toBe(pkg.version);
   });
 
-  it('imports by name from a page built with Vite and renders: shadow in the middle, disk lit, the element ready', async () => {
+  it('imports by name from a page built with Vite and renders: shadow in the middle, disk lit, the element ready; a wheel and a finger over a view scroll the page', async () => {
     fs.writeFileSync(path.join(app, 'index.html'), PAGE);
     fs.writeFileSync(path.join(app, 'main.js'), MAIN);
     await build({ root: app, configFile: false, logLevel: 'warn', build: { outDir: 'dist', emptyOutDir: true } });
@@ -127,6 +127,16 @@ describe(`the packed package, installed as ${pkg.name}`, () => {
       await page.mouse.move(160, 90);
       await page.mouse.wheel({ deltaY: 400 });
       await page.waitForFunction(() => window.scrollY > 0);
+      // And a finger's vertical swipe over a view (real touch events; the page reloads as a touch screen).
+      await page.setViewport({ width: 800, height: 600, isMobile: true, hasTouch: true });
+      await page.waitForFunction('window.harnessReady === true');
+      await page.evaluate(() => window.scrollTo(0, 0));
+      const azimuth = await page.evaluate(() => document.getElementById('view').azimuth);
+      const finger = await page.touchscreen.touchStart(160, 120);
+      for (let k = 1; k <= 10; k++) await finger.move(160, 120 - 10 * k);
+      await finger.end();
+      await page.waitForFunction(() => window.scrollY > 40);
+      expect(await page.evaluate(() => document.getElementById('view').azimuth)).toBe(azimuth); // it scrolled, and did not orbit
       expect(result.presets).toEqual(['seed', 'draft', 'default', 'high', 'reference']);
       expect(result.fragmentLines).toBeGreaterThan(200);
       expect(problems).toEqual([]);
