@@ -45,7 +45,7 @@ const float FOOTPRINT_SWEEP = 1.5707963;  // rad
 bool neighbourDirection(ivec2 texel, float word, out vec3 d) {
   d = vec3(0.0);
   if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, ivec2(uResolution)))) return false;
-  vec4 g = texelFetch(uGeometry0, texel, 0);
+  vec4 g = geometry0At(texel);
   if (floor(g.w) != floor(word) || abs(fract(g.w) - fract(word)) * SWEEP_RANGE > FOOTPRINT_SWEEP) return false;
   d = turnAbout(octDecode(g.xy));
   return true;
@@ -77,9 +77,9 @@ Footprint skyFootprint(ivec2 texel, vec3 d, float word) {
 bool neighbourCrossing(ivec2 texel, float word, int i, out vec2 xz) {
   xz = vec2(0.0);
   if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, ivec2(uResolution)))) return false;
-  float other = texelFetch(uGeometry0, texel, 0).w;
+  float other = geometry0At(texel).w;
   if (floor(other) != floor(word) || abs(fract(other) - fract(word)) * SWEEP_RANGE > FOOTPRINT_SWEEP) return false;
-  vec4 c = i == 0 ? texelFetch(uGeometry1, texel, 0) : i == 1 ? texelFetch(uGeometry2, texel, 0) : texelFetch(uGeometry3, texel, 0);
+  vec4 c = crossingAt(texel, i);
   xz = turnAbout(vec3(c.x, 0.0, c.y)).xz;
   return true;
 }

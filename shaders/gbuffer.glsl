@@ -63,9 +63,99 @@ uniform highp sampler2D uGeometry3;
 uniform mediump sampler2D uSkyLight;  // the sky pass's target
 #endif
 
+// Stored crossing i of stored texel `texel`.
+vec4 crossingTexel(ivec2 texel, int i) {
+  if (i == 0) return texelFetch(uGeometry1, texel, 0);
+  if (i == 1) return texelFetch(uGeometry2, texel, 0);
+  return texelFetch(uGeometry3, texel, 0);
+}
+
+#ifdef GEOMETRY_SCALED
+// The targets at a reduced internal scale (a memory budget: src/gl/page/memoryBudget.js),
+// uGeometryScale = their size / the picture's. A picture pixel reads the 2×2 stored rays
+// about it, interpolated bilinearly where all four share one fate, crossing count and image
+// (sweeps within SCALED_SWEEP); anywhere else it is an edge of the lens map (the shadow's rim,
+// the disk's edges, the photon ring's images), which the rays pass marches at full resolution:
+// those stay sharp, and only smooth parts of the image are interpolated.
+const float SCALED_SWEEP = 0.25;  // rad
+
+// The stored texel at the corner (i, j) of the 2×2 about picture pixel `texel`, and its place
+// between them, f; within half a stored texel of the picture's border the 2×2 is the border's
+// and f lies outside [0, 1]: extrapolated, so that no border pixel takes its neighbour's ray.
+ivec2 scaledCorner(ivec2 texel, int i, int j, out vec2 f) {
+  ivec2 size = textureSize(uGeometry0, 0);
+  vec2 q = (vec2(texel) + 0.5) * uGeometryScale - 0.5;
+  vec2 base = clamp(floor(q), vec2(0.0), vec2(max(size - 2, ivec2(0))));
+  f = q - base;
+  return min(ivec2(base) + ivec2(i, j), size - 1);
+}
+
+vec4 geometryCorner(ivec2 texel, int corner, out vec2 f) {
+  return texelFetch(uGeometry0, scaledCorner(texel, corner % 2, corner / 2, f), 0);
+}
+
+// Whether the 2×2 stored rays about `texel` belong to more than one fate, crossing count or image.
+bool scaledEdge(ivec2 texel) {
+  vec2 f;
+  float w0 = geometryCorner(texel, 0, f).w;
+  for (int c = 1; c < 4; c++) {
+    float w = geometryCorner(texel, c, f).w;
+    if (floor(w) != floor(w0) || abs(fract(w) - fract(w0)) * SWEEP_RANGE > SCALED_SWEEP) return true;
+  }
+  return false;
+}
+
+vec4 bilinearWeights(vec2 f) {
+  return vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
+}
+
+// Stored texel 0 at picture pixel `texel`: (the direction at infinity, octahedral; 0; the code
+// word), interpolated, or at an edge the nearest stored ray's.
+vec4 geometry0At(ivec2 texel) {
+  vec2 f;
+  vec4 g[4];
+  for (int c = 0; c < 4; c++) g[c] = geometryCorner(texel, c, f);
+  if (scaledEdge(texel)) return g[(f.x < 0.5 ? 0 : 1) + (f.y < 0.5 ? 0 : 2)];
+  vec4 w = bilinearWeights(f);
+  vec3 d = w.x * octDecode(g[0].xy) + w.y * octDecode(g[1].xy) + w.z * octDecode(g[2].xy) + w.w * octDecode(g[3].xy);
+  float sweep = dot(w, fract(vec4(g[0].w, g[1].w, g[2].w, g[3].w)));
+  // A ray that did not escape stores (0, 0): octDecode's +z, which interpolates and encodes back to (0, 0).
+  return vec4(octEncode(normalize(d)), 0.0, floor(g[0].w) + sweep);
+}
+
+// Crossing i at picture pixel `texel`: its point and its direction interpolated, or at an edge the nearest's.
+vec4 crossingAt(ivec2 texel, int i) {
+  vec2 f;
+  vec4 c[4];
+  for (int k = 0; k < 4; k++) c[k] = crossingTexel(scaledCorner(texel, k % 2, k / 2, f), i);
+  if (scaledEdge(texel)) return c[(f.x < 0.5 ? 0 : 1) + (f.y < 0.5 ? 0 : 2)];
+  vec4 w = bilinearWeights(f);
+  vec2 point = w.x * c[0].xy + w.y * c[1].xy + w.z * c[2].xy + w.w * c[3].xy;
+  vec3 n = w.x * octDecode(c[0].zw) + w.y * octDecode(c[1].zw) + w.z * octDecode(c[2].zw) + w.w * octDecode(c[3].zw);
+  return vec4(point, octEncode(normalize(n)));
+}
+
+float geometryWord(ivec2 texel) {
+  return geometry0At(clamp(texel, ivec2(0), ivec2(uResolution) - 1)).w;
+}
+#else
+// At full scale a picture pixel's stored ray is its own.
+vec4 geometry0At(ivec2 texel) {
+  return texelFetch(uGeometry0, texel, 0);
+}
+
+vec4 crossingAt(ivec2 texel, int i) {
+  return crossingTexel(texel, i);
+}
+
+bool scaledEdge(ivec2 texel) {
+  return false;
+}
+
 float geometryWord(ivec2 texel) {
   return texelFetch(uGeometry0, clamp(texel, ivec2(0), ivec2(uResolution) - 1), 0).w;
 }
+#endif
 
 int geometryCode(ivec2 texel) {
   return int(geometryWord(texel));
@@ -85,6 +175,7 @@ bool differs(float word, ivec2 texel) {
 #endif
 
 bool needsRays(ivec2 texel) {
+  if (scaledEdge(texel)) return true;
   float word = geometryWord(texel);
   if (int(word) / 4 > GBUFFER_CROSSINGS) return true;
 #ifdef ANTIALIAS

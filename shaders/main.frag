@@ -69,7 +69,9 @@ layout(location = 2) out vec4 geometry2;
 layout(location = 3) out vec4 geometry3;
 
 void main() {
-  March m = tracePixel(vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y));
+  // At a reduced internal scale each stored ray is the one through its texel's centre in the picture.
+  vec2 at = gl_FragCoord.xy / uGeometryScale;
+  March m = tracePixel(vec2(at.x, uResolution.y - at.y));
   int fate = brokenMarch(m) ? FATE_BROKEN : m.fate;
   // The direction at infinity at float32 (≤ 1e-6 rad): the sky pass finds each pixel's footprint from its neighbours'.
   geometry0 = vec4(m.fate == FATE_ESCAPED && fate != FATE_BROKEN ? octEncode(normalize(m.direction)) : vec2(0.0), 0.0, geometryWord(fate));
@@ -83,7 +85,7 @@ out vec4 skyLight;
 
 void main() {
   ivec2 texel = ivec2(gl_FragCoord.xy);
-  vec4 g0 = texelFetch(uGeometry0, texel, 0);
+  vec4 g0 = geometry0At(texel);
   skyLight = vec4(0.0, 0.0, 0.0, 1.0);
   if (int(g0.w) % 4 != FATE_ESCAPED) return;
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
@@ -110,14 +112,14 @@ out vec4 fragColor;
 
 // The footprint the pixel's rays take: its own where it escaped (from its neighbours), else the camera's pixel.
 Footprint raysFootprint(ivec2 texel, vec3 d) {
-  vec4 g0 = texelFetch(uGeometry0, texel, 0);
+  vec4 g0 = geometry0At(texel);
   if (int(g0.w) % 4 != FATE_ESCAPED) return roundFootprint(d);
   vec3 stored = turnAbout(octDecode(g0.xy));
   return skyFootprint(texel, stored, g0.w);
 }
 
 vec3 centreColor(ivec2 texel, vec2 pixel) {
-  if (geometryCode(texel) / 4 <= GBUFFER_CROSSINGS) return shadeCentre(texel, pixel);
+  if (geometryCode(texel) / 4 <= GBUFFER_CROSSINGS && !scaledEdge(texel)) return shadeCentre(texel, pixel);
   March m = tracePixel(pixel);
   return linearColor(m, brokenMarch(m), raysFootprint(texel, normalize(m.direction)), pixelSolidAngle(pixel));
 }

@@ -11,17 +11,11 @@
 
 #if defined(PASS_SHADE) || defined(PASS_RAYS)
 
-vec4 crossingAt(ivec2 texel, int i) {
-  if (i == 0) return texelFetch(uGeometry1, texel, 0);
-  if (i == 1) return texelFetch(uGeometry2, texel, 0);
-  return texelFetch(uGeometry3, texel, 0);
-}
-
 // The colour of one pixel's centre ray, in linear light, from its stored
 // crossings. A ray with more crossings than the targets hold comes out
 // unfinished here: the rays pass (rays.vert) redoes it.
 vec3 shadeCentre(ivec2 texel, vec2 pixel) {
-  vec4 g0 = texelFetch(uGeometry0, texel, 0);
+  vec4 g0 = geometry0At(texel);
   int code = int(g0.w);
   int fate = code % 4;
   int crossings = code / 4;

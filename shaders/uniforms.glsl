@@ -15,6 +15,9 @@ uniform float uDiskHalfThickness;
 uniform float uDiskTemperature;  // K at the inner edge
 uniform vec2 uShearTime;         // two shear clocks (rs/c), wrapped on the CPU in double precision
 uniform vec2 uShearWeight;       // their cross-fade weights
+#if defined(PASS_GEOMETRY) || defined(GEOMETRY_SCALED)
+uniform vec2 uGeometryScale;     // the geometry targets' size / the picture's: 1, or less under a memory budget (gbuffer.glsl)
+#endif
 #ifdef GEOMETRY_TURNED
 uniform vec2 uGeometryTurn;      // (cos Δ, sin Δ): the stored geometry turned about +y for this camera (turn.glsl)
 #endif

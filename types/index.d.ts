@@ -44,6 +44,8 @@ export interface BlackHoleOptions {
   antialias?: boolean;
   /** ms: advance() and start() cut a frame into slices of about this much GPU work; null: whole frames. */
   frameBudget?: number | null;
+  /** MiB of GPU memory this renderer may hold (its targets and textures), default 256; above it the geometry pass marches at a reduced internal scale. */
+  memoryBudget?: number | null;
   /** The sky behind the hole: which stars, which Milky Way, and how the catalogue sits on the renderer's axes. */
   sky?: Partial<SkyOptions>;
 }
@@ -84,6 +86,7 @@ export interface ResolvedOptions {
   passes: Passes;
   antialias: boolean;
   frameBudget: number | null;
+  memoryBudget: number | null;
   sky: Readonly<SkyOptions>;
 }
 
@@ -116,6 +119,10 @@ export interface RendererStats {
    * textures); the canvas's drawing buffer and the programs are not counted.
    */
   bytesHeld: number;
+  /** Under <black-hole-view>: the bytes of the baked textures the page's views share (counted once for the page); 0 on a canvas of its own. */
+  sharedBytes: number;
+  /** The geometry pass's internal scale: 1, or less where the memory budget asks (the picture is upsampled edge-aware; edges are marched at full scale). */
+  internalScale: number;
   /** Geometry, sky, shading and rays passes completed so far (the rays pass is skipped where no pixel needs rays). */
   geometryPasses: number;
   skyPasses: number;
@@ -187,6 +194,12 @@ export class ShaderCompileError extends Error {
 }
 
 export const DEFAULT_OPTIONS: Readonly<ResolvedOptions>;
+/** The page's memory budget when nothing sets one, MiB. */
+export const DEFAULT_MEMORY_BUDGET: number;
+/** Page-wide settings for every <black-hole-view>: `memoryBudget` in MiB. Returns the settings in force. */
+export function configure(settings?: { memoryBudget?: number }): { memoryBudget: number };
+/** What the page's views hold on the GPU now: the budget (MiB), the bytes held in all, and of them the textures every view shares. */
+export function memoryUsage(): { budget: number; bytes: number; shared: number };
 export const EFFECT_NAMES: readonly EffectName[];
 export const EFFECT_DEFAULTS: Readonly<Effects>;
 export const OUTPUTS: readonly Output[];
@@ -240,6 +253,8 @@ export interface BlackHoleViewElement extends HTMLElement {
   pixelRatio: number | null;
   /** ms of GPU work per submission (frames that cost more are sliced); 0: whole frames. */
   frameBudget: number;
+  /** MiB that every view of the page may hold together, from the first view that gives it unless configure() set it. */
+  memoryBudget: number | null;
   /** Extra rays at the image's edges. */
   antialias: boolean;
   /** 'catalog' | 'procedural', or (by property only) a list of stars of your own. */

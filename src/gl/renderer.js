@@ -21,6 +21,7 @@ import { createSkyState } from './frame/skyState.js';
 import { createStats, describeFrame } from './frame/stats.js';
 import { createCanvasSurface } from './surface/canvasSurface.js';
 import { createViewSurface } from './surface/viewSurface.js';
+import { createHolding } from './frame/holding.js';
 
 export { WebGLUnavailableError } from './surface/contextAttributes.js';
 
@@ -42,7 +43,7 @@ function createRenderer(canvas, options, createSurface) {
   checkCanvas(canvas);
   let scene = resolveScene(options); // bad options throw before a context is taken
   let opts = scene.options;
-  const surface = createSurface(canvas);
+  const surface = createSurface(canvas, opts);
   const { gl } = surface;
 
   const stats = createStats();
@@ -51,14 +52,24 @@ function createRenderer(canvas, options, createSurface) {
   let cache;
   let timer;
   let drawer;
+  let textures;
+  let budget;
   let version = 0; // set() calls so far: a sliced frame shown after one is already out of date
   function createResources() {
     timer = createGpuTimer(gl);
     let flight;
-    ({ cache, parallel, flight } = surface.resources());
-    drawer = createFrameDrawer(gl, stats, { output: surface.output, flight });
+    ({ cache, parallel, flight, textures, budget } = surface.resources());
+    drawer = createFrameDrawer(gl, stats, { output: surface.output, flight, textures, unseen: surface.unseenOutput });
   }
   createResources();
+
+  // Its targets under the context's memory budget, and the geometry pass's internal scale (frame/holding.js).
+  const holding = createHolding(canvas, surface, stats, budget, { drawer: () => drawer, textures: () => textures, plan: () => current, options: () => opts });
+  const heldBytes = holding.heldBytes;
+  /** The internal scale the budget allows now; the plan follows it (its programs read the targets so). */
+  function budgetScale() {
+    if (holding.update()) current = null;
+  }
 
   // A lost context (GPU reset, too many contexts) keeps its options: render()
   // draws nothing until the browser restores it, then everything is rebuilt.
@@ -79,7 +90,7 @@ function createRenderer(canvas, options, createSurface) {
   // The programs the options ask for, looked up (and compiled) only when a
   // frame or `ready` needs them: a burst of set() calls costs no compiles.
   let current = null;
-  const program = () => (current && !current.evicted() ? current : (current = planFor()));
+  const program = () => (current && !current.evicted() ? current : (current = planFor(holding.scale < 1)));
   let loop = null;
   let disposed = false;
 
@@ -91,8 +102,8 @@ function createRenderer(canvas, options, createSurface) {
   });
 
   /** The passes of a frame of the current scene (program/plan.js), and `ready` for all of them and the sky's catalogue. */
-  function planFor() {
-    const plan = planScene(scene, drawer.capabilities, entryFor);
+  function planFor(scaled) {
+    const plan = planScene(scene, drawer.capabilities, entryFor, scaled);
     plan.ready = Promise.all([...plan.entries.map((entry) => entry.ready), sky.ready(scene)]).then(() => renderer);
     plan.ready.catch(() => {});
     return plan;
@@ -122,6 +133,8 @@ function createRenderer(canvas, options, createSurface) {
 
   /** The compiled plan, or false while compiling; throws a program's error. */
   function readyPlan() {
+    resize();
+    budgetScale();
     const plan = program();
     if (!plan.entries.every((entry) => entry.poll())) return false; // still compiling: the previous frame stays on screen
     for (const entry of plan.entries) if (entry.error) throw entry.error;
@@ -130,17 +143,24 @@ function createRenderer(canvas, options, createSurface) {
 
   /** The frame the current options ask for, its textures baked and its geometry checked (frame.js). */
   function prepareFrame(plan) {
-    resize();
     const { width, height } = canvas;
     const { camera } = opts;
     const disk = scene.diskShape;
-    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity }, sky.input(scene));
+    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity }, sky.input(scene), plan.scaled ? holding.scale : 1);
     describeFrame(stats, frame, scene, currentDefines().key);
+    stats.bytesHeld = heldBytes(); // its targets are made now, before the frame is shown
+    stats.internalScale = plan.scaled ? holding.scale : 1;
+    // The textures this frame baked count towards the budget too: a scale they change is the next frame's.
+    budgetScale();
     return frame;
   }
 
   /** A frame is on the canvas. */
-  const shownStats = (slicesShown) => Object.assign(stats, { frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown, bytesHeld: drawer.bytes + surface.bytes });
+  const shownStats = (slicesShown) => Object.assign(stats, {
+    frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown,
+    bytesHeld: heldBytes(),
+    sharedBytes: surface.ownsPrograms ? 0 : textures.bytes,
+  });
 
   /** A whole frame now, straight to the canvas. */
   function render() {
@@ -202,6 +222,7 @@ function createRenderer(canvas, options, createSurface) {
   const renderer = {
     get ready() {
       if (disposed) return Promise.reject(new Error('createBlackHole: disposed'));
+      budgetScale(); // at the canvas's present size
       return program().ready;
     },
     get options() {
@@ -215,6 +236,7 @@ function createRenderer(canvas, options, createSurface) {
       const resolved = resolveScene(partial, opts); // throws before anything changes
       scene = resolved;
       opts = resolved.options;
+      surface.setBudget(opts.memoryBudget);
       current = null;
       version += 1;
       return renderer;
@@ -279,10 +301,12 @@ function createRenderer(canvas, options, createSurface) {
       canvas.removeEventListener('webglcontextrestored', onRestored);
       timer.dispose();
       drawer.dispose();
+      holding.dispose();
       surface.dispose(); // a canvas of its own: its programs too
       current = null;
     },
   };
+  budgetScale();
   program(); // start compiling the first program now
   return renderer;
 }

@@ -81,6 +81,7 @@ export const DEFAULT_OPTIONS = Object.freeze({
   passes: 'auto',
   antialias: false,
   frameBudget: null,
+  memoryBudget: null,
   sky: SKY_DEFAULTS,
 });
 
@@ -110,6 +111,12 @@ function checkNumber(value, name, { min = -Infinity, max = Infinity, open = fals
     const [lo, hi] = open ? ['(', ')'] : ['[', ']'];
     throw new RangeError(`${name}: must lie in ${lo}${min}, ${max}${hi}, got ${value}`);
   }
+}
+
+/** A memory budget in MiB (src/gl/page/memoryBudget.js): a number in (0, 2²⁰). */
+export function checkMemoryBudget(value, name = 'memoryBudget') {
+  checkNumber(value, name, { min: 0, max: 2 ** 20, open: true });
+  return value;
 }
 
 /** Defaults ← current ← partial, one level deep for the nested groups. */
@@ -214,6 +221,7 @@ export function validateOptions(options) {
   if (typeof options.antialias !== 'boolean') throw new TypeError(`antialias: expected true or false, got ${String(options.antialias)}`);
   if (options.frameBudget !== null) checkNumber(options.frameBudget, 'frameBudget', { min: 0, max: 10000, open: true });
   if (options.pixelRatio !== null) checkNumber(options.pixelRatio, 'pixelRatio', { min: 0, max: 16, open: true });
+  if (options.memoryBudget !== null) checkMemoryBudget(options.memoryBudget);
   if (camera.velocity !== undefined && camera.velocity !== null && camera.motion !== undefined) {
     throw new RangeError('camera: give camera.velocity or camera.motion, not both');
   }

@@ -2,8 +2,11 @@
 // --strict, and each `@ts-expect-error` line must be an error, or tsc fails.
 
 import {
+  configure,
   createBlackHole,
+  DEFAULT_MEMORY_BUDGET,
   defineBlackHoleView,
+  memoryUsage,
   EFFECT_NAMES,
   PRESET_NAMES,
   ShaderCompileError,
@@ -34,6 +37,13 @@ const fps: number = 1000 / hole.stats.frameMs;
 // The split frame, its textures, antialiasing and the frame budget.
 hole.set({ passes: 'auto', textures: 'baked', antialias: true, frameBudget: 30 });
 hole.set({ textures: 'filtered' });
+// A memory budget: the renderer's own, and the page's for every view.
+hole.set({ memoryBudget: 128 });
+const scale: number = hole.stats.internalScale + hole.stats.sharedBytes;
+const inForce: number = configure({ memoryBudget: DEFAULT_MEMORY_BUDGET / 2 }).memoryBudget;
+const held: number = memoryUsage().bytes;
+// @ts-expect-error: the budget is a number of MiB
+configure({ memoryBudget: '64' });
 const step: { presented: boolean; pending: boolean } = hole.advance(16);
 const path: 'split' | 'single' | '' = hole.stats.path;
 const pixels: Uint8Array = hole.readPixels().data;

@@ -79,7 +79,7 @@ describe('the element’s attribute table', () => {
 
   it('names every property in camelCase and observes every renderer attribute', () => {
     for (const a of ATTRIBUTE_TABLE) expect(a.property).toBe(a.attribute.replace(/-([a-z])/g, (_, c) => c.toUpperCase()));
-    expect(VIEW_ATTRIBUTES).toEqual(['distance', 'inclination', 'azimuth', 'fov', 'quality', 'motion', 'camera-model', 'spin', 'effects', 'exposure', 'time', 'disk-outer', 'output', 'pixel-ratio', 'frame-budget', 'antialias', 'sky-stars', 'sky-galaxy', 'sky-orientation']);
+    expect(VIEW_ATTRIBUTES).toEqual(['distance', 'inclination', 'azimuth', 'fov', 'quality', 'motion', 'camera-model', 'spin', 'effects', 'exposure', 'time', 'disk-outer', 'output', 'pixel-ratio', 'frame-budget', 'memory-budget', 'antialias', 'sky-stars', 'sky-galaxy', 'sky-orientation']);
     expect(() => parseAttributes({ getAttribute: (n) => (n === 'controls' ? 'lazy' : null), hasAttribute: (n) => n === 'controls' })).toThrow(/controls="lazy"/);
   });
 

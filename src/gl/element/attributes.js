@@ -42,6 +42,7 @@ export const ATTRIBUTE_TABLE = Object.freeze([
   { attribute: 'output', property: 'output', type: 'string', default: DEFAULT_OPTIONS.output, values: OUTPUTS, description: 'What the pixels show: the picture, or each ray’s fate or direction (for tests).' },
   { attribute: 'pixel-ratio', property: 'pixelRatio', type: 'number', default: null, description: 'Drawing-buffer pixels per CSS pixel; unset: the device’s.' },
   { attribute: 'frame-budget', property: 'frameBudget', type: 'number', default: DEFAULT_FRAME_BUDGET_MS, description: 'Milliseconds of GPU work per submission: a frame that costs more is drawn in slices across animation frames (the page keeps scrolling meanwhile) and shown when complete; 0: whole frames.' },
+  { attribute: 'memory-budget', property: 'memoryBudget', type: 'number', default: null, description: 'MiB of GPU memory that every view of the page may hold together (default 256), read from the first view that gives it unless the page called configure({ memoryBudget }); above it the views out of sight give their targets back and those in sight march their rays at a reduced internal scale.' },
   { attribute: 'antialias', property: 'antialias', type: 'boolean', default: false, description: 'Extra rays at the image’s edges (the shadow’s rim, the disk’s edges, the photon ring’s thin images).' },
   { attribute: 'sky-stars', property: 'skyStars', type: 'string', default: SKY_DEFAULTS.stars, values: SKY_STARS, byProperty: 'Array<{ direction: [number, number, number], magnitude: number, temperature: number }>', description: 'The stars: the Hipparcos catalogue (to magnitude 8, loaded beside the renderer), the procedural field, or (by property) a list of your own, in the renderer’s axes.' },
   { attribute: 'sky-galaxy', property: 'skyGalaxy', type: 'string', default: SKY_DEFAULTS.galaxy, values: SKY_GALAXIES, description: 'The Milky Way: the catalogue’s (d3-celestial’s contours) or the procedural band.' },
@@ -137,6 +138,7 @@ export function parseAttributes(element) {
     effects: value('effects'),
     pixelRatio: value('pixel-ratio'),
     frameBudget: value('frame-budget'),
+    memoryBudget: value('memory-budget'),
     antialias: value('antialias'),
     sky: { stars: element.byProperty?.skyStars ?? value('sky-stars'), galaxy: value('sky-galaxy'), orientation: element.byProperty?.skyOrientation ?? value('sky-orientation') },
   };

@@ -6,10 +6,7 @@
 // after a lost context.
 
 import { createBufferInfoFromArrays, setUniforms } from 'twgl.js';
-import { createDiskTexture } from '../textures/diskTexture.js';
-import { createGalaxyTexture } from '../textures/galaxyTexture.js';
-import { createSkyTextures } from '../textures/skyTextures.js';
-import { createGeometryTargets, splitCapabilities } from './split.js';
+import { createGeometryTargets, geometrySize, splitCapabilities } from './split.js';
 import { createSliceScheduler } from './slices.js';
 import { createFrameTarget, createRaysQuery } from './targets.js';
 import { NO_TURN, axialTurn } from '../../physics/symmetry.js';
@@ -20,10 +17,13 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * `stats`: the renderer's stats, whose pass counters this advances;
  * `output(width, height)`: the framebuffer a frame's picture goes to (null:
  * the canvas; a view on the page's context has its own: src/gl/surface/);
- * `flight`: the context's band in flight when views share it (slices.js).
- * Returns { capabilities, prepare, drawWhole, advance, abandon, dispose }.
+ * `flight`: the context's band in flight when views share it (slices.js);
+ * `textures`: the context's baked textures when views share them
+ * (bakedTextures.js); `unseen`: whether the output is unseen until presented
+ * (a view's own picture), so that a sliced frame's bands can go straight there.
+ * Returns { capabilities, prepare, drawWhole, advance, abandon, release, dispose }.
  */
-export function createFrameDrawer(gl, stats, { output = () => null, flight = null } = {}) {
+export function createFrameDrawer(gl, stats, { output = () => null, flight = null, textures, unseen = false }) {
   const bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
   const vertexArray = gl.createVertexArray();
   gl.bindVertexArray(vertexArray);
@@ -38,9 +38,8 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     gl.bindVertexArray(null);
   };
   const capabilities = splitCapabilities(gl);
-  const diskNoise = createDiskTexture(gl, drawTriangle);
-  const galaxyDust = createGalaxyTexture(gl, drawTriangle);
-  const skyTextures = createSkyTextures(gl);
+  const baked = textures;
+  const owner = {}; // this drawer, as the baked textures know it
   const geometryTargets = createGeometryTargets(gl);
   const frameTarget = createFrameTarget(gl); // where a sliced frame is drawn before it is shown
   const slices = createSliceScheduler(gl, flight);
@@ -55,7 +54,8 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
   /**
    * Everything a frame's passes read, fixed when it starts: { plan, uniforms,
    * geometry (its key, or null if the targets hold it), camera, kind, width,
-   * height }. `geometryInputs`: what, besides the program, the size and the
+   * height, geometryWidth, geometryHeight }. `scale`: the geometry pass's internal scale (a memory
+   * budget's: the plan's programs read stored rays at that scale). `geometryInputs`: what, besides the program, the size and the
    * camera, the geometry depends on; `camera` ({ position, basis, velocity }):
    * a camera that is the stored one turned about the spin axis keeps the
    * geometry, read turned (symmetry.js), its sky pass run again for each new
@@ -63,24 +63,28 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
    * 'march' (every ray marched), 'rotated' (the stored rays turned) or 'reshade'.
    * `sky`: { sky (the scene's, resolved), stars (its list), catalog (or null) }.
    */
-  function prepare(plan, uniforms, width, height, disk, geometryInputs, camera, sky) {
-    Object.assign(uniforms, skyTextures.uniforms(sky.sky, sky.stars, sky.catalog));
+  function prepare(plan, uniforms, width, height, disk, geometryInputs, camera, sky, scale = 1) {
+    Object.assign(uniforms, baked.sky(owner, sky.sky, sky.stars, sky.catalog));
     if (plan.bakedDisk) {
-      const baked = diskNoise.update(disk, plan.mipmappedDisk);
-      uniforms.uDiskNoise = baked.texture;
-      uniforms.uDiskNoiseRange = baked.range;
+      const noise = baked.disk(owner, disk, plan.mipmappedDisk);
+      uniforms.uDiskNoise = noise.texture;
+      uniforms.uDiskNoiseRange = noise.range;
     }
-    if (plan.bakedGalaxy) uniforms.uGalaxyDust = galaxyDust.update();
-    if (plan.path !== 'split') return { plan, uniforms, geometry: null, camera, kind: 'march', entries: plan.entries, width, height };
-    if (geometryTargets.ensure(width, height)) geometryKey = null;
-    const key = JSON.stringify([plan.geometry.header, width, height, ...geometryInputs]);
+    if (plan.bakedGalaxy) uniforms.uGalaxyDust = baked.galaxy();
+    if (plan.path !== 'split') return { plan, uniforms, geometry: null, camera, kind: 'march', entries: plan.entries, width, height, geometryWidth: width, geometryHeight: height };
+    const [geometryWidth, geometryHeight] = geometrySize(width, height, scale);
+    if (geometryTargets.ensure(width, height, geometryWidth, geometryHeight)) geometryKey = null;
+    const key = JSON.stringify([plan.geometry.header, width, height, geometryWidth, geometryHeight, ...geometryInputs]);
     const { turn, programs } = keptTurn(key, plan, camera);
-    Object.assign(uniforms, geometryTargets.uniforms, { uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin] });
+    Object.assign(uniforms, geometryTargets.uniforms, {
+      uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin],
+      uGeometryScale: [geometryWidth / width, geometryHeight / height],
+    });
     const kind = turn === null ? 'march' : turn.angle === 0 ? 'reshade' : 'rotated';
     const { sky: skyEntry, shade, rays } = programs;
     // The sky's light is kept while the geometry, the sky and the turn stay.
     const frameSky = JSON.stringify([key, skyEntry.header, sky.sky.starsKey, sky.sky.galaxy, sky.sky.orientation, sky.catalog !== null, (turn ?? NO_TURN).angle]);
-    return { plan, uniforms, geometry: turn === null ? key : null, skyKey: frameSky, camera, kind, sky: skyEntry, shade, rays, entries: [...new Set([...plan.entries, skyEntry, shade, rays])], width, height };
+    return { plan, uniforms, geometry: turn === null ? key : null, skyKey: frameSky, camera, kind, sky: skyEntry, shade, rays, entries: [...new Set([...plan.entries, skyEntry, shade, rays])], width, height, geometryWidth, geometryHeight };
   }
 
   /**
@@ -117,9 +121,12 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     return [...(frame.geometry ? [['geometry', plan.geometry]] : []), ...sky, ...shading];
   }
 
+  /** [width, height] of a pass: the geometry's at the internal scale, every other at the picture's. */
+  const passSize = (frame, kind) => (kind === 'geometry' ? [frame.geometryWidth, frame.geometryHeight] : [frame.width, frame.height]);
+
   /** Draws rows [y0, y1) (counted from the bottom) of one pass; the picture goes to `target` (null: the canvas). */
   function drawPass(frame, kind, entry, y0, y1, target) {
-    const { width, height } = frame;
+    const [width, height] = passSize(frame, kind);
     gl.bindFramebuffer(gl.FRAMEBUFFER, kind === 'geometry' ? geometryTargets.framebuffer : kind === 'sky' ? geometryTargets.skyFramebuffer : target);
     gl.viewport(0, 0, width, height);
     const whole = y0 === 0 && y1 === height;
@@ -172,15 +179,23 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     get capabilities() {
       return capabilities;
     },
-    /** GPU memory held by what this draws with: the geometry and sky targets, the sliced frame's picture, the baked textures, the sky's. */
+    /** GPU memory this holds alone: the geometry and sky targets, the sliced frame's picture (the baked textures are the context's). */
     get bytes() {
-      return geometryTargets.bytes + frameTarget.bytes + diskNoise.bytes + galaxyDust.bytes + skyTextures.bytes;
+      return geometryTargets.bytes + frameTarget.bytes;
+    },
+    /** The targets given back (a memory budget asks): the next frame marches again. */
+    release() {
+      abandon();
+      geometryTargets.dispose();
+      frameTarget.dispose();
+      geometryKey = null;
+      skyKey = null;
     },
     prepare,
     /** Every pass of `frame`, whole, straight to the picture (a sliced frame under way is dropped). */
     drawWhole(frame) {
       const target = output(frame.width, frame.height);
-      for (const [kind, entry] of framePasses(frame)) drawPass(frame, kind, entry, 0, frame.height, target);
+      for (const [kind, entry] of framePasses(frame)) drawPass(frame, kind, entry, 0, passSize(frame, kind)[1], target);
     },
     abandon,
     /**
@@ -205,12 +220,12 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
         const frame = startFrame();
         if (!frame) return { presented: false, pending: true, work: 0 };
         const passes = framePasses(frame);
-        const pixels = frame.width * frame.height;
-        const costs = passes.map(([kind]) => slices.cost(kind, pixels));
+        const pixels = (kind) => passSize(frame, kind)[0] * passSize(frame, kind)[1];
+        const costs = passes.map(([kind]) => slices.cost(kind, pixels(kind)));
         if (costs.every((c) => c !== undefined) && costs.reduce((a, b) => a + b, 0) <= budgetMs) {
           const target = output(frame.width, frame.height);
-          for (const [kind, entry] of passes) drawPass(frame, kind, entry, 0, frame.height, target);
-          slices.submitted(passes.map(([kind]) => [kind, pixels]));
+          for (const [kind, entry] of passes) drawPass(frame, kind, entry, 0, passSize(frame, kind)[1], target);
+          slices.submitted(passes.map(([kind]) => [kind, pixels(kind)]));
           // frameMs: the learnt cost; this frame has not been waited for.
           const cost = costs.reduce((a, b) => a + b, 0);
           return { presented: true, pending: false, slices: 1, frameMs: cost, work: cost };
@@ -219,28 +234,30 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       }
       const p = pending;
       const [kind, entry] = p.passes[p.index];
-      const rows = slices.rows(kind, p.width, budgetMs, p.height - p.y, p.lastRows);
-      drawPass(p.frame, kind, entry, p.y, p.y + rows, frameTarget.ensure(p.width, p.height));
+      const [passWidth, passHeight] = passSize(p.frame, kind);
+      const rows = slices.rows(kind, passWidth, budgetMs, passHeight - p.y, p.lastRows);
+      drawPass(p.frame, kind, entry, p.y, p.y + rows, unseen ? output(p.width, p.height) : frameTarget.ensure(p.width, p.height));
       if (kind === 'geometry') p.wroteGeometry = true;
       if (kind === 'sky') p.wroteSky = true;
-      slices.submitted([[kind, rows * p.width]]);
-      const work = slices.cost(kind, rows * p.width) ?? budgetMs;
+      slices.submitted([[kind, rows * passWidth]]);
+      const work = slices.cost(kind, rows * passWidth) ?? budgetMs;
       p.count += 1;
       p.y += rows;
       p.lastRows = rows;
-      if (p.y < p.height) return { presented: false, pending: true, work };
+      if (p.y < passHeight) return { presented: false, pending: true, work };
       p.index += 1;
       p.y = 0;
       p.lastRows = 0;
       if (p.index < p.passes.length) return { presented: false, pending: true, work };
       // The last band is in: show the frame.
-      frameTarget.show(output(p.width, p.height));
+      if (!unseen) frameTarget.show(output(p.width, p.height));
       pending = null;
       // frameMs: from its first slice to the canvas; pending when options changed while it was drawn.
       return { presented: true, pending: p.version !== version, slices: p.count, frameMs: now() - p.started, work };
     },
     dispose() {
-      for (const part of [diskNoise, galaxyDust, skyTextures, geometryTargets, slices, raysQuery, frameTarget]) part.dispose();
+      for (const part of [geometryTargets, slices, raysQuery, frameTarget]) part.dispose();
+      baked.release(owner);
       gl.deleteBuffer(bufferInfo.attribs.position.buffer);
       gl.deleteVertexArray(vertexArray);
       gl.deleteVertexArray(pointsArray);

@@ -41,9 +41,11 @@ export function singlePassReason(scene, capabilities) {
 
 /**
  * The defines of the split's four programs: { geometry, sky, shade, rays },
- * each { header, key }, and three more, { skyTurned, shadeTurned, raysTurned },
+ * each { header, key }, three more, { skyTurned, shadeTurned, raysTurned },
  * that draw a camera turned about the spin axis from the stored rays (compiled
- * when a camera first turns).
+ * when a camera first turns), and variant({ turned, scaled }): the sky, shade
+ * and rays programs that read the stored rays turned, or stored at a reduced
+ * internal scale (a memory budget), or both.
  */
 export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
   const base = { quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, output: 'color', moving: scene.moving, rain: scene.rain, galaxy: scene.sky.galaxy, floatTargets: true };
@@ -52,14 +54,17 @@ export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
   const geometryEffects = only((name) => GEOMETRY_EFFECTS.includes(name));
   const skyEffects = only((name) => SKY_EFFECTS.includes(name) || (scene.moving && MOVING_SKY_EFFECTS.includes(name)));
   const textures = scene.options.textures;
+  const antialias = scene.options.antialias;
+  const variant = ({ turned = false, scaled = false } = {}) => ({
+    sky: buildDefines({ ...base, effects: skyEffects, textures, pass: 'sky', turned, scaled }),
+    shade: buildDefines({ ...base, effects, textures, pass: 'shade', turned, scaled }),
+    rays: buildDefines({ ...base, effects, textures, pass: 'rays', antialias, raysBlock, turned, scaled }),
+  });
   const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry' });
-  const sky = buildDefines({ ...base, effects: skyEffects, textures, pass: 'sky' });
-  const shade = buildDefines({ ...base, effects, textures, pass: 'shade' });
-  const rays = buildDefines({ ...base, effects, textures, pass: 'rays', antialias: scene.options.antialias, raysBlock });
-  const skyTurned = buildDefines({ ...base, effects: skyEffects, textures, pass: 'sky', turned: true });
-  const shadeTurned = buildDefines({ ...base, effects, textures, pass: 'shade', turned: true });
-  const raysTurned = buildDefines({ ...base, effects, textures, pass: 'rays', antialias: scene.options.antialias, raysBlock, turned: true });
-  return { geometry, sky, shade, rays, skyTurned, shadeTurned, raysTurned };
+  const { sky, shade, rays } = variant();
+  const turned = variant({ turned: true });
+  // variant is no program of its own: kept out of the entries a caller lists.
+  return Object.defineProperty({ geometry, sky, shade, rays, skyTurned: turned.sky, shadeTurned: turned.shade, raysTurned: turned.rays }, 'variant', { value: variant });
 }
 
 /** What the browser offers the split: { floatTargets, drawBuffers, raysBlock }. */
@@ -70,37 +75,54 @@ export function splitCapabilities(gl) {
   return { floatTargets, drawBuffers, raysBlock: maxPoint >= RAYS_BLOCK ? RAYS_BLOCK : 1 };
 }
 
-/** The geometry targets and the sky's, (re)allocated at the drawing buffer's size. */
+/** GPU memory a pixel of the geometry targets holds (four RGBA32F), and one of the sky's (RGBA16F, at the picture's size). */
+export const GEOMETRY_PIXEL_BYTES = 16 * GEOMETRY_TARGETS;
+export const SKY_PIXEL_BYTES = 8;
+
+/** [width, height] of the geometry targets for a width × height picture at internal scale `scale`. */
+export const geometrySize = (width, height, scale) =>
+  (scale === 1 ? [width, height] : [Math.max(1, Math.round(width * scale)), Math.max(1, Math.round(height * scale))]);
+
+/** GPU memory of the targets of a width × height picture at internal scale `scale`. */
+export function geometryTargetBytes(width, height, scale = 1) {
+  const [w, h] = geometrySize(width, height, scale);
+  return w * h * GEOMETRY_PIXEL_BYTES + width * height * SKY_PIXEL_BYTES;
+}
+
+/**
+ * The geometry targets (at the internal scale's size) and the sky's (at the
+ * picture's), (re)allocated when either size changes.
+ */
 export function createGeometryTargets(gl) {
   let framebuffer = null;
   let skyFramebuffer = null;
   let skyTexture = null;
   let textures = [];
-  let width = 0;
-  let height = 0;
+  let size = null; // [width, height, geometryWidth, geometryHeight]
+  const floatTarget = (format, w, h) => {
+    const texture = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, format, w, h);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    return texture;
+  };
   return {
-    /** Makes the targets width × height; returns true if they were (re)allocated (their content is then undefined). */
-    ensure(w, h) {
-      if (framebuffer && w === width && h === height) return false;
+    /** Makes the targets; returns true if they were (re)allocated (their content is then undefined). */
+    ensure(width, height, geometryWidth = width, geometryHeight = height) {
+      const wanted = [width, height, geometryWidth, geometryHeight];
+      if (framebuffer && wanted.every((n, i) => n === size[i])) return false;
       this.dispose();
       framebuffer = gl.createFramebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
       textures = Array.from({ length: GEOMETRY_TARGETS }, (_, i) => {
-        const texture = gl.createTexture();
-        gl.bindTexture(gl.TEXTURE_2D, texture);
-        gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, w, h);
-        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+        const texture = floatTarget(gl.RGBA32F, geometryWidth, geometryHeight);
         gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, texture, 0);
         return texture;
       });
       gl.drawBuffers(textures.map((_, i) => gl.COLOR_ATTACHMENT0 + i));
       let status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-      skyTexture = gl.createTexture();
-      gl.bindTexture(gl.TEXTURE_2D, skyTexture);
-      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA16F, w, h);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      skyTexture = floatTarget(gl.RGBA16F, width, height);
       skyFramebuffer = gl.createFramebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, skyFramebuffer);
       gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, skyTexture, 0);
@@ -110,8 +132,7 @@ export function createGeometryTargets(gl) {
         this.dispose();
         throw new Error(`createBlackHole: the geometry targets are incomplete (status 0x${status.toString(16)})`);
       }
-      width = w;
-      height = h;
+      size = wanted;
       return true;
     },
     get framebuffer() {
@@ -121,9 +142,9 @@ export function createGeometryTargets(gl) {
     get skyFramebuffer() {
       return skyFramebuffer;
     },
-    /** GPU memory the targets hold: 16 bytes a pixel for each RGBA32F one, 8 for the sky's RGBA16F. */
+    /** GPU memory the targets hold. */
     get bytes() {
-      return width * height * (16 * textures.length + (skyTexture ? 8 : 0));
+      return size ? size[2] * size[3] * GEOMETRY_PIXEL_BYTES + size[0] * size[1] * SKY_PIXEL_BYTES : 0;
     },
     /** { uGeometry0 … uGeometry3, uSkyLight } for setUniforms. */
     get uniforms() {
@@ -136,7 +157,7 @@ export function createGeometryTargets(gl) {
       if (skyTexture) gl.deleteTexture(skyTexture);
       framebuffer = skyFramebuffer = skyTexture = null;
       textures = [];
-      width = height = 0;
+      size = null;
     },
   };
 }

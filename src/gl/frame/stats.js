@@ -7,13 +7,14 @@
  * under advance() a sliced frame's time from its first slice to the canvas;
  * gpuMs: the GPU's own time for a recent frame where a timer query exists, else null;
  * path: 'split' (geometry + shading passes) or 'single', pathReason why single;
+ * bytesHeld: GPU memory the renderer holds alone; sharedBytes: the textures the page's views share; internalScale: the geometry pass's (a memory budget's);
  * geometryPasses / skyPasses / shadingPasses / raysPasses: passes run so far; slices: submissions of the last frame shown;
  * sky: what the stars are ('catalog', 'loading' while the catalogue loads, 'unavailable' if it could not,
  * 'procedural', 'list'), skyError why it is unavailable, stars how many are drawn.
  */
 export const createStats = () => ({
   frameMs: 0, gpuMs: null, compileMs: 0, programKey: '', quality: '', cameraModel: '', width: 0, height: 0, frames: 0, contextLost: false,
-  path: '', pathReason: null, frameKind: '', bytesHeld: 0, geometryPasses: 0, skyPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
+  path: '', pathReason: null, frameKind: '', bytesHeld: 0, sharedBytes: 0, internalScale: 1, geometryPasses: 0, skyPasses: 0, shadingPasses: 0, raysPasses: 0, slices: 0, antialias: false,
   sky: '', skyError: null, stars: 0,
 });
 

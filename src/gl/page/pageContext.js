@@ -7,8 +7,9 @@
 // is handed over as an ImageBitmap (transferToImageBitmap: the buffer moves,
 // no copy), else blitted to a canvas and copied by the view's 2D context.
 // The hand-over costs 0.30–0.58 of the 2D copy (npm run bench:copy).
-// Programs are compiled once for the page, in one cache, and one band of work
-// is in flight at a time (frame/slices.js).
+// Programs are compiled and textures baked once for the page, in one cache,
+// one band of work is in flight at a time (frame/slices.js), and what the
+// views hold is kept within the page's memory budget (pageBudget.js).
 // A lost context is every view's: each view's canvas is told (the same
 // 'webglcontextlost' / 'webglcontextrestored' events a canvas of its own
 // would get), after the page has made its cache again.
@@ -16,6 +17,8 @@
 import { CONTEXT_ATTRIBUTES, WebGLUnavailableError } from '../surface/contextAttributes.js';
 import { createProgramCache } from '../program/program.js';
 import { createFlight } from '../frame/slices.js';
+import { createBakedTextures } from '../textures/bakedTextures.js';
+import { pageBudget } from './pageBudget.js';
 
 /**
  * Programs the page keeps compiled: a split frame has four (a turned camera
@@ -49,6 +52,8 @@ export function pageContext() {
   let cache = createProgramCache(gl, PAGE_PROGRAM_CACHE_SIZE);
   let parallel = gl.getExtension('KHR_parallel_shader_compile');
   let flight = createFlight(gl); // one band in flight for every view (frame/slices.js)
+  let textures = createBakedTextures(gl);
+  const budget = pageBudget(() => textures.bytes);
   canvas.addEventListener('webglcontextlost', (event) => {
     event.preventDefault(); // asks the browser to restore it
     for (const view of views) view.dispatchEvent(new Event('webglcontextlost', { cancelable: true }));
@@ -57,6 +62,7 @@ export function pageContext() {
     cache = createProgramCache(gl, PAGE_PROGRAM_CACHE_SIZE); // the old programs went with the context
     parallel = gl.getExtension('KHR_parallel_shader_compile');
     flight = createFlight(gl);
+    textures = createBakedTextures(gl);
     for (const view of [...views]) view.dispatchEvent(new Event('webglcontextrestored'));
   });
   page = {
@@ -73,6 +79,10 @@ export function pageContext() {
     get flight() {
       return flight;
     },
+    get textures() {
+      return textures;
+    },
+    budget,
     join(viewCanvas) {
       views.add(viewCanvas);
     },

@@ -52,7 +52,7 @@ export const ANTIALIAS_GENERATOR = 8;
  * { quality (resolved step rule), cameraModel, kerr, effects, output, moving, … } → { header, key }.
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, rain = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false, floatTargets = false }) {
+export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, rain = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false, scaled = false, floatTargets = false }) {
   const lines = [preamble().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -82,6 +82,8 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   if (catalogGalaxy) lines.push('#define GALAXY_CATALOG'); // the Milky Way's cube map (sky.glsl), not the procedural band
   if (effects.galaxy && baked && !catalogGalaxy) lines.push('#define GALAXY_TEXTURE_BAKED');
   if (pass !== 'geometry' && pass !== 'single' && turned) lines.push('#define GEOMETRY_TURNED'); // it reads the geometry turned: turn.glsl
+  const shading = pass !== 'geometry' && pass !== 'single';
+  if (shading && scaled) lines.push('#define GEOMETRY_SCALED'); // it reads the stored rays at a reduced internal scale: gbuffer.glsl
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
   if (pass === 'sky') lines.push('#define PASS_SKY');
   if (pass === 'shade') lines.push('#define PASS_SHADE');
@@ -89,7 +91,7 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
   const procedural = textures === 'procedural' && pass !== 'geometry';
-  const key = `${quality.name}/${cameraModel}${moving ? (rain ? '+rain' : '+moving') : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${diskMipmapped ? '/filtered' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}`;
+  const key = `${quality.name}/${cameraModel}${moving ? (rain ? '+rain' : '+moving') : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${diskMipmapped ? '/filtered' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}${scaled && shading ? '+scaled' : ''}`;
   return { header, key };
 }
 

@@ -3,30 +3,47 @@
 // canvas's drawing buffer, and its own program cache.
 //
 // A surface is { gl, canvas, resources(), output(), present(), readPixels(),
-// sync(), ownsPrograms, bytes, dispose() }; src/gl/surface/viewSurface.js is the other
+// sync(), ownsPrograms, setBudget(), visible, pictureBytes(), bytes, dispose() };
+// src/gl/surface/viewSurface.js is the other
 // one, a view on the page's shared context. Lost and restored contexts arrive
 // as the canvas's own 'webglcontextlost' / 'webglcontextrestored' events.
 
 import { CONTEXT_ATTRIBUTES, WebGLUnavailableError } from './contextAttributes.js';
 import { PROGRAM_CACHE_SIZE, createProgramCache } from '../program/program.js';
 import { flipRows } from '../frame/readback.js';
+import { createBakedTextures } from '../textures/bakedTextures.js';
+import { DEFAULT_MEMORY_BUDGET, createMemoryBudget } from '../page/memoryBudget.js';
 
-export function createCanvasSurface(canvas) {
+export function createCanvasSurface(canvas, options) {
   // preserveDrawingBuffer: readPixels() works at any time, and the last frame stays while a program compiles.
   const gl = canvas.getContext('webgl2', { ...CONTEXT_ATTRIBUTES, preserveDrawingBuffer: true });
   if (!gl) throw new WebGLUnavailableError();
   let cache = null;
+  let textures = null;
+  // Its own budget (the memoryBudget option), for its own targets and textures.
+  const budget = createMemoryBudget(options.memoryBudget ?? DEFAULT_MEMORY_BUDGET, () => textures?.bytes ?? 0);
   const syncPixel = new Uint8Array(4);
   return {
     gl,
     canvas,
-    /** The renderer's programs are its own: dispose() deletes them. */
+    /** The renderer's programs and textures are its own: dispose() deletes them. */
     ownsPrograms: true,
-    /** { cache, parallel } made (again, after a lost context) on this context. */
+    /** { cache, parallel, textures, budget } made (again, after a lost context) on this context. */
     resources() {
       cache = createProgramCache(gl, PROGRAM_CACHE_SIZE);
-      return { cache, parallel: gl.getExtension('KHR_parallel_shader_compile') };
+      textures = createBakedTextures(gl);
+      return { cache, parallel: gl.getExtension('KHR_parallel_shader_compile'), flight: null, textures, budget };
     },
+    /** The memoryBudget option (null: the default). */
+    setBudget(mib) {
+      budget.mib = mib ?? DEFAULT_MEMORY_BUDGET;
+    },
+    /** Whether it is in sight is the caller's business: it always draws when asked. */
+    visible: true,
+    /** The picture is the canvas's drawing buffer. */
+    pictureBytes: () => 0,
+    /** The canvas shows what is drawn into it: a sliced frame is drawn elsewhere until complete. */
+    unseenOutput: false,
     /** The framebuffer a frame's picture is drawn into: the canvas's. */
     output: () => null,
     /** Nothing to copy: the picture is on the canvas. */
@@ -46,7 +63,9 @@ export function createCanvasSurface(canvas) {
     bytes: 0,
     dispose() {
       cache?.clear();
+      textures?.dispose();
       cache = null;
+      textures = null;
     },
   };
 }
