@@ -79,59 +79,79 @@ vec4 crossingTexel(ivec2 texel, int i) {
 // those stay sharp, and only smooth parts of the image are interpolated.
 const float SCALED_SWEEP = 0.25;  // rad
 
-// The stored texel at the corner (i, j) of the 2×2 about picture pixel `texel`, and its place
-// between them, f; within half a stored texel of the picture's border the 2×2 is the border's
-// and f lies outside [0, 1]: extrapolated, so that no border pixel takes its neighbour's ray.
-ivec2 scaledCorner(ivec2 texel, int i, int j, out vec2 f) {
+// One picture pixel's 2×2 stored rays, found once and kept while the pass asks about the same pixel
+// (its code word, its direction, each of its crossings): the 2×2's first stored texel; the pixel's
+// bilinear weights between them (from its place f, outside [0, 1] within half a stored texel of the
+// picture's border: the 2×2 is the border's, extrapolated, so that no border pixel takes its
+// neighbour's ray) and the nearest of them; whether the four belong to more than one fate, crossing
+// count or image (an edge); and texel 0 as the pixel reads it.
+ivec2 gUpTexel = ivec2(-1);
+ivec2 gUpBase;
+vec4 gUpWeights;
+int gUpNearest;
+bool gUpEdge;
+vec4 gUpG0;
+
+ivec2 upCorner(int corner) {
+  return min(gUpBase + ivec2(corner % 2, corner / 2), textureSize(uGeometry0, 0) - 1);
+}
+
+bool sameImage(float a, float b) {
+  return floor(a) == floor(b) && abs(fract(a) - fract(b)) * SWEEP_RANGE <= SCALED_SWEEP;
+}
+
+// Written out corner by corner, with no arrays: a software rasteriser indexes none of it at run time.
+void upsample(ivec2 texel) {
+  if (texel == gUpTexel) return;
+  gUpTexel = texel;
   ivec2 size = textureSize(uGeometry0, 0);
   vec2 q = (vec2(texel) + 0.5) * uGeometryScale - 0.5;
   vec2 base = clamp(floor(q), vec2(0.0), vec2(max(size - 2, ivec2(0))));
-  f = q - base;
-  return min(ivec2(base) + ivec2(i, j), size - 1);
-}
-
-vec4 geometryCorner(ivec2 texel, int corner, out vec2 f) {
-  return texelFetch(uGeometry0, scaledCorner(texel, corner % 2, corner / 2, f), 0);
+  vec2 f = q - base;
+  gUpBase = ivec2(base);
+  ivec2 far = min(gUpBase + 1, size - 1);
+  gUpWeights = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
+  gUpNearest = (f.x < 0.5 ? 0 : 1) + (f.y < 0.5 ? 0 : 2);
+  vec4 g0 = texelFetch(uGeometry0, gUpBase, 0);
+  vec4 g1 = texelFetch(uGeometry0, ivec2(far.x, gUpBase.y), 0);
+  vec4 g2 = texelFetch(uGeometry0, ivec2(gUpBase.x, far.y), 0);
+  vec4 g3 = texelFetch(uGeometry0, far, 0);
+  gUpEdge = !(sameImage(g1.w, g0.w) && sameImage(g2.w, g0.w) && sameImage(g3.w, g0.w));
+  if (gUpEdge) {
+    gUpG0 = gUpNearest == 0 ? g0 : gUpNearest == 1 ? g1 : gUpNearest == 2 ? g2 : g3;
+    return;
+  }
+  vec4 w = gUpWeights;
+  vec3 d = w.x * octDecode(g0.xy) + w.y * octDecode(g1.xy) + w.z * octDecode(g2.xy) + w.w * octDecode(g3.xy);
+  float sweep = dot(w, fract(vec4(g0.w, g1.w, g2.w, g3.w)));
+  // A ray that did not escape stores (0, 0): octDecode's +z, which interpolates and encodes back to (0, 0).
+  gUpG0 = vec4(octEncode(normalize(d)), 0.0, floor(g0.w) + sweep);
 }
 
 // Whether the 2×2 stored rays about `texel` belong to more than one fate, crossing count or image.
 bool scaledEdge(ivec2 texel) {
-  vec2 f;
-  float w0 = geometryCorner(texel, 0, f).w;
-  for (int c = 1; c < 4; c++) {
-    float w = geometryCorner(texel, c, f).w;
-    if (floor(w) != floor(w0) || abs(fract(w) - fract(w0)) * SWEEP_RANGE > SCALED_SWEEP) return true;
-  }
-  return false;
-}
-
-vec4 bilinearWeights(vec2 f) {
-  return vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
+  upsample(texel);
+  return gUpEdge;
 }
 
 // Stored texel 0 at picture pixel `texel`: (the direction at infinity, octahedral; 0; the code
 // word), interpolated, or at an edge the nearest stored ray's.
 vec4 geometry0At(ivec2 texel) {
-  vec2 f;
-  vec4 g[4];
-  for (int c = 0; c < 4; c++) g[c] = geometryCorner(texel, c, f);
-  if (scaledEdge(texel)) return g[(f.x < 0.5 ? 0 : 1) + (f.y < 0.5 ? 0 : 2)];
-  vec4 w = bilinearWeights(f);
-  vec3 d = w.x * octDecode(g[0].xy) + w.y * octDecode(g[1].xy) + w.z * octDecode(g[2].xy) + w.w * octDecode(g[3].xy);
-  float sweep = dot(w, fract(vec4(g[0].w, g[1].w, g[2].w, g[3].w)));
-  // A ray that did not escape stores (0, 0): octDecode's +z, which interpolates and encodes back to (0, 0).
-  return vec4(octEncode(normalize(d)), 0.0, floor(g[0].w) + sweep);
+  upsample(texel);
+  return gUpG0;
 }
 
 // Crossing i at picture pixel `texel`: its point and its direction interpolated, or at an edge the nearest's.
 vec4 crossingAt(ivec2 texel, int i) {
-  vec2 f;
-  vec4 c[4];
-  for (int k = 0; k < 4; k++) c[k] = crossingTexel(scaledCorner(texel, k % 2, k / 2, f), i);
-  if (scaledEdge(texel)) return c[(f.x < 0.5 ? 0 : 1) + (f.y < 0.5 ? 0 : 2)];
-  vec4 w = bilinearWeights(f);
-  vec2 point = w.x * c[0].xy + w.y * c[1].xy + w.z * c[2].xy + w.w * c[3].xy;
-  vec3 n = w.x * octDecode(c[0].zw) + w.y * octDecode(c[1].zw) + w.z * octDecode(c[2].zw) + w.w * octDecode(c[3].zw);
+  upsample(texel);
+  if (gUpEdge) return crossingTexel(upCorner(gUpNearest), i);
+  vec4 c0 = crossingTexel(upCorner(0), i);
+  vec4 c1 = crossingTexel(upCorner(1), i);
+  vec4 c2 = crossingTexel(upCorner(2), i);
+  vec4 c3 = crossingTexel(upCorner(3), i);
+  vec4 w = gUpWeights;
+  vec2 point = w.x * c0.xy + w.y * c1.xy + w.z * c2.xy + w.w * c3.xy;
+  vec3 n = w.x * octDecode(c0.zw) + w.y * octDecode(c1.zw) + w.z * octDecode(c2.zw) + w.w * octDecode(c3.zw);
   return vec4(point, octEncode(normalize(n)));
 }
 

@@ -15,7 +15,7 @@ import { fragmentSource, vertexSource } from './program/shaderSource.js';
 import { sceneUniforms } from './frame/uniforms.js';
 import { createGpuTimer } from './frame/gpuTimer.js';
 import { createFrameDrawer } from './frame/frame.js';
-import { encodeCanvas } from './frame/readback.js';
+import { readbackMethods } from './frame/readback.js';
 import { planScene } from './program/plan.js';
 import { createSkyState } from './frame/skyState.js';
 import { createStats, describeFrame } from './frame/stats.js';
@@ -206,19 +206,6 @@ function createRenderer(canvas, options, createSurface) {
     return { presented: result.presented, pending: result.pending, work: result.work };
   }
 
-  /** Draws the current options with antialiasing, hands the canvas to `read`, and puts the options back. */
-  async function refined(read) {
-    const before = opts.antialias;
-    renderer.set({ antialias: true });
-    try {
-      await renderer.ready;
-      if (!render()) throw new Error('createBlackHole: could not draw the refined frame (the WebGL context is lost)');
-      return await read();
-    } finally {
-      renderer.set({ antialias: before });
-    }
-  }
-
   const renderer = {
     get ready() {
       if (disposed) return Promise.reject(new Error('createBlackHole: disposed'));
@@ -252,28 +239,8 @@ function createRenderer(canvas, options, createSurface) {
       const { header } = currentDefines();
       return { vertex: vertexSource(), fragment: fragmentSource(header) };
     },
-    /**
-     * The canvas's pixels, top row first. With { antialias: true }: a
-     * promise of the refined frame (extra rays at edges, see the antialias
-     * option) drawn now for the current options, which stay as they were.
-     */
-    readPixels(request) {
-      if (request?.antialias) return refined(() => renderer.readPixels());
-      return surface.readPixels();
-    },
-    /**
-     * The current options drawn now and encoded by the canvas (PNG unless
-     * `type` names another format the browser supports), at the canvas's
-     * full size; { antialias: true } as the third argument asks for the
-     * refined frame. Waits for the program; rejects if it fails or the canvas
-     * cannot encode.
-     */
-    async toBlob(type = 'image/png', quality, request) {
-      if (request?.antialias) return refined(() => encodeCanvas(canvas, type, quality));
-      await renderer.ready;
-      if (!render()) throw new Error('createBlackHole: toBlob() could not draw a frame (the WebGL context is lost)');
-      return encodeCanvas(canvas, type, quality);
-    },
+    // readPixels(request) and toBlob(type, quality, request): frame/readback.js.
+    ...readbackMethods(() => renderer, render, surface),
     start() {
       if (loop || disposed) return renderer;
       let last = now();

@@ -34,7 +34,7 @@ describe('a frame under a memory budget', () => {
   it('keeps the stars’ light and their places where the lens is smooth', async () => {
     const result = await context.page.evaluate((o) => window.scaledAgainstFull(320, 180, o, 0.5), { ...FULL, effects: { disk: false, galaxy: false } });
     expect(result.scale).toBe(0.5);
-    // Measured: mean 0.11/255, 0.2% of the pixels over 8/255 (at the shadow's rim); a plain lower pixel ratio
+    // Measured: mean 0.11/255, 0.3% of the pixels over 8/255 (at the shadow's rim); a plain lower pixel ratio
     // spreads each point over two pixels a side: mean 20, 55%.
     expect(result.difference.mean).toBeLessThan(0.3);
     expect(result.difference.over8).toBeLessThan(0.01 * 320 * 180);
