@@ -59,7 +59,7 @@ function createRenderer(canvas, options, createSurface) {
     timer = createGpuTimer(gl);
     let flight;
     ({ cache, parallel, flight, textures, budget } = surface.resources());
-    drawer = createFrameDrawer(gl, stats, { output: surface.output, flight, textures, unseen: surface.unseenOutput });
+    drawer = createFrameDrawer(gl, stats, { output: surface.output, flight, textures });
   }
   createResources();
 

@@ -20,14 +20,17 @@ describe('a gallery of views on one context', () => {
     expect(await context.page.evaluate(() => window.contextCount())).toBe(1);
     expect(await context.page.evaluate(() => window.ownFrames())).toBe(4); // four scenes, four pictures
     // Within the page's default budget, 256 MiB, at full scale: each view's geometry and sky targets and its
-    // picture its own (76 bytes a pixel; one pass, its picture alone), the baked textures made once for the page.
+    // picture its own (76 bytes a pixel; one pass, its picture alone; a sliced frame's picture 4 more), the
+    // baked textures made once for the page.
     const memory = await context.page.evaluate(() => window.memory());
     expect(memory.budget).toBe(256);
-    for (const view of memory.views) expect(view).toEqual({ bytes: 400 * 300 * (view.path === 'split' ? 76 : 4), scale: 1, path: view.path });
+    for (const view of memory.views) {
+      expect(view).toMatchObject({ bytes: 400 * 300 * ((view.path === 'split' ? 76 : 4) + (view.sliced ? 4 : 0)), scale: 1 });
+    }
     const held = memory.views.reduce((sum, view) => sum + view.bytes, 0);
     expect(memory.bytes).toBe(held + memory.shared);
     expect(memory.shared).toBeGreaterThan(0);
-    expect(memory.shared).toBeLessThan(32 * 2 ** 20); // measured: 20 MiB, where each view held its own before
+    expect(memory.shared).toBeLessThan(32 * 2 ** 20); // measured: 16 MiB, where each view held its own before
     expect(memory.bytes).toBeLessThanOrEqual(256 * 2 ** 20);
   }, 300000);
 

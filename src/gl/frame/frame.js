@@ -19,11 +19,10 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * the canvas; a view on the page's context has its own: src/gl/surface/);
  * `flight`: the context's band in flight when views share it (slices.js);
  * `textures`: the context's baked textures when views share them
- * (bakedTextures.js); `unseen`: whether the output is unseen until presented
- * (a view's own picture), so that a sliced frame's bands can go straight there.
+ * (bakedTextures.js).
  * Returns { capabilities, prepare, drawWhole, advance, abandon, release, dispose }.
  */
-export function createFrameDrawer(gl, stats, { output = () => null, flight = null, textures, unseen = false }) {
+export function createFrameDrawer(gl, stats, { output = () => null, flight = null, textures }) {
   const bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
   const vertexArray = gl.createVertexArray();
   gl.bindVertexArray(vertexArray);
@@ -236,7 +235,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       const [kind, entry] = p.passes[p.index];
       const [passWidth, passHeight] = passSize(p.frame, kind);
       const rows = slices.rows(kind, passWidth, budgetMs, passHeight - p.y, p.lastRows);
-      drawPass(p.frame, kind, entry, p.y, p.y + rows, unseen ? output(p.width, p.height) : frameTarget.ensure(p.width, p.height));
+      drawPass(p.frame, kind, entry, p.y, p.y + rows, frameTarget.ensure(p.width, p.height));
       if (kind === 'geometry') p.wroteGeometry = true;
       if (kind === 'sky') p.wroteSky = true;
       slices.submitted([[kind, rows * passWidth]]);
@@ -250,7 +249,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       p.lastRows = 0;
       if (p.index < p.passes.length) return { presented: false, pending: true, work };
       // The last band is in: show the frame.
-      if (!unseen) frameTarget.show(output(p.width, p.height));
+      frameTarget.show(output(p.width, p.height));
       pending = null;
       // frameMs: from its first slice to the canvas; pending when options changed while it was drawn.
       return { presented: true, pending: p.version !== version, slices: p.count, frameMs: now() - p.started, work };

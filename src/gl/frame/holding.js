@@ -22,7 +22,7 @@ export function createHolding(canvas, surface, stats, budget, parts) {
       const { width, height } = canvas;
       const plan = parts.plan();
       const split = plan ? plan.path === 'split' : true;
-      const sliced = parts.options().frameBudget !== null && !surface.unseenOutput ? width * height * 4 : 0; // a sliced frame's own picture
+      const sliced = parts.options().frameBudget !== null ? width * height * 4 : 0; // a sliced frame's own picture
       return (split ? geometryTargetBytes(width, height, s) : 0) + sliced + surface.pictureBytes(width, height);
     },
     visible: () => surface.visible,

@@ -42,8 +42,6 @@ export function createCanvasSurface(canvas, options) {
     visible: true,
     /** The picture is the canvas's drawing buffer. */
     pictureBytes: () => 0,
-    /** The canvas shows what is drawn into it: a sliced frame is drawn elsewhere until complete. */
-    unseenOutput: false,
     /** The framebuffer a frame's picture is drawn into: the canvas's. */
     output: () => null,
     /** Nothing to copy: the picture is on the canvas. */

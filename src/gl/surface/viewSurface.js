@@ -34,8 +34,6 @@ export function createViewSurface(canvas, options) {
     canvas,
     /** The programs are the page's, shared with its other views. */
     ownsPrograms: false,
-    /** The picture is seen only once presented: a sliced frame is drawn into it band by band. */
-    unseenOutput: true,
     resources() {
       picture = createFrameTarget(gl); // after a lost context the old one is gone with it
       size = null;
