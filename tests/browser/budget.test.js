@@ -6,8 +6,9 @@
 // resolution and stay sharp. The article at 2560×1440, DPR 2 stays within
 // the page's default 256 MiB all the way down the page.
 
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { connect, evaluateLong, trackProblems, usePage } from './harness.js';
+import { openArticle } from './article.js';
 
 const FULL = { time: 4, camera: { position: [0, 1.75, 20], fov: 45 } };
 const MIB = 2 ** 20;
@@ -58,9 +59,7 @@ describe('the article at 2560×1440, DPR 2', () => {
     browser = await connect();
     page = await browser.newPage();
     problems = trackProblems(page);
-    await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
-    await page.setViewport({ width: 2560, height: 1440, deviceScaleFactor: 2 });
-    await page.goto(`${inject('serverUrl')}/dist/index.html`);
+    await openArticle(page, { width: 2560, height: 1440, deviceScaleFactor: 2 }); // its views still: each draws once
   });
   afterAll(async () => {
     await page?.close();
