@@ -16,15 +16,15 @@ const MIB = 2 ** 20;
 describe('a frame under a memory budget', () => {
   const context = usePage('/tests/pages/split.html');
 
-  it.each([[0.5], [Math.SQRT1_2 / 2]])('marches at internal scale %f and is the full frame but for the sky’s and gas’s finest detail', async (scale) => {
-    const result = await context.page.evaluate((o, s) => window.scaledAgainstFull(320, 180, o, s), { ...FULL, effects: { stars: false, galaxy: false } }, scale);
+  it.each([[0.5, 0], [Math.SQRT1_2 / 2, 0], [0.5, 0.9]])('marches at internal scale %f (spin %f) and is the full frame but for the sky’s and gas’s finest detail', async (scale, spin) => {
+    const result = await context.page.evaluate((o, s) => window.scaledAgainstFull(320, 180, o, s), { ...FULL, spin, effects: { stars: false, galaxy: false } }, scale);
     expect(context.errors).toEqual([]);
     expect(result).toMatchObject({ path: 'split', fullScale: 1 });
     expect(result.scale).toBeCloseTo(scale, 6);
     expect(result.held).toBeLessThanOrEqual(result.budget * MIB);
     expect(result.held).toBeLessThan(result.fullHeld);
-    // Measured: mean 0.30/255 at 0.5 (0.38 at 0.35), 1.1% of the pixels over 8/255 (1.6%), all in the lensed
-    // gas's fine texture; the same frame drawn at that resolution and enlarged (a plain lower pixel ratio):
+    // Measured: mean 0.30/255 at 0.5 (0.38 at 0.35; 0.31 at spin 0.9), 1.1% of the pixels over 8/255 (1.6%;
+    // 1.1%), all in the lensed gas's fine texture; the same frame drawn at that resolution and enlarged (a plain lower pixel ratio):
     // mean 2.4 (3.1), 10% (12%) over 8/255, the shadow's rim and the ring's images blocky.
     expect(result.difference.mean).toBeLessThan(0.6);
     expect(result.difference.over8).toBeLessThan(0.03 * 320 * 180);

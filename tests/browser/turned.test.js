@@ -47,6 +47,19 @@ describe('a camera turned about the spin axis', () => {
     }
   });
 
+  it('turns the stored rays under a memory budget too, read at the internal scale it asks for', async () => {
+    const { frames, resting } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a, { scale: 0.5 }), WIDTH, HEIGHT, SCENES['default, the classic view'], ANGLES);
+    expect(context.errors).toEqual([]);
+    expect(resting).toEqual([{ kind: 'rotated', marches: 0, skyPasses: 0 }, { kind: 'rotated', marches: 0, skyPasses: 0 }]);
+    for (const result of frames) {
+      expect(result.scales).toEqual([0.5, 0.5]);
+      expect([result.frameKind, result.marches, result.freshKind]).toEqual(['rotated', 0, 'march']);
+      expect(result.difference.over2 / (WIDTH * HEIGHT), `turned by ${result.angle} rad`).toBeLessThanOrEqual(NEAR_EDGE.share);
+      expect(result.difference.max, `turned by ${result.angle} rad`).toBeLessThanOrEqual(result.difference.over2 ? NEAR_EDGE.max : MAX);
+      expect(result.difference.mean).toBeLessThan(0.02);
+    }
+  });
+
   it('marches again when the velocity, given in world axes, does not turn with the camera', async () => {
     const scene = { time: 4, camera: { position: orbitPosition(10, 80), velocity: [0.2, 0, -0.1], fov: 60 } };
     const { frames: [result] } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a, { turnVelocity: false }), WIDTH, HEIGHT, scene, [0.3]);
