@@ -66,6 +66,7 @@ function createRenderer(canvas, options, createSurface) {
   // Its targets under the context's memory budget, and the geometry pass's internal scale (frame/holding.js).
   const holding = createHolding(canvas, surface, stats, budget, { drawer: () => drawer, textures: () => textures, plan: () => current, options: () => opts });
   const heldBytes = holding.heldBytes;
+  const sharedBytes = () => (surface.ownsPrograms ? 0 : textures.bytes);
   /** The internal scale the budget allows now; the plan follows it (its programs read the targets so). */
   function budgetScale() {
     if (holding.update()) current = null;
@@ -148,7 +149,8 @@ function createRenderer(canvas, options, createSurface) {
     const disk = scene.diskShape;
     const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity }, sky.input(scene), plan.scaled ? holding.scale : 1);
     describeFrame(stats, frame, scene, currentDefines().key);
-    stats.bytesHeld = heldBytes(); // its targets are made now, before the frame is shown
+    // Its targets and textures are made now, before the frame is shown.
+    Object.assign(stats, { bytesHeld: heldBytes(), sharedBytes: sharedBytes() });
     stats.internalScale = plan.scaled ? holding.scale : 1;
     // The textures this frame baked count towards the budget too: a scale they change is the next frame's.
     budgetScale();
@@ -159,7 +161,7 @@ function createRenderer(canvas, options, createSurface) {
   const shownStats = (slicesShown) => Object.assign(stats, {
     frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown,
     bytesHeld: heldBytes(),
-    sharedBytes: surface.ownsPrograms ? 0 : textures.bytes,
+    sharedBytes: sharedBytes(),
   });
 
   /** A whole frame now, straight to the canvas. */

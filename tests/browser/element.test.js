@@ -136,15 +136,19 @@ describe('<black-hole-view> interaction', () => {
   it('mirrors every attribute as a property that reads back the current value', async () => {
     const result = await context.page.evaluate(() => {
       const view = document.getElementById('two');
-      const read = () => ({ distance: view.distance, inclination: view.inclination, azimuth: view.azimuth, fov: view.fov, quality: view.quality, exposure: view.exposure, time: view.time, diskOuter: view.diskOuter, pixelRatio: view.pixelRatio, cameraModel: view.cameraModel, effects: view.effects, output: view.output, controls: view.controls, alt: view.alt, readout: view.readout });
+      const read = () => ({ distance: view.distance, inclination: view.inclination, azimuth: view.azimuth, fov: view.fov, quality: view.quality, exposure: view.exposure, time: view.time, diskOuter: view.diskOuter, pixelRatio: view.pixelRatio, cameraModel: view.cameraModel, effects: view.effects, output: view.output, controls: view.controls, alt: view.alt, readout: view.readout, memoryBudget: view.memoryBudget });
       const initial = read();
       view.fov = 50;
       view.readout = true;
+      const memoryField = view.shadowRoot.querySelector('[data-field="memory"]').textContent;
+      const held = { own: view.renderer.stats.bytesHeld / 2 ** 20, shared: view.renderer.stats.sharedBytes / 2 ** 20 };
+      view.memoryBudget = 512;
       view.diskOuter = 10;
       view.cameraModel = 'coordinate';
-      const written = { ...read(), fovAttribute: view.getAttribute('fov'), readoutAttribute: view.hasAttribute('readout'), diskOuterAttribute: view.getAttribute('disk-outer'), options: view.renderer.options };
+      const written = { ...read(), fovAttribute: view.getAttribute('fov'), readoutAttribute: view.hasAttribute('readout'), diskOuterAttribute: view.getAttribute('disk-outer'), memoryBudgetAttribute: view.getAttribute('memory-budget'), options: view.renderer.options, memoryField, held };
       view.fov = null;
       view.readout = false;
+      view.memoryBudget = null;
       view.diskOuter = null;
       view.cameraModel = null;
       // The attribute still says distance 30 while the reader has zoomed: setting the property goes back to it.
@@ -152,12 +156,16 @@ describe('<black-hole-view> interaction', () => {
       const reset = { ...read(), fovAttribute: view.getAttribute('fov'), options: view.renderer.options };
       return { initial, written, reset };
     });
-    expect(result.initial).toMatchObject({ fov: 45, quality: 'draft', exposure: 1, time: 2, diskOuter: 12, pixelRatio: 1, cameraModel: null, effects: '', output: 'color', controls: 'cooperative', alt: null, readout: false });
+    expect(result.initial).toMatchObject({ fov: 45, quality: 'draft', exposure: 1, time: 2, diskOuter: 12, pixelRatio: 1, cameraModel: null, effects: '', output: 'color', controls: 'cooperative', alt: null, readout: false, memoryBudget: null });
     expect(result.initial.distance).toBeLessThan(30); // zoomed by the wheel test: the property is where the reader is
-    expect(result.written).toMatchObject({ fov: 50, fovAttribute: '50', readout: true, readoutAttribute: true, diskOuter: 10, diskOuterAttribute: '10', cameraModel: 'coordinate' });
+    expect(result.written).toMatchObject({ fov: 50, fovAttribute: '50', readout: true, readoutAttribute: true, diskOuter: 10, diskOuterAttribute: '10', cameraModel: 'coordinate', memoryBudget: 512, memoryBudgetAttribute: '512' });
+    expect(result.written.options.memoryBudget).toBe(512);
+    // The readout says what the view holds, and the page's shared textures where it reads any.
+    const { own, shared } = result.written.held;
+    expect(result.written.memoryField).toBe(`${own.toFixed(1)} MiB${shared ? ` + ${shared.toFixed(1)} MiB shared` : ''}`);
     expect(result.written.options.camera.fov).toBe(50);
     expect(result.written.options.disk.outer).toBe(10);
-    expect(result.reset).toMatchObject({ fov: 45, fovAttribute: null, readout: false, diskOuter: 12, distance: 30 });
+    expect(result.reset).toMatchObject({ fov: 45, fovAttribute: null, readout: false, diskOuter: 12, distance: 30, memoryBudget: null });
     expect(result.reset.options.camera.fov).toBe(45);
     expect(Math.hypot(...result.reset.options.camera.position)).toBeCloseTo(30, 9);
   });

@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { GEOMETRY_SCALES, MIB, createMemoryBudget } from '../../src/gl/page/memoryBudget.js';
 import { geometryTargetBytes } from '../../src/gl/frame/split.js';
 import { configure, memoryUsage, offerMemoryBudget } from '../../src/gl/page/pageBudget.js';
+import { memoryText } from '../../src/gl/element/readout.js';
 
 /** A renderer of width × height pixels (a view: its picture 4 bytes a pixel), holding its targets at `scale` once it has drawn. */
 function holder(width, height, { visible = true } = {}) {
@@ -101,5 +102,12 @@ describe('the page’s budget', () => {
     expect(configure({ memoryBudget: 512 })).toEqual({ memoryBudget: 512 });
     offerMemoryBudget(64);
     expect(memoryUsage().budget).toBe(512);
+  });
+});
+
+describe('the readout’s memory field', () => {
+  it('says what the view holds, the shared textures if any, and the internal scale below 1', () => {
+    expect(memoryText({ bytesHeld: 9.5 * MIB, sharedBytes: 16 * MIB, internalScale: Math.SQRT1_2 / 2 })).toBe('9.5 MiB + 16.0 MiB shared, rays at 0.35×');
+    expect(memoryText({ bytesHeld: 46.5 * MIB, sharedBytes: 0, internalScale: 1 })).toBe('46.5 MiB');
   });
 });

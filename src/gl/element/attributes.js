@@ -49,7 +49,7 @@ export const ATTRIBUTE_TABLE = Object.freeze([
   { attribute: 'sky-orientation', property: 'skyOrientation', type: 'string', default: SKY_DEFAULTS.orientation, values: SKY_ORIENTATIONS, byProperty: 'number[][]', description: 'How the catalogue sits on the renderer’s axes: the galactic plane on the disk’s (the galactic centre behind the hole), the celestial equator on it, or (by property) a 3×3 rotation, renderer = M · equatorial.' },
   { attribute: 'controls', property: 'controls', type: 'string', default: 'cooperative', values: CONTROLS, description: 'cooperative: the page keeps plain wheel and vertical swipes; greedy: the view takes every gesture; none: a still picture with no listeners.' },
   { attribute: 'alt', property: 'alt', type: 'string', default: null, description: 'The view’s accessible name.' },
-  { attribute: 'readout', property: 'readout', type: 'boolean', default: false, description: 'Shows the renderer’s readout (preset, steps per pixel, frame and GPU time).' },
+  { attribute: 'readout', property: 'readout', type: 'boolean', default: false, description: 'Shows the renderer’s readout (preset, steps per pixel, frame and GPU time, the GPU memory the view holds).' },
 ]);
 
 /** The attributes whose change reconfigures the renderer. */
