@@ -18,8 +18,8 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * `output(width, height)`: the framebuffer a frame's picture goes to (null:
  * the canvas; a view on the page's context has its own: src/gl/surface/);
  * `flight`: the context's band in flight when views share it (slices.js);
- * `textures`: the context's baked textures when views share them
- * (bakedTextures.js).
+ * `textures`: the context's baked textures (bakedTextures.js: a page's views
+ * share them).
  * Returns { capabilities, prepare, drawWhole, advance, abandon, release, dispose }.
  */
 export function createFrameDrawer(gl, stats, { output = () => null, flight = null, textures }) {
@@ -37,7 +37,6 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     gl.bindVertexArray(null);
   };
   const capabilities = splitCapabilities(gl);
-  const baked = textures;
   const owner = {}; // this drawer, as the baked textures know it
   const geometryTargets = createGeometryTargets(gl);
   const frameTarget = createFrameTarget(gl); // where a sliced frame is drawn before it is shown
@@ -53,8 +52,9 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
   /**
    * Everything a frame's passes read, fixed when it starts: { plan, uniforms,
    * geometry (its key, or null if the targets hold it), camera, kind, width,
-   * height, geometryWidth, geometryHeight }. `scale`: the geometry pass's internal scale (a memory
-   * budget's: the plan's programs read stored rays at that scale). `geometryInputs`: what, besides the program, the size and the
+   * height, geometryWidth, geometryHeight }. `scale`: the geometry pass's
+   * internal scale (a memory budget's: the plan's programs read stored rays at
+   * that scale). `geometryInputs`: what, besides the program, the size and the
    * camera, the geometry depends on; `camera` ({ position, basis, velocity }):
    * a camera that is the stored one turned about the spin axis keeps the
    * geometry, read turned (symmetry.js), its sky pass run again for each new
@@ -63,13 +63,13 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
    * `sky`: { sky (the scene's, resolved), stars (its list), catalog (or null) }.
    */
   function prepare(plan, uniforms, width, height, disk, geometryInputs, camera, sky, scale = 1) {
-    Object.assign(uniforms, baked.sky(owner, sky.sky, sky.stars, sky.catalog));
+    Object.assign(uniforms, textures.sky(owner, sky.sky, sky.stars, sky.catalog));
     if (plan.bakedDisk) {
-      const noise = baked.disk(owner, disk, plan.mipmappedDisk);
+      const noise = textures.disk(owner, disk, plan.mipmappedDisk);
       uniforms.uDiskNoise = noise.texture;
       uniforms.uDiskNoiseRange = noise.range;
     }
-    if (plan.bakedGalaxy) uniforms.uGalaxyDust = baked.galaxy();
+    if (plan.bakedGalaxy) uniforms.uGalaxyDust = textures.galaxy();
     if (plan.path !== 'split') return { plan, uniforms, geometry: null, camera, kind: 'march', entries: plan.entries, width, height, geometryWidth: width, geometryHeight: height };
     const [geometryWidth, geometryHeight] = geometrySize(width, height, scale);
     if (geometryTargets.ensure(width, height, geometryWidth, geometryHeight)) geometryKey = null;
@@ -256,7 +256,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     },
     dispose() {
       for (const part of [geometryTargets, slices, raysQuery, frameTarget]) part.dispose();
-      baked.release(owner);
+      textures.release(owner);
       gl.deleteBuffer(bufferInfo.attribs.position.buffer);
       gl.deleteVertexArray(vertexArray);
       gl.deleteVertexArray(pointsArray);
