@@ -32,10 +32,15 @@ describe('a frame under a memory budget', () => {
     expect(result.difference.over8).toBeLessThan(0.3 * result.plain.over8);
   });
 
-  it('keeps the stars’ light and their places where the lens is smooth', async () => {
+  it('keeps the stars points of a screen pixel, their light and their places where the lens is smooth', async () => {
     const result = await context.page.evaluate((o) => window.scaledAgainstFull(320, 180, o, 0.5), { ...FULL, effects: { disk: false, galaxy: false } });
     expect(result.scale).toBe(0.5);
-    // Measured: mean 0.11/255, 0.3% of the pixels over 8/255 (at the shadow's rim); a plain lower pixel ratio
+    // Measured: the light in all 0.998 of the full frame's, and as many pixels lit (0.999); enlarged, 4.4 times as many.
+    expect(result.light).toBeGreaterThan(0.99);
+    expect(result.light).toBeLessThan(1.01);
+    expect(Math.abs(result.lit - 1)).toBeLessThan(0.03);
+    expect(result.plainLit).toBeGreaterThan(3);
+    // Measured: mean 0.11–0.12/255, 0.3% of the pixels over 8/255 (at the shadow's rim); a plain lower pixel ratio
     // spreads each point over two pixels a side: mean 20, 55%.
     expect(result.difference.mean).toBeLessThan(0.3);
     expect(result.difference.over8).toBeLessThan(0.01 * 320 * 180);
