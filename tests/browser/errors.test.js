@@ -14,6 +14,7 @@ describe('errors', () => {
     [{ camera: { position: [0, 0, 0.9] } }, /RangeError: camera.position: r = 0.9 is inside the horizon/],
     [{ camera: { position: [0, NaN, 20] } }, /TypeError: camera.position: expected three finite numbers/],
     [{ camera: { fov: 0 } }, /RangeError: camera.fov: must lie in \(0, 180\)/],
+    [{ memoryBudget: 0 }, /RangeError: memoryBudget: must lie in \(0, 1048576\), got 0/],
   ])('createBlackHole rejects %j', async (options, message) => {
     expect(await context.page.evaluate((o) => window.tryCreate(o), options)).toMatch(message);
   });
@@ -40,6 +41,7 @@ describe('errors', () => {
     [{ quality: 'ultra' }, /unknown preset "ultra"/],
     [{ effects: 'stars glitter' }, /unknown effect "glitter"/],
     [{ distance: '0.5' }, /inside the horizon/],
+    [{ 'memory-budget': '-5' }, /memory-budget="-5">: must lie in \(0, 1048576\), got -5/],
   ])('<black-hole-view> shows a readable message for %j', async (attributes, message) => {
     const result = await context.page.evaluate((a) => window.elementMessage(a), attributes);
     expect(result.state).toBe('error');

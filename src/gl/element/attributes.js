@@ -9,7 +9,7 @@ import { CAMERA_DEFAULTS, CAMERA_MODELS } from '../../physics/camera.js';
 import { ORBIT_DEFAULTS } from '../../physics/orbit.js';
 import { PRESET_NAMES } from '../../physics/presets.js';
 import { CAMERA_MOTIONS } from '../../physics/motion.js';
-import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS } from '../../physics/scene.js';
+import { DEFAULT_OPTIONS, EFFECT_DEFAULTS, EFFECT_NAMES, OUTPUTS, checkMemoryBudget } from '../../physics/scene.js';
 import { DEFAULT_FRAME_BUDGET_MS } from '../frame/slices.js';
 import { SKY_DEFAULTS, SKY_GALAXIES, SKY_ORIENTATIONS, SKY_STARS } from '../../physics/skyFrame.js';
 
@@ -103,8 +103,11 @@ export function parseEffects(text) {
   return effects;
 }
 
+/** `memory-budget`: MiB, checked by the renderer's rule, in words that name the attribute. */
+const memoryBudget = (text) => checkMemoryBudget(number('memory-budget', text), `<black-hole-view memory-budget="${text}">`);
+
 /** Attributes read by a parser of their own; the rest by their table type. */
-const PARSERS = { effects: parseEffects, 'frame-budget': frameBudget, controls: parseControls };
+const PARSERS = { effects: parseEffects, 'frame-budget': frameBudget, 'memory-budget': memoryBudget, controls: parseControls };
 const ROWS = new Map(ATTRIBUTE_TABLE.map((row) => [row.attribute, row]));
 
 /**
