@@ -13,10 +13,12 @@ function holder(width, height, { visible = true } = {}) {
   const h = {
     used: 0,
     scale: null,
+    drawn: false,
     visible: () => h.inSight,
     inSight: visible,
     need: (s) => geometryTargetBytes(width, height, s) + 4 * width * height,
-    bytes: () => (h.scale === null ? 0 : h.need(h.scale)),
+    // Once drawn it keeps its picture, targets or not.
+    bytes: () => (h.scale === null ? (h.drawn ? 4 * width * height : 0) : h.need(h.scale)),
     release: () => {
       h.scale = null;
       h.released = (h.released ?? 0) + 1;
@@ -27,6 +29,7 @@ function holder(width, height, { visible = true } = {}) {
 
 const draw = (budget, h) => {
   h.scale = budget.scaleFor(h);
+  h.drawn = true;
   return h.scale;
 };
 
@@ -77,6 +80,22 @@ describe('the memory budget', () => {
     expect(draw(budget, big)).toBe(1);
     expect([a.released, b.released]).toEqual([1, undefined]); // a drew before b
     expect(budget.bytes).toBeLessThanOrEqual(100 * MIB);
+  });
+
+  it('counts what a view out of sight keeps once its targets are given back, and stays within the budget', () => {
+    const budget = createMemoryBudget(64);
+    const hidden = Array.from({ length: 6 }, () => holder(1024, 576)); // 42.8 MiB each at full scale, 2.3 MiB of it the picture
+    for (const v of hidden) {
+      budget.join(v);
+      draw(budget, v);
+      v.inSight = false;
+    }
+    const seen = holder(1280, 720); // 66.8 MiB at full scale: past the budget alone
+    budget.join(seen);
+    const scale = draw(budget, seen);
+    expect(hidden.every((v) => v.released === 1)).toBe(true);
+    expect(scale).toBeLessThan(1);
+    expect(budget.bytes).toBeLessThanOrEqual(64 * MIB);
   });
 
   it('checks what it is given', () => {

@@ -30,6 +30,7 @@ export function createMemoryBudget(mib = DEFAULT_MEMORY_BUDGET, shared = () => 0
   let limit = checkMemoryBudget(mib) * MIB;
   let clock = 0;
   const holders = new Set();
+  const givenBack = new Set(); // holders that gave their targets back and have not drawn since
   return {
     get mib() {
       return limit / MIB;
@@ -42,6 +43,7 @@ export function createMemoryBudget(mib = DEFAULT_MEMORY_BUDGET, shared = () => 0
     },
     leave(holder) {
       holders.delete(holder);
+      givenBack.delete(holder);
     },
     /** Bytes of the shared textures. */
     get shared() {
@@ -59,18 +61,22 @@ export function createMemoryBudget(mib = DEFAULT_MEMORY_BUDGET, shared = () => 0
      */
     scaleFor(holder) {
       holder.used = ++clock;
+      givenBack.delete(holder);
       const room = limit - shared();
       const seen = [...holders].filter((h) => h === holder || h.visible());
       const wanted = sum(seen.map((h) => h.need(1)));
-      const hidden = [...holders].filter((h) => !seen.includes(h) && h.bytes() > 0).sort((a, b) => a.used - b.used);
+      const hidden = [...holders].filter((h) => !seen.includes(h)).sort((a, b) => a.used - b.used);
       let held = sum(hidden.map((h) => h.bytes()));
       for (const h of hidden) {
         if (wanted + held <= room) break;
-        held -= h.bytes();
+        if (givenBack.has(h)) continue;
+        const before = h.bytes();
         h.release();
+        givenBack.add(h);
+        held -= before - h.bytes(); // what it keeps (a view's picture) still counts
       }
-      if (wanted <= room) return 1;
-      const share = (room * holder.need(1)) / wanted;
+      if (wanted + held <= room) return 1;
+      const share = ((room - held) * holder.need(1)) / wanted;
       return GEOMETRY_SCALES.find((s) => holder.need(s) <= share) ?? GEOMETRY_SCALES.at(-1);
     },
   };
