@@ -65,8 +65,6 @@ function createRenderer(canvas, options, createSurface) {
 
   // Its targets under the context's memory budget, and the geometry pass's internal scale (frame/holding.js).
   const holding = createHolding(canvas, surface, stats, budget, { drawer: () => drawer, textures: () => textures, plan: () => current, options: () => opts });
-  const heldBytes = holding.heldBytes;
-  const sharedBytes = () => (surface.ownsPrograms ? 0 : textures.bytes);
   /** The internal scale the budget allows now; the plan follows it (its programs read the targets so). */
   function budgetScale() {
     if (holding.update()) current = null;
@@ -147,22 +145,22 @@ function createRenderer(canvas, options, createSurface) {
     const { width, height } = canvas;
     const { camera } = opts;
     const disk = scene.diskShape;
-    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity }, sky.input(scene), plan.scaled ? holding.scale : 1);
+    const scale = plan.scaled ? holding.scale : 1;
+    const texturesBefore = textures.bytes;
+    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity }, sky.input(scene), scale);
     describeFrame(stats, frame, scene, currentDefines().key);
-    // Its targets and textures are made now, before the frame is shown.
-    Object.assign(stats, { bytesHeld: heldBytes(), sharedBytes: sharedBytes() });
-    stats.internalScale = plan.scaled ? holding.scale : 1;
-    // The textures this frame baked count towards the budget too: a scale they change is the next frame's.
-    budgetScale();
+    stats.internalScale = scale;
+    holding.record(); // its targets and textures are made now, before the frame is shown
+    // Textures this frame baked count towards the budget too: a scale they change is the next frame's.
+    if (textures.bytes !== texturesBefore) budgetScale();
     return frame;
   }
 
   /** A frame is on the canvas. */
-  const shownStats = (slicesShown) => Object.assign(stats, {
-    frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown,
-    bytesHeld: heldBytes(),
-    sharedBytes: sharedBytes(),
-  });
+  const shownStats = (slicesShown) => {
+    Object.assign(stats, { frames: stats.frames + 1, gpuMs: timer.lastMs, slices: slicesShown });
+    holding.record();
+  };
 
   /** A whole frame now, straight to the canvas. */
   function render() {

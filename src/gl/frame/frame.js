@@ -5,7 +5,8 @@
 // options and the programs; this owns what the passes draw with. Made again
 // after a lost context.
 
-import { createBufferInfoFromArrays, setUniforms } from 'twgl.js';
+import { setUniforms } from 'twgl.js';
+import { createFullscreenTriangle } from './triangle.js';
 import { createGeometryTargets, geometrySize, splitCapabilities } from './split.js';
 import { createSliceScheduler } from './slices.js';
 import { createFrameTarget, createRaysQuery } from './targets.js';
@@ -23,19 +24,8 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * Returns { capabilities, prepare, drawWhole, advance, abandon, release, dispose }.
  */
 export function createFrameDrawer(gl, stats, { output = () => null, flight = null, textures }) {
-  const bufferInfo = createBufferInfoFromArrays(gl, { position: { numComponents: 2, data: [-1, -1, 3, -1, -1, 3] } });
-  const vertexArray = gl.createVertexArray();
-  gl.bindVertexArray(vertexArray);
-  gl.bindBuffer(gl.ARRAY_BUFFER, bufferInfo.attribs.position.buffer);
-  gl.enableVertexAttribArray(0);
-  gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
-  gl.bindVertexArray(null);
+  const triangle = createFullscreenTriangle(gl);
   const pointsArray = gl.createVertexArray(); // no attributes: the rays pass's points come from gl_VertexID
-  const drawTriangle = () => {
-    gl.bindVertexArray(vertexArray);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    gl.bindVertexArray(null);
-  };
   const capabilities = splitCapabilities(gl);
   const owner = {}; // this drawer, as the baked textures know it
   const geometryTargets = createGeometryTargets(gl);
@@ -147,7 +137,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       gl.bindVertexArray(null);
       if (ask) raysQuery.end();
     } else {
-      drawTriangle();
+      triangle.draw();
     }
     if (!whole) gl.disable(gl.SCISSOR_TEST);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -257,8 +247,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     dispose() {
       for (const part of [geometryTargets, slices, raysQuery, frameTarget]) part.dispose();
       textures.release(owner);
-      gl.deleteBuffer(bufferInfo.attribs.position.buffer);
-      gl.deleteVertexArray(vertexArray);
+      triangle.dispose();
       gl.deleteVertexArray(pointsArray);
       pending = null;
     },

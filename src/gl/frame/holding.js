@@ -9,12 +9,16 @@ import { geometryTargetBytes } from './split.js';
 /**
  * `parts`: { drawer(), textures(), plan(), options() }, the renderer's
  * current ones (made again after a lost context). Returns { scale,
- * update(), heldBytes(), dispose() }.
+ * update(), record(), dispose() }.
  */
 export function createHolding(canvas, surface, stats, budget, parts) {
   let scale = 1;
-  /** What the renderer holds alone: on a canvas of its own its textures too. */
-  const heldBytes = () => parts.drawer().bytes + surface.bytes + (surface.ownsPrograms ? parts.textures().bytes : 0);
+  /** stats.bytesHeld (what the renderer holds alone: on a canvas of its own its textures too) and sharedBytes (the page's textures). */
+  const record = () => {
+    const textures = parts.textures().bytes;
+    stats.bytesHeld = parts.drawer().bytes + surface.bytes + (surface.ownsPrograms ? textures : 0);
+    stats.sharedBytes = surface.ownsPrograms ? 0 : textures;
+  };
   const holder = {
     used: 0,
     bytes: () => parts.drawer().bytes + surface.bytes,
@@ -28,7 +32,7 @@ export function createHolding(canvas, surface, stats, budget, parts) {
     visible: () => surface.visible,
     release: () => {
       parts.drawer().release();
-      stats.bytesHeld = heldBytes();
+      record();
     },
   };
   budget.join(holder);
@@ -43,7 +47,7 @@ export function createHolding(canvas, surface, stats, budget, parts) {
       const plan = parts.plan();
       return plan?.path === 'split' && plan.scaled !== (scale < 1);
     },
-    heldBytes,
+    record,
     dispose() {
       budget.leave(holder);
     },

@@ -8,6 +8,7 @@
 import { createDiskTexture, diskTextureSize } from './diskTexture.js';
 import { createGalaxyTexture } from './galaxyTexture.js';
 import { createSkyTextures } from './skyTextures.js';
+import { createFullscreenTriangle } from '../frame/triangle.js';
 
 /** Values made by key and shared: take(owner, key) gives the owner that key's (its previous one let go). */
 function createShared(make) {
@@ -49,19 +50,8 @@ function createShared(make) {
 }
 
 export function createBakedTextures(gl) {
-  const triangle = gl.createVertexArray();
-  const buffer = gl.createBuffer();
-  gl.bindVertexArray(triangle);
-  gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-  gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 3, -1, -1, 3]), gl.STATIC_DRAW);
-  gl.enableVertexAttribArray(0);
-  gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
-  gl.bindVertexArray(null);
-  const drawTriangle = () => {
-    gl.bindVertexArray(triangle);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    gl.bindVertexArray(null);
-  };
+  const triangle = createFullscreenTriangle(gl); // the bakes' passes
+  const drawTriangle = triangle.draw;
   const maxSize = gl.getParameter(gl.MAX_TEXTURE_SIZE);
   const disks = createShared(() => createDiskTexture(gl, drawTriangle));
   const skies = createShared(() => createSkyTextures(gl));
@@ -92,8 +82,7 @@ export function createBakedTextures(gl) {
       disks.dispose();
       skies.dispose();
       galaxy.dispose();
-      gl.deleteVertexArray(triangle);
-      gl.deleteBuffer(buffer);
+      triangle.dispose();
     },
   };
 }
