@@ -128,9 +128,8 @@ void main() {
   ivec2 texel = ivec2(gl_FragCoord.xy);
   if (!needsRays(texel)) discard;  // another pixel of the block
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
-  vec3 color = centreColor(texel, pixel);
-  float omega = pixelSolidAngle(pixel);
 #ifdef ANTIALIAS
+  float omega = pixelSolidAngle(pixel);
   // ANTIALIAS_RAYS rays on a rank-1 lattice (Fibonacci: n = F_k, generator
   // F_(k−1)): n distinct rows and n distinct columns, so an image thinner
   // than a pixel, at any angle, is met in proportion to the area it covers.
@@ -140,7 +139,9 @@ void main() {
     March m = tracePixel(pixel + offset);
     sum += linearColor(m, brokenMarch(m), raysFootprint(texel, normalize(m.direction)), omega);
   }
-  color = sum / float(ANTIALIAS_RAYS);
+  vec3 color = sum / float(ANTIALIAS_RAYS);
+#else
+  vec3 color = centreColor(texel, pixel);
 #endif
   fragColor = displayColor(color);
 }
@@ -149,22 +150,24 @@ void main() {
 out vec4 fragColor;
 
 #if !defined(OUTPUT_FATE) && !defined(OUTPUT_DIRECTION) && !defined(OUTPUT_SHIFT)
-// One axis of the footprint from the march itself: the ray a pixel along `step` (in window axes, as
-// dFdx and dFdy are), one-sided, or the ray a pixel the other way where that one did not escape.
-bool marchedAxis(vec2 pixel, vec2 step, vec3 d, out vec3 axis) {
-  axis = vec3(0.0);
-  vec2 towards = vec2(step.x, -step.y);  // pixel coordinates run down
-  March plus = tracePixel(pixel + towards);
-  if (plus.fate == FATE_ESCAPED && !brokenMarch(plus)) {
-    axis = normalize(plus.direction) - d;
-    return true;
+// The footprint's axes the quad's derivatives could not give, from the march itself: along each
+// such axis (in window axes, as dFdx and dFdy are) the ray a pixel one way, one-sided, or the ray
+// a pixel the other way where that one did not escape. All through one call of tracePixel: a
+// compiler that inlines every call (SwiftShader's does) then holds two marches, not five.
+void marchedAxes(vec2 pixel, vec3 d, inout vec3 ddx, inout bool sameX, inout vec3 ddy, inout bool sameY) {
+  for (int k = 0; k < 4; k++) {
+    bool alongX = k < 2;
+    if (alongX ? sameX : sameY) continue;  // this axis is known: from the quad, or a ray before
+    float way = k % 2 == 0 ? 1.0 : -1.0;
+    vec2 towards = way * (alongX ? vec2(1.0, 0.0) : vec2(0.0, -1.0));  // pixel coordinates run down
+    March side = tracePixel(pixel + towards);
+    if (side.fate != FATE_ESCAPED || brokenMarch(side)) continue;
+    vec3 axis = way * (normalize(side.direction) - d);
+    if (alongX) ddx = axis;
+    else ddy = axis;
+    if (alongX) sameX = true;
+    else sameY = true;
   }
-  March minus = tracePixel(pixel - towards);
-  if (minus.fate == FATE_ESCAPED && !brokenMarch(minus)) {
-    axis = d - normalize(minus.direction);
-    return true;
-  }
-  return false;
 }
 #endif
 
@@ -193,8 +196,7 @@ void main() {
 #ifdef KERR
     KerrPhoton photon = gKerr;
 #endif
-    if (!sameX) sameX = marchedAxis(pixel, vec2(1.0, 0.0), d, ddx);
-    if (!sameY) sameY = marchedAxis(pixel, vec2(0.0, 1.0), d, ddy);
+    marchedAxes(pixel, d, ddx, sameX, ddy, sameY);
     gObserverShift = shift;
 #ifdef KERR
     gKerr = photon;
