@@ -94,25 +94,28 @@ March marchKerr(vec3 local) {
     float h = kerrStep(s);
     float drag;
     KerrRay next = kerrRk4(s, h, drag);
-    // A crossing of the disk plane first, if the ray meets it before infinity; then infinity.
+    // A crossing of the disk plane first (k = 0), if the ray meets it before infinity; then
+    // infinity (k = 1). Both land through one call site: a compiler that inlines every call
+    // (SwiftShader's does) then holds three RK4 steps here, not five.
     bool landing = false;
-    if (s.n.y * next.n.y < 0.0) {
-      float hc = kerrLand(s, h * s.n.y / (s.n.y - next.n.y), true);
+    for (int k = 0; k < 2; k++) {
+      bool plane = k == 0;
+      if (plane ? !(s.n.y * next.n.y < 0.0) : landing || !(next.radial.x <= 0.0)) continue;
+      float hc = kerrLand(s, plane ? h * s.n.y / (s.n.y - next.n.y) : -s.radial.x / s.radial.y, plane);
       float dragc;
-      KerrRay onPlane = kerrRk4(s, hc, dragc);
-      landing = onPlane.radial.x > 0.0;
+      KerrRay landed = kerrRk4(s, hc, dragc);
+      if (!plane) {
+        m.fate = FATE_ESCAPED;
+        m.direction = normalize(turnAboutAxis(landed.n, phiDrag + dragc));
+        return m;
+      }
+      landing = landed.radial.x > 0.0;
       if (landing) {
         h = hc;
-        next = onPlane;
+        next = landed;
         drag = dragc;
         next.n.y = 0.0;  // exactly on it: the next step must not find this crossing again
       }
-    }
-    if (!landing && next.radial.x <= 0.0) {
-      KerrRay end = kerrRk4(s, kerrLand(s, -s.radial.x / s.radial.y, false), drag);
-      m.fate = FATE_ESCAPED;
-      m.direction = normalize(turnAboutAxis(end.n, phiDrag + drag));
-      return m;
     }
 #ifdef PASS_GEOMETRY
     gSweep += h * length(s.v);  // the angle turned, for antialiasing's edges (gbuffer.glsl)
