@@ -6,8 +6,8 @@
 // resolution and stay sharp. The article at 2560×1440, DPR 2 stays within
 // the page's default 256 MiB all the way down the page.
 
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { connect, evaluateLong, trackProblems, usePage } from './harness.js';
+import { describe, expect, it } from 'vitest';
+import { evaluateLong, useBrowserPage, usePage } from './harness.js';
 import { openArticle } from './article.js';
 
 const FULL = { time: 4, camera: { position: [0, 1.75, 20], fov: 45 } };
@@ -57,21 +57,10 @@ describe('a frame under a memory budget', () => {
 });
 
 describe('the article at 2560×1440, DPR 2', () => {
-  let browser;
-  let page;
-  let problems;
-  beforeAll(async () => {
-    browser = await connect();
-    page = await browser.newPage();
-    problems = trackProblems(page);
-    await openArticle(page, { width: 2560, height: 1440, deviceScaleFactor: 2 }); // its views still: each draws once
-  });
-  afterAll(async () => {
-    await page?.close();
-    await browser?.disconnect();
-  });
+  const context = useBrowserPage((page) => openArticle(page, { width: 2560, height: 1440, deviceScaleFactor: 2 })); // its views still: each draws once
 
   it('holds at most 256 MiB in all, down the whole page: the hero at a reduced scale, views out of sight giving theirs back', async () => {
+    const { page, problems } = context;
     // Each time, once every view in sight has started a frame (its targets are made then): the views' own bytes and the page's shared textures.
     const settle = () => evaluateLong(page, `new Promise((resolve) => {
       const check = () => {

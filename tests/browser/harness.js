@@ -80,6 +80,27 @@ export function usePage(pagePath, { viewport } = {}) {
 }
 
 /**
+ * Registers a page of the suite's own on the shared browser, what should never happen on it
+ * tracked (trackProblems): `open(page)` readies it (its screen, its address) before the tests,
+ * within `timeout` ms if given; it is closed after them. Returns { browser, page, problems },
+ * filled in once it is open.
+ */
+export function useBrowserPage(open = async () => {}, { warnings = false, timeout } = {}) {
+  const context = { browser: null, page: null, problems: [] };
+  beforeAll(async () => {
+    context.browser = await connect();
+    context.page = await context.browser.newPage();
+    context.problems = trackProblems(context.page, { warnings });
+    await open(context.page);
+  }, timeout);
+  afterAll(async () => {
+    await context.page?.close();
+    await context.browser?.disconnect();
+  });
+  return context;
+}
+
+/**
  * Evaluates `expression` (a promise of the page's: 'window.makeGallery(24)')
  * and waits for what it settles to, up to `limitMs`. The page keeps the
  * promise and the wait polls for it in calls of a minute at most, so that a

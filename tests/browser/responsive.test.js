@@ -6,9 +6,9 @@
 // (1280×800, medians of five, interleaved): one pass with no budget 6.9 s,
 // the split frame with no budget 0.41 s, with the 30 ms budget 36 ms.
 
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
-import { connect, trackProblems } from './harness.js';
+import { useBrowserPage } from './harness.js';
 
 /**
  * How long the article may take to show the hero's first frames. Alone that is a few seconds; in the
@@ -18,25 +18,16 @@ import { connect, trackProblems } from './harness.js';
 const FIRST_FRAMES_LIMIT_MS = 280000;
 
 describe('the article while the hero animates', () => {
-  let browser;
-  let page;
-  let problems;
-  beforeAll(async () => {
-    browser = await connect();
-    page = await browser.newPage();
-    problems = trackProblems(page);
+  const context = useBrowserPage(async (page) => {
     await page.setViewport({ width: 1280, height: 800 });
     await page.goto(`${inject('serverUrl')}/dist/index.html`);
     await page.waitForFunction(() => document.getElementById('hero-view').dataset.state === 'ready', { timeout: FIRST_FRAMES_LIMIT_MS });
     // Animating: frames keep coming, each sliced to the budget.
     await page.waitForFunction(() => document.getElementById('hero-view').renderer.stats.frames >= 3, { polling: 100, timeout: FIRST_FRAMES_LIMIT_MS });
-  }, FIRST_FRAMES_LIMIT_MS + 20000);
-  afterAll(async () => {
-    await page?.close();
-    await browser?.disconnect();
-  });
+  }, { timeout: FIRST_FRAMES_LIMIT_MS + 20000 });
 
   it('scrolls under the wheel within 300 ms (median of five)', async () => {
+    const { page, problems } = context;
     const hero = await page.evaluate(() => {
       const view = document.getElementById('hero-view');
       return { animated: view.animated, budget: view.frameBudget, slices: view.renderer.stats.slices, width: view.renderer.stats.width };
@@ -69,6 +60,7 @@ describe('the article while the hero animates', () => {
   });
 
   it('shows, sliced, the frame an unsliced render() draws', async () => {
+    const { page } = context;
     const result = await page.evaluate(async () => {
       const view = document.getElementById('hero-view');
       view.setAttribute('time', '3');
