@@ -145,6 +145,7 @@ const floorMs = results.frameCost.variants['cost floor (a pass reading the same 
 for (const entry of Object.values(results.frameCost.variants)) {
   entry.ratio = entry.frameMs / results.frameCost.variants[before].frameMs;
   entry.floorRatio = entry.frameMs / floorMs;
+  entry.stillRatio = entry.frameMs / results.frameCost.variants['split, camera at rest (shading only)'].frameMs;
 }
 results.seconds = (Date.now() - started) / 1000;
 await browser.close();
@@ -183,14 +184,14 @@ lines.push(
 );
 lines.push(
   '',
-  `What a frame costs, the full scene at 'default', ${cw}×${ch} (one frame of each in turn, median of ${2 * FRAMES + 1}; ratios to the single pass with the procedural textures, the frame before the split):`,
+  `What a frame costs, the full scene at 'default', ${cw}×${ch} (one frame of each in turn, median of ${2 * FRAMES + 1}; ratios to the single pass with the procedural textures, the frame before the split, and to the split frame at rest):`,
   '',
-  '| frame | ms/frame | × before | × floor | passes per frame (geometry / shading) | made by (stats.frameKind) |',
-  '| --- | ---: | ---: | ---: | --- | --- |',
+  '| frame | ms/frame | × before | × at rest | × floor | passes per frame (geometry / shading) | made by (stats.frameKind) |',
+  '| --- | ---: | ---: | ---: | ---: | --- | --- |',
   ...Object.entries(results.frameCost.variants).map(([name, m]) => {
     const rounds = m.frameTimes.length + 1; // and the first, untimed frame
     const passes = m.geometryPasses === undefined ? '' : `${(m.geometryPasses / rounds).toFixed(2)} / ${(m.shadingPasses / rounds).toFixed(2)}`;
-    return `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(3)} | ${m.floorRatio.toFixed(1)} | ${passes} | ${m.frameKind ?? ''} |`;
+    return `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(3)} | ${m.stillRatio.toFixed(2)} | ${m.floorRatio.toFixed(1)} | ${passes} | ${m.frameKind ?? ''} |`;
   }),
 );
 lines.push(

@@ -29,7 +29,9 @@ export const FRAME_COST_SIZE = { width: 960, height: 540 };
 /**
  * The full scene at 'default', drawn the ways the renderer can: today's
  * frame before the split (one pass, procedural disk) is the reference.
- * mode 'moved': the camera moves before each frame; 'still': only the clock.
+ * mode 'moved': the camera moves before each frame; 'still': only the clock;
+ * 'turned', 'tilted', 'rolled', 'zoomed': the camera dragged as a reader drags
+ * it (tests/pages/bench.html says how).
  */
 export const FRAME_COST_VARIANTS = {
   'one pass, procedural textures (before)': { patch: { passes: 'single', textures: 'procedural' }, mode: 'moved' },
@@ -46,6 +48,11 @@ export const FRAME_COST_VARIANTS = {
   'split, spin 0.9, first frame after a camera move': { patch: { spin: 0.9 }, mode: 'moved' },
   'split, orbiting in the disk’s plane, clock only': { patch: { camera: { position: orbitPosition(20, 90), motion: 'orbit', fov: 45 } }, mode: 'still' },
   'split, orbiting in the disk’s plane, its orbit played': { patch: { camera: { position: orbitPosition(20, 90), motion: 'orbit', fov: 45 } }, mode: 'turned' },
+  // Moves no symmetry of today's renderer serves: every one marches every ray again.
+  'split, tilt (orbit inclination), 0.5° a frame': { patch: {}, mode: 'tilted' },
+  'split, roll about the line of sight, 0.5° a frame': { patch: {}, mode: 'rolled' },
+  'split, zoom, a new radius each frame': { patch: {}, mode: 'zoomed' },
+  'split, falling camera, a new radius each frame': { patch: { camera: { position: orbitPosition(8, 80, 20), motion: 'fall', fov: 80 } }, mode: 'zoomed' },
   'cost floor (a pass reading the same targets)': { floor: true },
 };
 
