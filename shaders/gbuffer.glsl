@@ -177,10 +177,6 @@ float geometryWord(ivec2 texel) {
 }
 #endif
 
-int geometryCode(ivec2 texel) {
-  return int(geometryWord(texel));
-}
-
 // Whether the rays pass must redo this pixel: a ray the targets could not
 // hold (re-marched whole), or with ANTIALIAS an edge: a neighbour of another
 // fate or another number of disk crossings (the shadow's rim, the disk's

@@ -118,8 +118,8 @@ Footprint raysFootprint(ivec2 texel, vec3 d) {
   return skyFootprint(texel, stored, g0.w);
 }
 
+// A kept pixel without ANTIALIAS is one the targets could not hold (needsRays): marched whole.
 vec3 centreColor(ivec2 texel, vec2 pixel) {
-  if (geometryCode(texel) / 4 <= GBUFFER_CROSSINGS && !scaledEdge(texel)) return shadeCentre(texel, pixel);
   March m = tracePixel(pixel);
   return linearColor(m, brokenMarch(m), raysFootprint(texel, normalize(m.direction)), pixelSolidAngle(pixel));
 }

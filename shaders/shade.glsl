@@ -9,7 +9,7 @@
 // runs both sides of a branch (a CPU rasteriser does) code that is almost never
 // taken still costs every pixel, so what needs rays is the rays pass's.
 
-#if defined(PASS_SHADE) || defined(PASS_RAYS)
+#ifdef PASS_SHADE
 
 // The colour of one pixel's centre ray, in linear light, from its stored
 // crossings. A ray with more crossings than the targets hold comes out
@@ -42,4 +42,4 @@ vec3 shadeCentre(ivec2 texel, vec2 pixel) {
   return finishColor(m.radiance + (fate == FATE_ESCAPED ? m.transmittance * skyLight : vec3(0.0)), false);
 }
 
-#endif  // PASS_SHADE || PASS_RAYS
+#endif  // PASS_SHADE
