@@ -142,10 +142,11 @@ for (const [name, entry] of Object.entries(results.frameCost.variants)) {
   process.stderr.write(`  frame cost, ${name}: ${entry.frameMs.toFixed(1)} ms\n`);
 }
 const floorMs = results.frameCost.variants['cost floor (a pass reading the same targets)'].frameMs;
+const stillMs = results.frameCost.variants['split, camera at rest (shading only)'].frameMs;
 for (const entry of Object.values(results.frameCost.variants)) {
   entry.ratio = entry.frameMs / results.frameCost.variants[before].frameMs;
   entry.floorRatio = entry.frameMs / floorMs;
-  entry.stillRatio = entry.frameMs / results.frameCost.variants['split, camera at rest (shading only)'].frameMs;
+  entry.stillRatio = entry.frameMs / stillMs;
 }
 results.seconds = (Date.now() - started) / 1000;
 await browser.close();

@@ -163,10 +163,13 @@ void marchedAxes(vec2 pixel, vec3 d, inout vec3 ddx, inout bool sameX, inout vec
     March side = tracePixel(pixel + towards);
     if (side.fate != FATE_ESCAPED || brokenMarch(side)) continue;
     vec3 axis = way * (normalize(side.direction) - d);
-    if (alongX) ddx = axis;
-    else ddy = axis;
-    if (alongX) sameX = true;
-    else sameY = true;
+    if (alongX) {
+      ddx = axis;
+      sameX = true;
+    } else {
+      ddy = axis;
+      sameY = true;
+    }
   }
 }
 #endif
