@@ -11,7 +11,6 @@ import { memoryText } from '../../src/gl/element/readout.js';
 /** A renderer of width × height pixels (a view: its picture 4 bytes a pixel), holding its targets at `scale` once it has drawn. */
 function holder(width, height, { visible = true } = {}) {
   const h = {
-    used: 0,
     scale: null,
     drawn: false,
     visible: () => h.inSight,

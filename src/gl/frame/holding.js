@@ -20,7 +20,6 @@ export function createHolding(canvas, surface, stats, budget, parts) {
     stats.sharedBytes = surface.ownsPrograms ? 0 : textures;
   };
   const holder = {
-    used: 0,
     bytes: () => parts.drawer().bytes + surface.bytes,
     need: (s) => {
       const { width, height } = canvas;

@@ -23,8 +23,9 @@ const sum = (values) => values.reduce((a, b) => a + b, 0);
  * A budget of `mib` MiB for the holders that join it. A holder:
  * { bytes() (held now), need(scale) (what it would hold at that scale, at
  * its present size), visible() (drawing now), release() (gives its targets
- * back), used (a count: when it last drew) }. `shared()`: bytes held for
- * all of them (the baked textures), counted once.
+ * back) }; the budget stamps each with `used`, a count of when it last
+ * asked (drew). `shared()`: bytes held for all of them (the baked
+ * textures), counted once.
  */
 export function createMemoryBudget(mib = DEFAULT_MEMORY_BUDGET, shared = () => 0) {
   let limit = checkMemoryBudget(mib) * MIB;
@@ -39,6 +40,7 @@ export function createMemoryBudget(mib = DEFAULT_MEMORY_BUDGET, shared = () => 0
       limit = checkMemoryBudget(value) * MIB;
     },
     join(holder) {
+      holder.used = 0;
       holders.add(holder);
     },
     leave(holder) {

@@ -6,11 +6,11 @@
 
 import { DEFAULT_MEMORY_BUDGET, checkMemoryBudget, createMemoryBudget } from './memoryBudget.js';
 
-let chosen = null; // { mib, by: 'configure' | 'attribute' }
+let chosen = null; // MiB: configure()'s, else the first view's attribute; null until either
 let budget = null;
 
-const choose = (mib, by) => {
-  chosen = { mib, by };
+const choose = (mib) => {
+  chosen = mib;
   if (budget) budget.mib = mib;
 };
 
@@ -18,23 +18,23 @@ const choose = (mib, by) => {
 export function configure(settings = {}) {
   if (settings === null || typeof settings !== 'object' || Array.isArray(settings)) throw new TypeError(`configure: expected an object, got ${JSON.stringify(settings)}`);
   for (const key of Object.keys(settings)) if (key !== 'memoryBudget') throw new RangeError(`configure: unknown setting "${key}"; expected 'memoryBudget'`);
-  if (settings.memoryBudget !== undefined) choose(checkMemoryBudget(settings.memoryBudget, 'configure: memoryBudget'), 'configure');
-  return { memoryBudget: chosen?.mib ?? DEFAULT_MEMORY_BUDGET };
+  if (settings.memoryBudget !== undefined) choose(checkMemoryBudget(settings.memoryBudget, 'configure: memoryBudget'));
+  return { memoryBudget: chosen ?? DEFAULT_MEMORY_BUDGET };
 }
 
 /** A view's memory-budget attribute (MiB, or null): the page's budget if neither configure() nor an earlier view set one. */
 export function offerMemoryBudget(mib) {
-  if (mib === null || mib === undefined || chosen) return;
-  choose(checkMemoryBudget(mib, '<black-hole-view memory-budget>'), 'attribute');
+  if (mib === null || mib === undefined || chosen !== null) return;
+  choose(checkMemoryBudget(mib, '<black-hole-view memory-budget>'));
 }
 
 /** The page's budget, made with the page's context; `shared()`: the bytes of the context's shared textures. */
 export function pageBudget(shared) {
-  budget ??= createMemoryBudget(chosen?.mib ?? DEFAULT_MEMORY_BUDGET, shared);
+  budget ??= createMemoryBudget(chosen ?? DEFAULT_MEMORY_BUDGET, shared);
   return budget;
 }
 
 /** What the page's views hold on the GPU now: { budget (MiB), bytes (in all), shared (of them, the textures every view shares) }. */
 export function memoryUsage() {
-  return { budget: budget?.mib ?? chosen?.mib ?? DEFAULT_MEMORY_BUDGET, bytes: budget?.bytes ?? 0, shared: budget?.shared ?? 0 };
+  return { budget: budget?.mib ?? chosen ?? DEFAULT_MEMORY_BUDGET, bytes: budget?.bytes ?? 0, shared: budget?.shared ?? 0 };
 }
