@@ -24,6 +24,7 @@ import { impactParameter, traceRay } from '../src/physics/integrator.js';
 import { tracePixel } from '../src/physics/trace.js';
 import { resolveQuality } from '../src/physics/presets.js';
 import { planeOf } from '../src/physics/plane.js';
+import { buildRayTable } from '../src/physics/rayTable.js';
 import { addScaled, cross, dot, length, normalize, scale, sub } from '../src/physics/vec3.js';
 import { resolveScene } from '../src/physics/scene.js';
 
@@ -98,12 +99,16 @@ const percentile = (values, q) => {
   return sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))];
 };
 
-/** Errors and step counts of `quality` on a width×height grid of the scene. */
-export function measureAccuracy(sceneOptions, quality, { width = 48, height = 27 } = {}) {
+/**
+ * Errors and step counts of `quality` on a width×height grid of the scene;
+ * `table`: its rays from the camera radius's ray table (rayTable.js) where it serves them, as a dragged split frame's.
+ */
+export function measureAccuracy(sceneOptions, quality, { width = 48, height = 27, table = false } = {}) {
   // The rays alone, as the renderer marches them (trace.js), without the disk's light (and so
   // without the Verlet march's finer steps in the disk's slab): the errors are the march's.
   const scene = resolveScene({ ...sceneOptions, quality, effects: { ...sceneOptions.effects, disk: false } });
   const { camera } = scene;
+  const rayTable = table ? buildRayTable(length(camera.position), scene.quality) : null;
   const pixelAngle = (2 * Math.tan((camera.fov * Math.PI) / 360)) / height;
   const sky = [];
   const crossing = [[], []];
@@ -113,7 +118,7 @@ export function measureAccuracy(sceneOptions, quality, { width = 48, height = 27
       const px = x + 0.5;
       const py = y + 0.5;
       const { origin, direction } = cameraRay(camera, width, height, px, py);
-      const trace = tracePixel(scene, width, height, px, py);
+      const trace = tracePixel(scene, width, height, px, py, { table: rayTable });
       steps.push(trace.steps);
       const exact = exactPicture(origin, direction);
       if (Math.abs(exact.b / B_CRIT - 1) < NEAR_CRITICAL) continue;

@@ -15,6 +15,7 @@
 import { cameraRay } from './camera.js';
 import { traceRay } from './integrator.js';
 import { kerrDiskRedshift, kerrPhoton, marchKerr } from './kerrMarch.js';
+import { lookupRay } from './rayTable.js';
 import { diskRedshiftParts } from './redshift.js';
 
 /** True when a crossing lies on the annulus of `disk` (the fate output's green bit). */
@@ -45,9 +46,12 @@ export function crossingShift(scene, crossing, shift, photon) {
  * on the annulus, the camera's motion included; null where none), march (what
  * the march itself returned; `record: true` keeps a Schwarzschild march's
  * path in it) }. For a fan of rays that are not pixels (the accuracy
- * figure's); tracePixel is the pixel's.
+ * figure's); tracePixel is the pixel's. `table`: the camera radius's ray
+ * table (rayTable.js; twin: GEOMETRY_TABLE), which takes the ray where it
+ * serves it in place of the Schwarzschild march (steps 0), as the split
+ * frame's geometry pass does for a dragged camera.
  */
-export function traceDirection(scene, local, shift = 1, { record = false, invB2 } = {}) {
+export function traceDirection(scene, local, shift = 1, { record = false, invB2, table = null } = {}) {
   const lensing = scene.options.effects.lensing;
   let march;
   let fate;
@@ -59,6 +63,9 @@ export function traceDirection(scene, local, shift = 1, { record = false, invB2 
     ({ fate, crossings } = march);
     sky = fate === 'escaped' ? march.direction : null;
     photon = march;
+  } else if (table && lensing && !record && (march = lookupRay(table, scene.camera.position, local))) {
+    march = { ...march, steps: 0 };
+    ({ fate, skyDirection: sky, diskCrossings: crossings } = march);
   } else {
     march = traceRay(scene.camera.position, local, { quality: scene.quality, disk: scene.disk, lensing, record, invB2 });
     fate = march.fate;
