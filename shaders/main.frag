@@ -55,6 +55,9 @@ struct March {
 #include "kerr.glsl"
 #elif defined(METHOD_PLANE)
 #include "plane.glsl"
+#ifdef GEOMETRY_TABLE
+#include "rayTable.glsl"
+#endif
 #else
 #include "verlet.glsl"
 #endif

@@ -16,6 +16,8 @@ March tracePixel(vec2 pixel) {
   March m = marchStraight(p, v);
 #elif defined(KERR)
   March m = marchKerr(v);
+#elif defined(GEOMETRY_TABLE)
+  March m = marchTable(p, v);  // the camera radius's ray table, marching what it leaves (rayTable.glsl)
 #elif defined(METHOD_PLANE)
   March m = marchPlane(p, v);
 #else

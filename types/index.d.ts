@@ -42,6 +42,12 @@ export interface BlackHoleOptions {
   passes?: Passes;
   /** Extra rays at edges (the shadow's rim, the disk's edges, the ring's images); needs the split passes. */
   antialias?: boolean;
+  /**
+   * true (the default): a frame after a camera move reuses what it can instead of marching every ray:
+   * the stored rays turned (a turn about the spin axis), or a Schwarzschild camera's rays looked up in
+   * its radius's ray table; false: every such frame marches every ray (the reference they are tested against).
+   */
+  reuse?: boolean;
   /** ms: advance() and start() cut a frame into slices of about this much GPU work; null: whole frames. */
   frameBudget?: number | null;
   /** MiB of GPU memory this renderer may hold (its targets and textures), default 256; above it the geometry pass marches at a reduced internal scale. */
@@ -85,6 +91,7 @@ export interface ResolvedOptions {
   textures: Textures;
   passes: Passes;
   antialias: boolean;
+  reuse: boolean;
   frameBudget: number | null;
   memoryBudget: number | null;
   sky: Readonly<SkyOptions>;
@@ -110,9 +117,10 @@ export interface RendererStats {
   /**
    * How the last frame started was made: 'march' (every ray marched: the geometry pass, or one pass),
    * 'rotated' (the stored rays turned about the spin axis, the camera having turned about it),
+   * 'table' (a Schwarzschild camera's rays looked up in its radius's ray table, those it leaves marched),
    * 'reshade' (the stored rays as they are).
    */
-  frameKind: 'march' | 'rotated' | 'reshade' | '';
+  frameKind: 'march' | 'rotated' | 'table' | 'reshade' | '';
   /**
    * GPU memory, in bytes, held by the renderer's own render targets and textures when the last frame
    * was shown (the split frame's geometry targets, a sliced frame's offscreen picture, the baked

@@ -14,7 +14,7 @@ import { createProgramEntry } from './program/programEntry.js';
 import { fragmentSource, vertexSource } from './program/shaderSource.js';
 import { sceneUniforms } from './frame/uniforms.js';
 import { createGpuTimer } from './frame/gpuTimer.js';
-import { createFrameDrawer } from './frame/frame.js';
+import { STORED_RAYS, createFrameDrawer } from './frame/frame.js';
 import { readbackMethods } from './frame/readback.js';
 import { planScene } from './program/plan.js';
 import { createSkyState } from './frame/skyState.js';
@@ -239,6 +239,7 @@ function createRenderer(canvas, options, createSurface) {
       const { header } = currentDefines();
       return { vertex: vertexSource(), fragment: fragmentSource(header) };
     },
+    [STORED_RAYS]: (target) => drawer.storedWords(target),
     // readPixels(request) and toBlob(type, quality, request): frame/readback.js.
     ...readbackMethods(() => renderer, render, surface),
     start() {

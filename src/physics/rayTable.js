@@ -30,7 +30,7 @@ import { addScaled, normalize, scale } from './vec3.js';
 /** Rows on each side of ψc, and the (u, w) samples a row holds after its header texel. */
 export const TABLE_ROWS = 512;
 export const TABLE_COLUMNS = 256;
-/** The scale of the key's logarithm at ψc: rows |ψ − ψc| ≫ β apart are spaced geometrically. */
+/** The scale of the key's logarithm at ψc: rows farther than β from ψc are spaced geometrically. */
 export const TABLE_BETA = 1e-6;
 /** The rows start at |ψ − ψc| = TABLE_GUARD; nearer ψc a ray is marched. */
 export const TABLE_GUARD = 3e-5;

@@ -80,6 +80,7 @@ export const DEFAULT_OPTIONS = Object.freeze({
   textures: 'baked',
   passes: 'auto',
   antialias: false,
+  reuse: true,
   frameBudget: null,
   memoryBudget: null,
   sky: SKY_DEFAULTS,
@@ -219,6 +220,7 @@ export function validateOptions(options) {
     throw new RangeError(`passes: unknown value "${options.passes}"; expected one of ${list(PASSES)}`);
   }
   if (typeof options.antialias !== 'boolean') throw new TypeError(`antialias: expected true or false, got ${String(options.antialias)}`);
+  if (typeof options.reuse !== 'boolean') throw new TypeError(`reuse: expected true or false, got ${String(options.reuse)}`);
   if (options.frameBudget !== null) checkNumber(options.frameBudget, 'frameBudget', { min: 0, max: 10000, open: true });
   if (options.pixelRatio !== null) checkNumber(options.pixelRatio, 'pixelRatio', { min: 0, max: 16, open: true });
   if (options.memoryBudget !== null) checkMemoryBudget(options.memoryBudget);

@@ -60,10 +60,11 @@ describe('a camera turned about the spin axis', () => {
     }
   });
 
-  it('marches again when the velocity, given in world axes, does not turn with the camera', async () => {
-    const scene = { time: 4, camera: { position: orbitPosition(10, 80), velocity: [0.2, 0, -0.1], fov: 60 } };
+  it('makes its rays again when the velocity, given in world axes, does not turn with the camera', async () => {
+    const scene = { time: 4, effects: { stars: false }, camera: { position: orbitPosition(10, 80), velocity: [0.2, 0, -0.1], fov: 60 } };
     const { frames: [result] } = await context.page.evaluate((w, h, o, a) => window.turnedFrames(w, h, o, a, { turnVelocity: false }), WIDTH, HEIGHT, scene, [0.3]);
-    expect(result.frameKind).toBe('march');
+    // Not turned: marched, or (once its program has compiled) from the ray table of this Schwarzschild camera's radius.
+    expect(['march', 'table']).toContain(result.frameKind);
     expect(result.marches).toBe(1);
     expect(result.difference.max).toBeLessThanOrEqual(MAX);
   });

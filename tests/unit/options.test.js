@@ -43,6 +43,7 @@ describe('renderer options', () => {
     [{ textures: 'noise' }, /textures: unknown value "noise"; expected one of 'baked', 'filtered', 'procedural'/],
     [{ passes: 'two' }, /passes: unknown value "two"; expected one of 'auto', 'single'/],
     [{ antialias: 1 }, /antialias: expected true or false, got 1/],
+    [{ reuse: 'no' }, /reuse: expected true or false, got no/],
     [{ frameBudget: 0 }, /frameBudget: must lie in \(0, 10000\)/],
     [{ frameBudget: '30' }, /frameBudget: expected a finite number/],
   ])('reject %j', (partial, message) => {

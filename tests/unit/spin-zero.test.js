@@ -39,12 +39,13 @@ const KERR_NAMES = [
 /** The preprocessed source without its comments: what the compiler parses. */
 const parsed = (source) => preprocess(source).text.replace(/\/\/.*$/gm, '');
 
-/** Every program a scene's frames compile, as the compiler sees it: the single pass, and the split's three. */
+/** Every program a scene's frames compile, as the compiler sees it: the single pass, and the split's (the ray table's geometry pass among them). */
 function programs(partial) {
   const scene = resolveScene(partial);
   const out = { single: sceneDefines(scene) };
   if (scene.quality.method === 'plane' && scene.options.output === 'color') Object.assign(out, splitDefines(scene));
-  return Object.entries(out).map(([pass, { header }]) => ({
+  // A spinning hole has no ray table (split.js: table null).
+  return Object.entries(out).filter(([, defines]) => defines !== null).map(([pass, { header }]) => ({
     pass,
     header,
     source: parsed(fragmentSource(header)) + (pass === 'rays' ? parsed(raysVertexSource(header)) : ''),

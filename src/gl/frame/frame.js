@@ -10,7 +10,18 @@ import { createFullscreenTriangle } from './triangle.js';
 import { createGeometryTargets, geometrySize, splitCapabilities } from './split.js';
 import { createSliceScheduler } from './slices.js';
 import { createFrameTarget, createRaysQuery } from './targets.js';
+import { createRayTableTexture, tableServes } from './rayTableTexture.js';
+import { length } from '../../physics/vec3.js';
 import { NO_TURN, axialTurn } from '../../physics/symmetry.js';
+
+/**
+ * Test-only: a renderer's key to what its geometry targets hold: the code word
+ * of each stored ray (fate + 4 × crossings, shaders/gbuffer.glsl), or target
+ * i's texels, so that a test can hold two ways of making them (the ray table,
+ * the march) to the same fates and crossings. No option reaches it and no
+ * declaration names it.
+ */
+export const STORED_RAYS = Symbol.for('interstellar-black-hole: the stored rays');
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
@@ -33,6 +44,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
   const slices = createSliceScheduler(gl, flight);
   // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
   const raysQuery = createRaysQuery(gl);
+  const rayTable = createRayTableTexture(gl);
   let geometryKey = null; // what the geometry targets hold now
   let geometryCamera = null; // the camera they were marched for
   let geometryCount = 0; // counts the geometry passes: the rays query's answers are per marched geometry
@@ -48,8 +60,9 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
    * camera, the geometry depends on; `camera` ({ position, basis, velocity }):
    * a camera that is the stored one turned about the spin axis keeps the
    * geometry, read turned (symmetry.js), its sky pass run again for each new
-   * turn and kept while the turn stays. `kind`: how the frame is made,
-   * 'march' (every ray marched), 'rotated' (the stored rays turned) or 'reshade'.
+   * turn and kept while the turn stays; any other move of a camera whose scene
+   * has a ray table takes its rays from it (tabled()). `kind`: how the frame is made,
+   * 'march' (every ray marched), 'rotated' (the stored rays turned), 'table' or 'reshade'.
    * `sky`: { sky (the scene's, resolved), stars (its list), catalog (or null) }.
    */
   function prepare(plan, uniforms, width, height, disk, geometryInputs, camera, sky, scale = 1) {
@@ -69,11 +82,29 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin],
       uGeometryScale: [geometryWidth / width, geometryHeight / height],
     });
-    const kind = turn === null ? 'march' : turn.angle === 0 ? 'reshade' : 'rotated';
+    const table = turn === null ? tabled(key, plan, camera) : null;
+    if (table) Object.assign(uniforms, table.uniforms);
+    const kind = turn === null ? (table ? 'table' : 'march') : turn.angle === 0 ? 'reshade' : 'rotated';
+    const geometryPass = turn !== null ? null : table ? ['table', table.entry] : ['geometry', plan.geometry];
     const { sky: skyEntry, shade, rays } = programs;
     // The sky's light is kept while the geometry, the sky and the turn stay.
     const frameSky = JSON.stringify([key, skyEntry.header, sky.sky.starsKey, sky.sky.galaxy, sky.sky.orientation, sky.catalog !== null, (turn ?? NO_TURN).angle]);
-    return { plan, uniforms, geometry: turn === null ? key : null, skyKey: frameSky, camera, kind, sky: skyEntry, shade, rays, entries: [...new Set([...plan.entries, skyEntry, shade, rays])], width, height, geometryWidth, geometryHeight };
+    const entries = [...new Set([...plan.entries, skyEntry, shade, rays, ...(table ? [table.entry] : [])])];
+    return { plan, uniforms, geometry: turn === null ? key : null, geometryPass, skyKey: frameSky, camera, kind, sky: skyEntry, shade, rays, entries, width, height, geometryWidth, geometryHeight };
+  }
+
+  /**
+   * The ray table's geometry pass and its uniforms for a camera that moved
+   * from the one the stored geometry was marched for (the same key: size,
+   * options), or null: march. Its program compiles the first time a camera
+   * moves (till then, marched); the table is built for each new radius.
+   */
+  function tabled(key, plan, camera) {
+    if (key !== geometryKey || !plan.table || !tableServes(length(camera.position))) return null;
+    const entry = plan.table();
+    if (!entry.poll()) return null;
+    if (entry.error) throw entry.error;
+    return { entry, uniforms: rayTable.uniforms(length(camera.position), plan.tableRule) };
   }
 
   /**
@@ -107,16 +138,19 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     const skipRays = !frame.geometry && raysQuery.needed(`${geometryCount}|${frame.rays.header}`) === false;
     const shading = skipRays ? [['shade', frame.shade]] : [['shade', frame.shade], ['rays', frame.rays]];
     const sky = frame.geometry || frame.skyKey !== skyKey ? [['sky', frame.sky]] : [];
-    return [...(frame.geometry ? [['geometry', plan.geometry]] : []), ...sky, ...shading];
+    return [...(frame.geometry ? [frame.geometryPass] : []), ...sky, ...shading];
   }
 
+  /** Whether a pass writes the geometry targets: the march's, or the ray table's (its cost learnt apart). */
+  const writesGeometry = (kind) => kind === 'geometry' || kind === 'table';
+
   /** [width, height] of a pass: the geometry's at the internal scale, every other at the picture's. */
-  const passSize = (frame, kind) => (kind === 'geometry' ? [frame.geometryWidth, frame.geometryHeight] : [frame.width, frame.height]);
+  const passSize = (frame, kind) => (writesGeometry(kind) ? [frame.geometryWidth, frame.geometryHeight] : [frame.width, frame.height]);
 
   /** Draws rows [y0, y1) (counted from the bottom) of one pass; the picture goes to `target` (null: the canvas). */
   function drawPass(frame, kind, entry, y0, y1, target) {
     const [width, height] = passSize(frame, kind);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, kind === 'geometry' ? geometryTargets.framebuffer : kind === 'sky' ? geometryTargets.skyFramebuffer : target);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, writesGeometry(kind) ? geometryTargets.framebuffer : kind === 'sky' ? geometryTargets.skyFramebuffer : target);
     gl.viewport(0, 0, width, height);
     const whole = y0 === 0 && y1 === height;
     if (!whole) {
@@ -142,7 +176,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     if (!whole) gl.disable(gl.SCISSOR_TEST);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     if (y1 !== height) return;
-    if (kind === 'geometry') {
+    if (writesGeometry(kind)) {
       geometryKey = frame.geometry;
       geometryCamera = frame.camera;
       geometryCount += 1;
@@ -168,15 +202,28 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     get capabilities() {
       return capabilities;
     },
-    /** GPU memory this holds alone: the geometry and sky targets, the sliced frame's picture (the baked textures are the context's). */
+    /** GPU memory this holds alone: the geometry and sky targets, the sliced frame's picture, the ray table (the baked textures are the context's). */
     get bytes() {
-      return geometryTargets.bytes + frameTarget.bytes;
+      return geometryTargets.bytes + frameTarget.bytes + rayTable.bytes;
+    },
+    /** The stored rays' code words (STORED_RAYS), bottom row first, or target `target`'s RGBA texels; null when the targets hold none. */
+    storedWords(target = 0) {
+      const size = geometryTargets.geometrySize;
+      if (geometryKey === null || size === null) return null;
+      const texels = new Float32Array(size[0] * size[1] * 4);
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, geometryTargets.framebuffer);
+      gl.readBuffer(gl.COLOR_ATTACHMENT0 + target);
+      gl.readPixels(0, 0, size[0], size[1], gl.RGBA, gl.FLOAT, texels);
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+      if (target > 0) return texels;
+      return Array.from({ length: size[0] * size[1] }, (_, i) => Math.floor(texels[4 * i + 3]));
     },
     /** The targets given back (a memory budget asks): the next frame marches again. */
     release() {
       abandon();
       geometryTargets.dispose();
       frameTarget.dispose();
+      rayTable.dispose();
       geometryKey = null;
       skyKey = null;
     },
@@ -226,7 +273,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       const [passWidth, passHeight] = passSize(p.frame, kind);
       const rows = slices.rows(kind, passWidth, budgetMs, passHeight - p.y, p.lastRows);
       drawPass(p.frame, kind, entry, p.y, p.y + rows, frameTarget.ensure(p.width, p.height));
-      if (kind === 'geometry') p.wroteGeometry = true;
+      if (writesGeometry(kind)) p.wroteGeometry = true;
       if (kind === 'sky') p.wroteSky = true;
       slices.submitted([[kind, rows * passWidth]]);
       const work = slices.cost(kind, rows * passWidth) ?? budgetMs;
@@ -245,7 +292,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       return { presented: true, pending: p.version !== version, slices: p.count, frameMs: now() - p.started, work };
     },
     dispose() {
-      for (const part of [geometryTargets, slices, raysQuery, frameTarget]) part.dispose();
+      for (const part of [geometryTargets, slices, raysQuery, frameTarget, rayTable]) part.dispose();
       textures.release(owner);
       triangle.dispose();
       gl.deleteVertexArray(pointsArray);

@@ -40,10 +40,19 @@ export function singlePassReason(scene, capabilities) {
 }
 
 /**
+ * Whether a scene's dragged frames may take their rays from the camera
+ * radius's ray table (src/physics/rayTable.js): a Schwarzschild hole, a plane
+ * preset, lensing on, and the reuse option on.
+ */
+export const tableScene = (scene) => scene.kerr === null && scene.quality.method === 'plane' && scene.options.effects.lensing && scene.options.reuse;
+
+/**
  * The defines of the split's four programs: { geometry, sky, shade, rays },
  * each { header, key }, three more, { skyTurned, shadeTurned, raysTurned },
  * that draw a camera turned about the spin axis from the stored rays (compiled
- * when a camera first turns), and variant({ turned, scaled }): the sky, shade
+ * when a camera first turns), `table`, the geometry pass that reads the ray
+ * table (null where tableScene says no; compiled when a camera first moves
+ * otherwise), and variant({ turned, scaled }): the sky, shade
  * and rays programs that read the stored rays turned, or stored at a reduced
  * internal scale (a memory budget), or both.
  */
@@ -61,10 +70,11 @@ export function splitDefines(scene, raysBlock = RAYS_BLOCK) {
     rays: buildDefines({ ...base, effects, textures, pass: 'rays', antialias, raysBlock, turned, scaled }),
   });
   const geometry = buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry' });
+  const table = tableScene(scene) ? buildDefines({ ...base, effects: geometryEffects, textures: 'procedural', pass: 'geometry', table: true }) : null;
   const { sky, shade, rays } = variant();
   const turned = variant({ turned: true });
   // variant is no program of its own: kept out of the entries a caller lists.
-  return Object.defineProperty({ geometry, sky, shade, rays, skyTurned: turned.sky, shadeTurned: turned.shade, raysTurned: turned.rays }, 'variant', { value: variant });
+  return Object.defineProperty({ geometry, sky, shade, rays, skyTurned: turned.sky, shadeTurned: turned.shade, raysTurned: turned.rays, table }, 'variant', { value: variant });
 }
 
 /** What the browser offers the split: { floatTargets, drawBuffers, raysBlock }. */
@@ -137,6 +147,10 @@ export function createGeometryTargets(gl) {
     },
     get framebuffer() {
       return framebuffer;
+    },
+    /** [width, height] of the geometry targets, or null before any. */
+    get geometrySize() {
+      return size ? [size[2], size[3]] : null;
     },
     /** The sky pass's target. */
     get skyFramebuffer() {

@@ -10,6 +10,7 @@ import { EFFECT_NAMES } from '../../physics/scene.js';
 import { POINT_SPREAD_PEAK, POINT_SPREAD_REACH, POINT_SPREAD_SIGMA } from '../../physics/footprint.js';
 import { STAR_CELLS, STAR_MARGIN, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
 import { STAR_DENSITY_SCALE } from '../../sky/starDensity.js';
+import { TABLE_BETA, TABLE_COLUMNS, TABLE_GUARD, TABLE_RADIAL, TABLE_ROWS } from '../../physics/rayTable.js';
 
 /** A JS number as a GLSL float literal (always with a decimal point or exponent). */
 export function glslFloat(x) {
@@ -50,9 +51,10 @@ export const ANTIALIAS_GENERATOR = 8;
  */
 /**
  * { quality (resolved step rule), cameraModel, kerr, effects, output, moving, … } → { header, key }.
+ * `table`: a geometry pass that reads the camera radius's ray table (where the scene's rays have one).
  * `key` is a short readable summary for stats; `header` identifies the program.
  */
-export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, rain = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false, scaled = false, floatTargets = false }) {
+export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, rain = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false, scaled = false, floatTargets = false, table = false }) {
   const lines = [preamble().trimEnd()];
   lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
   if (quality.method === 'plane') {
@@ -85,13 +87,19 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   const shading = pass !== 'geometry' && pass !== 'single';
   if (shading && scaled) lines.push('#define GEOMETRY_SCALED'); // it reads the stored rays at a reduced internal scale: gbuffer.glsl
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
+  // The geometry pass takes a Schwarzschild plane preset's rays from the camera radius's table (rayTable.glsl).
+  const tabled = table && pass === 'geometry' && quality.method === 'plane' && !kerr && effects.lensing;
+  if (tabled) {
+    lines.push('#define GEOMETRY_TABLE', `#define TABLE_ROWS ${TABLE_ROWS}`, `#define TABLE_COLUMNS ${TABLE_COLUMNS}`);
+    lines.push(`#define TABLE_BETA ${glslFloat(TABLE_BETA)}`, `#define TABLE_GUARD ${glslFloat(TABLE_GUARD)}`, `#define TABLE_RADIAL ${glslFloat(TABLE_RADIAL)}`);
+  }
   if (pass === 'sky') lines.push('#define PASS_SKY');
   if (pass === 'shade') lines.push('#define PASS_SHADE');
   if (pass === 'rays') lines.push('#define PASS_RAYS', `#define RAYS_BLOCK ${raysBlock}`);
   if (pass === 'rays' && antialias) lines.push('#define ANTIALIAS', `#define ANTIALIAS_RAYS ${ANTIALIAS_RAYS}`, `#define ANTIALIAS_GENERATOR ${ANTIALIAS_GENERATOR}`);
   const header = `${lines.join('\n')}\n`;
   const procedural = textures === 'procedural' && pass !== 'geometry';
-  const key = `${quality.name}/${cameraModel}${moving ? (rain ? '+rain' : '+moving') : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${diskMipmapped ? '/filtered' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}${scaled && shading ? '+scaled' : ''}`;
+  const key = `${quality.name}/${cameraModel}${moving ? (rain ? '+rain' : '+moving') : ''}/${output}/${on.join('+') || 'none'}${procedural ? '/procedural' : ''}${diskMipmapped ? '/filtered' : ''}${pass === 'single' ? '' : `/${pass}`}${pass === 'rays' && antialias ? '+aa' : ''}${turned && pass !== 'geometry' ? '+turned' : ''}${scaled && shading ? '+scaled' : ''}${tabled ? '+table' : ''}`;
   return { header, key };
 }
 

@@ -1,6 +1,7 @@
 // A scene's plan: the programs a frame of it draws with, in the split frame's
 // four passes (and a turned camera's three, compiled the first time a camera
-// turns: frame/frame.js asks) or in one pass, and which baked textures they
+// turns, and the ray table's geometry pass, the first time it moves otherwise:
+// frame/frame.js asks) or in one pass, and which baked textures they
 // read. Stored rays at a reduced internal scale are read by programs of their own.
 
 import { singlePassReason, splitDefines } from '../frame/split.js';
@@ -8,7 +9,7 @@ import { sceneDefines } from './defines.js';
 import { raysVertexSource } from './shaderSource.js';
 
 /**
- * { path, reason, entries, scaled, geometry?, sky?, shade?, rays?, turned?(), single?,
+ * { path, reason, entries, scaled, geometry?, sky?, shade?, rays?, turned?(), table?() (or null), single?,
  * evicted(), bakedDisk, bakedGalaxy } for `scene` on a context offering `capabilities`
  * (split.js); `entryFor(defines, vertex?)` gives the cached program entry. `scaled`:
  * the geometry targets are at a reduced internal scale (a memory budget), and the
@@ -28,6 +29,13 @@ export function planScene(scene, capabilities, entryFor, scaled = false) {
       if (!turned || [turned.sky, turned.shade, turned.rays].some((entry) => entry.evicted)) turned = shading(defines.variant({ turned: true, scaled }));
       return turned;
     };
+    // The geometry pass that reads the camera radius's ray table, compiled the first time a camera moves.
+    let table = null;
+    plan.tableRule = scene.quality;
+    plan.table = defines.table && (() => {
+      if (!table || table.evicted) table = entryFor(defines.table);
+      return table;
+    });
   } else {
     const single = entryFor(sceneDefines(scene, capabilities.floatTargets));
     plan = { path: 'single', reason, scaled: false, single, entries: [single] };

@@ -1,0 +1,48 @@
+// The camera radius's ray table (src/physics/rayTable.js) as the geometry
+// pass reads it (shaders/rayTable.glsl): an RG32F texture, built on the CPU
+// and uploaded again only when the camera's radius or the preset's step rule
+// changes (a zoom or a fall, not a turn, a tilt or a roll).
+
+import { TABLE_MIN_RADIUS, TABLE_ROWS, TABLE_WIDTH, buildRayTable } from '../../physics/rayTable.js';
+
+/** GPU memory the table holds: 2·TABLE_ROWS rows of TABLE_WIDTH RG32F texels. */
+export const RAY_TABLE_BYTES = 2 * TABLE_ROWS * TABLE_WIDTH * 8;
+
+/** Whether a camera at radius r0 has a table (nearer the horizon, and inside it, every ray is marched). */
+export const tableServes = (r0) => r0 >= TABLE_MIN_RADIUS;
+
+export function createRayTableTexture(gl) {
+  let texture = null;
+  let key = null;
+  let uniforms = null;
+  return {
+    /** { uRayTable, uRayTableKeys, uRayTableStep } for a camera at radius r0 and the plane preset `rule`. */
+    uniforms(r0, rule) {
+      const wanted = JSON.stringify([r0, rule.stepFactor, rule.uFloor, rule.maxSteps]);
+      if (wanted === key) return uniforms;
+      const { keys, data } = buildRayTable(r0, rule);
+      if (!texture) {
+        texture = gl.createTexture();
+        gl.bindTexture(gl.TEXTURE_2D, texture);
+        gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RG32F, TABLE_WIDTH, 2 * TABLE_ROWS);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      }
+      gl.bindTexture(gl.TEXTURE_2D, texture);
+      gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, TABLE_WIDTH, 2 * TABLE_ROWS, gl.RG, gl.FLOAT, data);
+      gl.bindTexture(gl.TEXTURE_2D, null);
+      key = wanted;
+      uniforms = { uRayTable: texture, uRayTableKeys: [Math.cos(keys.psiCrit), Math.sin(keys.psiCrit), keys.first[0], keys.first[1]], uRayTableStep: keys.step };
+      return uniforms;
+    },
+    get bytes() {
+      return texture ? RAY_TABLE_BYTES : 0;
+    },
+    dispose() {
+      if (texture) gl.deleteTexture(texture);
+      texture = null;
+      key = null;
+      uniforms = null;
+    },
+  };
+}

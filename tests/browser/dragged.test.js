@@ -1,0 +1,76 @@
+// Dragged frames from the ray table (src/physics/rayTable.js, shaders/rayTable.glsl):
+// a Schwarzschild camera tilted, rolled, looking away, zoomed, falling and
+// playing its orbit, drawn with its rays looked up in its radius's table,
+// against the same camera marched afresh by a renderer with reuse: false.
+// Every stored ray has the march's fate and crossing count, and every pixel
+// the march's colour within 2/255, but where the march itself is off: a pixel
+// or two a frame (measured) whose ray passes within 5e-4 rad of the photon
+// sphere's, where the default march's crossing is 1e-3 off the exact one and
+// the table's 1e-6 (the CPU's exact reference, src/physics/exact.js, says
+// which is nearer at each such pixel).
+
+import { describe, expect, it } from 'vitest';
+import { cameraRay, orbitPosition } from '../../src/physics/camera.js';
+import { exactRay } from '../../src/physics/exact.js';
+import { impactParameter } from '../../src/physics/integrator.js';
+import { firstCrossing, planeOf } from '../../src/physics/plane.js';
+import { resolveScene } from '../../src/physics/scene.js';
+import { dot } from '../../src/physics/vec3.js';
+import { usePage } from './harness.js';
+
+const WIDTH = 96;
+const HEIGHT = 54;
+/** The share of pixels that may be more than 2/255 off on a colour channel, each where the table is the nearer exact (measured: 1 in 5184 at most). */
+const OFF_SHARE = 0.001;
+
+// The stars are off, as in the turned test: a point star's pixels follow the float32 march's own error near the shadow.
+const CLASSIC = { time: 4, effects: { stars: false }, camera: { position: orbitPosition(20, 85), fov: 45 } };
+const CASES = {
+  'tilted (the orbit’s inclination)': [CLASSIC, 'tilted', [0.01, 0.3, -0.5]],
+  'rolled about the line of sight': [CLASSIC, 'rolled', [0.2, -1.1]],
+  'looking away from the hole': [{ ...CLASSIC, camera: { position: orbitPosition(8, 60, 10), fov: 90 } }, 'lookedAway', [0.4, 1.2]],
+  'zoomed in and out': [CLASSIC, 'zoomed', [0.5, 1.3]],
+  'falling (a new radius, the aberration before the look-up)': [{ time: 4, effects: { stars: false }, camera: { position: orbitPosition(8, 80, 20), motion: 'fall', fov: 80 } }, 'zoomed', [0.97, 0.5]],
+  'playing an orbit tilted to the disk': [{ time: 4, effects: { stars: false }, camera: { position: orbitPosition(10, 85), motion: 'orbit', fov: 70 } }, 'orbited', [0.2, 1.5]],
+};
+
+/** The radius of the first crossing of the disk's annulus on pixel (x, y)'s exact ray, or null. */
+function exactCrossing(scene, x, y) {
+  const { direction } = cameraRay(scene.camera, WIDTH, HEIGHT, x + 0.5, y + 0.5);
+  const origin = scene.camera.position;
+  const plane = planeOf(origin, direction);
+  const ray = exactRay({ r0: plane.r0, b: impactParameter(origin, direction).b, sr: dot(origin, direction) < 0 ? -1 : 1 });
+  const { first, k } = firstCrossing(plane.e1, plane.e2, 0);
+  for (let i = k; first + i * Math.PI < ray.phiTotal; i++) {
+    const r = ray.radiusAtPhi(first + i * Math.PI);
+    if (r >= scene.disk.inner && r <= scene.disk.outer) return r;
+  }
+  return null;
+}
+
+describe('a dragged Schwarzschild camera, from its radius’s ray table', () => {
+  const context = usePage('/tests/pages/dragged.html');
+
+  it.each(Object.keys(CASES))('%s: as if marched afresh', async (name) => {
+    const [options, mode, steps] = CASES[name];
+    const results = await context.page.evaluate((w, h, o, m, s) => window.draggedFrames(w, h, o, m, s), WIDTH, HEIGHT, options, mode, steps);
+    expect(context.errors).toEqual([]);
+    for (const result of results) {
+      const label = `${mode} ${result.step}`;
+      expect([result.kind, result.freshKind], label).toEqual(['table', 'march']);
+      expect(result.fatesSeen[1] + result.fatesSeen[2], label).toBe(WIDTH * HEIGHT); // every ray escaped or fell in: none undecided or broken
+      expect(result.fates, label).toBe(0);
+      expect(result.crossings, label).toBe(0);
+      expect(result.bytes, 'the table’s texture, counted').toBe(2 * 512 * 257 * 8);
+      expect(result.difference.over2 / (WIDTH * HEIGHT), label).toBeLessThanOrEqual(OFF_SHARE);
+      expect(result.difference.mean, label).toBeLessThan(0.02);
+      const scene = resolveScene({ ...options, camera: result.camera });
+      for (const { x, y, table, march } of result.off) {
+        const exact = exactCrossing(scene, x, y);
+        expect(exact, `${label} (${x}, ${y}) crosses the disk`).not.toBeNull();
+        const error = (p) => Math.abs(Math.hypot(p[0], p[1]) - exact);
+        expect(error(table), `${label} (${x}, ${y})`).toBeLessThan(error(march));
+      }
+    }
+  });
+});
