@@ -16,9 +16,14 @@ uniform highp sampler2D uRayTable;  // RG32F: TABLE_WIDTH × 2·TABLE_ROWS (rayT
 uniform vec4 uRayTableKeys;         // cos ψc, sin ψc (in float64 on the CPU), the first key of each side
 uniform vec2 uRayTableStep;         // the key's step per row on each side
 
-// twin: tableKey
-float tableKey(float q, float p) {
-  return log(1.0 + q / TABLE_BETA) - log(1.0 + p / TABLE_RADIAL);
+// twin: tableKey (Q = 2 tan(q/2), P = 2 tan(p/2))
+float tableKey(float Q, float P) {
+  return log(1.0 + Q / TABLE_BETA) - log(1.0 + P / TABLE_RADIAL);
+}
+
+// 2 tan(a/2) of the angle a ∈ [0, π] of this sine and cosine, each way round where it keeps its digits (twin: halfTangent).
+float halfTangent(float sine, float cosine) {
+  return cosine >= 0.0 ? 2.0 * sine / (1.0 + cosine) : 2.0 * (1.0 - cosine) / sine;
 }
 
 // (u, w) of table row `row` at the fraction `tau` of its sweep `sweep` (twin: rowState).
@@ -44,18 +49,17 @@ March marchTable(vec3 origin, vec3 direction) {
   float vr = dot(d, e1);
   vec3 t = d - vr * e1;
   float s = length(t);
-  // ψ − ψc without the cancellation of the difference: its sine and cosine, the direction turned back by ψc.
-  // Near ψc, where the rows are finest, q = |ψ − ψc| from the sine's series: a GPU's atan may be
-  // good to ~1e-6 rad only (SwiftShader's is), a thousand times what q's row needs there (asin's series, to x⁷).
+  // ψ − ψc without the cancellation of the difference: its sine and cosine, the direction turned back by ψc
+  // (given in float64). The key takes half-angle tangents, no arctangent: GLSL's atan need only be good to
+  // 4096 ulp (SwiftShader's is ~1e-4 rad), a thousand times what the rows near ψc need.
   float sinDelta = s * uRayTableKeys.x - vr * uRayTableKeys.y;
   float cosDelta = vr * uRayTableKeys.x + s * uRayTableKeys.y;
   int side = sinDelta < 0.0 ? 0 : 1;
-  float x2 = sinDelta * sinDelta;
-  float q = cosDelta > 0.0 && x2 < 0.01 ? abs(sinDelta) * (1.0 + x2 * (0.16666667 + x2 * (0.075 + x2 * 0.044642857))) : abs(atan(sinDelta, cosDelta));
-  float p = atan(s, side == 0 ? vr : -vr);
-  if (q < TABLE_GUARD || p < TABLE_RADIAL) return marchPlane(origin, direction);
+  float Q = halfTangent(abs(sinDelta), cosDelta);
+  float P = halfTangent(s, side == 0 ? vr : -vr);  // from the radius on this side: ψ, or π − ψ
+  if (Q < TABLE_GUARD || P < TABLE_RADIAL) return marchPlane(origin, direction);
   // The four rows about the ray and its Lagrange weights there (twin: tableStencil).
-  float key = (tableKey(q, p) - (side == 0 ? uRayTableKeys.z : uRayTableKeys.w)) / (side == 0 ? uRayTableStep.x : uRayTableStep.y);
+  float key = (tableKey(Q, P) - (side == 0 ? uRayTableKeys.z : uRayTableKeys.w)) / (side == 0 ? uRayTableStep.x : uRayTableStep.y);
   int first = clamp(int(floor(key)) - 1, 0, TABLE_ROWS - 4);
   float x = key - float(first);
   vec4 weights = vec4(-(x - 1.0) * (x - 2.0) * (x - 3.0) / 6.0, x * (x - 2.0) * (x - 3.0) / 2.0, -x * (x - 1.0) * (x - 3.0) / 2.0, x * (x - 1.0) * (x - 2.0) / 6.0);

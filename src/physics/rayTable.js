@@ -32,7 +32,7 @@ export const TABLE_ROWS = 512;
 export const TABLE_COLUMNS = 256;
 /** The scale of the key's logarithm at ψc: rows farther than β from ψc are spaced geometrically. */
 export const TABLE_BETA = 1e-6;
-/** The rows start at |ψ − ψc| = TABLE_GUARD; nearer ψc a ray is marched. */
+/** The rows start where Q = 2 tan(|ψ − ψc|/2) (the angle itself, to 1e-10 here) is TABLE_GUARD; nearer ψc a ray is marched. */
 export const TABLE_GUARD = 3e-5;
 /** And at the radius (ψ = 0 or π) the same, with the radius's own scale: a ray within TABLE_RADIAL of it is marched. */
 export const TABLE_RADIAL = 1e-4;
@@ -48,32 +48,41 @@ export function criticalAngle(r0) {
 }
 
 /**
- * The key of a ray on its side of ψc, from q = |ψ − ψc| and p, its angle from
- * the radius on that side (ψ below ψc, π − ψ above): s = ln(1 + q/β) −
- * ln(1 + p/TABLE_RADIAL), which spaces the rows geometrically towards ψc
- * (where the sweep grows like −ln q) and towards the radius (where a path's
- * shape scales with p), and evenly between.
+ * The key of a ray on its side of ψc, from Q = 2 tan(q/2), q = |ψ − ψc|, and
+ * P = 2 tan(p/2), p its angle from the radius on that side (ψ below ψc, π − ψ
+ * above): ln(1 + Q/β) − ln(1 + P/TABLE_RADIAL), which spaces the rows
+ * geometrically towards ψc (where the sweep grows like −ln q) and towards the
+ * radius (where a path's shape scales with p), and evenly between. Half-angle
+ * tangents because a ray gives them without an arctangent, 2 sin/(1 + cos):
+ * GLSL's atan need only be good to 4096 ulp, which a key needs a thousand times better.
  */
-export const tableKey = (q, p) => Math.log1p(q / TABLE_BETA) - Math.log1p(p / TABLE_RADIAL);
+export const tableKey = (Q, P) => Math.log1p(Q / TABLE_BETA) - Math.log1p(P / TABLE_RADIAL);
+
+/** 2 tan(a/2) of the angle a ∈ [0, π] whose sine and cosine are given, each way round where it keeps its digits (twin: halfTangent). */
+export const halfTangent = (sine, cosine) => (cosine >= 0 ? (2 * sine) / (1 + cosine) : (2 * (1 - cosine)) / sine);
+
+/** The key of the ray at angle q from ψc on a side that spans `span`. */
+const keyAt = (q, span) => tableKey(2 * Math.tan(q / 2), 2 * Math.tan((span - q) / 2));
 
 /** The table's keys at r0: ψc, and per side (0: ψ < ψc, escaped; 1: above, captured) its span, first key and key step. */
 export function tableKeys(r0) {
   const psiCrit = criticalAngle(r0);
   const span = [psiCrit, Math.PI - psiCrit];
-  const first = span.map((a) => tableKey(TABLE_GUARD, a - TABLE_GUARD));
-  const last = span.map((a) => tableKey(a - TABLE_RADIAL, TABLE_RADIAL));
-  return { r0, psiCrit, span, first, step: first.map((f, side) => (last[side] - f) / (TABLE_ROWS - 1)) };
+  const [guard, radial] = [TABLE_GUARD, TABLE_RADIAL].map((t) => 2 * Math.atan(t / 2));
+  const first = span.map((a) => keyAt(guard, a));
+  const last = span.map((a) => keyAt(a - radial, a));
+  return { r0, psiCrit, span, first, step: first.map((f, side) => (last[side] - f) / (TABLE_ROWS - 1)), guard, radial };
 }
 
-/** ψ of row `row` on `side`: its key inverted by bisection (tableKey rises with q). */
+/** ψ of row `row` on `side`: its key inverted by bisection (the key rises with q). */
 function rowAngle(keys, side, row) {
   const key = keys.first[side] + row * keys.step[side];
   const span = keys.span[side];
-  let lo = TABLE_GUARD;
-  let hi = span - TABLE_RADIAL;
+  let lo = keys.guard;
+  let hi = span - keys.radial;
   for (let i = 0; i < 100 && hi - lo > 1e-16 * span; i++) {
     const mid = 0.5 * (lo + hi);
-    if (tableKey(mid, span - mid) < key) lo = mid;
+    if (keyAt(mid, span) < key) lo = mid;
     else hi = mid;
   }
   const q = 0.5 * (lo + hi);
@@ -163,12 +172,12 @@ function lagrange(t) {
 const accelU = (u) => 1.5 * u * u - u;
 
 /**
- * Where a ray sits among the rows, from its q = |ψ − ψc| and its angle p from
- * the radius on its side: { first (the stencil's first row), weights } or null (marched).
+ * Where a ray sits among the rows, from its Q and P (tableKey): { first (the
+ * stencil's first row), weights } or null (marched).
  */
-export function tableStencil(keys, side, q, p) {
-  if (!(q >= TABLE_GUARD && p >= TABLE_RADIAL)) return null;
-  const t = (tableKey(q, p) - keys.first[side]) / keys.step[side];
+export function tableStencil(keys, side, Q, P) {
+  if (!(Q >= TABLE_GUARD && P >= TABLE_RADIAL)) return null;
+  const t = (tableKey(Q, P) - keys.first[side]) / keys.step[side];
   const first = Math.min(Math.max(Math.floor(t) - 1, 0), TABLE_ROWS - 4);
   return { first, weights: lagrange(t - first) };
 }
@@ -208,11 +217,12 @@ export function lookupRay(table, origin, direction) {
   const d = normalize(direction);
   const vr = d[0] * plane.e1[0] + d[1] * plane.e1[1] + d[2] * plane.e1[2];
   const s = Math.sqrt(Math.max(0, 1 - vr * vr));
-  // ψ − ψc without the cancellation of the difference: the angle of (vr, s) turned back by ψc.
-  const delta = Math.atan2(s * Math.cos(keys.psiCrit) - vr * Math.sin(keys.psiCrit), vr * Math.cos(keys.psiCrit) + s * Math.sin(keys.psiCrit));
-  const side = delta < 0 ? 0 : 1;
-  // The angle from the radius on that side, ψ or π − ψ, each of them exact.
-  const stencil = tableStencil(keys, side, Math.abs(delta), Math.atan2(s, side === 0 ? vr : -vr));
+  // ψ − ψc without the cancellation of the difference: the sine and cosine of (vr, s) turned back by ψc.
+  const sinDelta = s * Math.cos(keys.psiCrit) - vr * Math.sin(keys.psiCrit);
+  const cosDelta = vr * Math.cos(keys.psiCrit) + s * Math.sin(keys.psiCrit);
+  const side = sinDelta < 0 ? 0 : 1;
+  // The angle from the radius on that side: ψ, or π − ψ.
+  const stencil = tableStencil(keys, side, halfTangent(Math.abs(sinDelta), cosDelta), halfTangent(s, side === 0 ? vr : -vr));
   if (!stencil) return null;
   const rows = [0, 1, 2, 3].map((i) => side * TABLE_ROWS + stencil.first + i);
   const blend = (values) => values.reduce((sum, v, i) => sum + stencil.weights[i] * v, 0);

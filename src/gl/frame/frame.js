@@ -206,16 +206,16 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     get bytes() {
       return geometryTargets.bytes + frameTarget.bytes + rayTable.bytes;
     },
-    /** The stored rays' code words (STORED_RAYS), bottom row first, or target `target`'s RGBA texels; null when the targets hold none. */
-    storedWords(target = 0) {
+    /** The stored rays' code words (STORED_RAYS), bottom row first, or, given a target's index, its RGBA texels; null when the targets hold none. */
+    storedWords(target) {
       const size = geometryTargets.geometrySize;
       if (geometryKey === null || size === null) return null;
       const texels = new Float32Array(size[0] * size[1] * 4);
       gl.bindFramebuffer(gl.READ_FRAMEBUFFER, geometryTargets.framebuffer);
-      gl.readBuffer(gl.COLOR_ATTACHMENT0 + target);
+      gl.readBuffer(gl.COLOR_ATTACHMENT0 + (target ?? 0));
       gl.readPixels(0, 0, size[0], size[1], gl.RGBA, gl.FLOAT, texels);
       gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
-      if (target > 0) return texels;
+      if (target !== undefined) return texels;
       return Array.from({ length: size[0] * size[1] }, (_, i) => Math.floor(texels[4 * i + 3]));
     },
     /** The targets given back (a memory budget asks): the next frame marches again. */
