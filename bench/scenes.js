@@ -36,23 +36,27 @@ export const FRAME_COST_SIZE = { width: 960, height: 540 };
 export const FRAME_COST_VARIANTS = {
   'one pass, procedural textures (before)': { patch: { passes: 'single', textures: 'procedural' }, mode: 'moved' },
   'one pass, baked textures': { patch: { passes: 'single' }, mode: 'moved' },
-  'split, first frame after a camera move': { patch: {}, mode: 'moved' },
+  // Each camera move marches every ray again where reuse is off (the reference) or nothing serves it.
+  'split, first frame after a camera move, marched (reuse: false)': { patch: { reuse: false }, mode: 'moved' },
+  // A Schwarzschild camera's rays from its radius's ray table (src/physics/rayTable.js): a move that keeps the radius.
+  'split, first frame after a camera move, from the ray table': { patch: {}, mode: 'moved' },
   'split, camera at rest (shading only)': { patch: {}, mode: 'still' },
   'split, camera at rest, procedural textures': { patch: { textures: 'procedural' }, mode: 'still' },
-  'split, after a camera move, antialiased': { patch: { antialias: true }, mode: 'moved' },
+  'split, after a camera move, antialiased (ray table)': { patch: { antialias: true }, mode: 'moved' },
   'split, camera at rest, antialiased': { patch: { antialias: true }, mode: 'still' },
   // A camera turned about the spin axis keeps its marched rays (src/physics/symmetry.js): each against its still frame.
   'split, orbit drag in azimuth, 0.5° a frame': { patch: {}, mode: 'turned' },
   'split, spin 0.9, camera at rest': { patch: { spin: 0.9 }, mode: 'still' },
   'split, spin 0.9, orbit drag in azimuth': { patch: { spin: 0.9 }, mode: 'turned' },
-  'split, spin 0.9, first frame after a camera move': { patch: { spin: 0.9 }, mode: 'moved' },
+  'split, spin 0.9, first frame after a camera move (marched)': { patch: { spin: 0.9 }, mode: 'moved' },
   'split, orbiting in the disk’s plane, clock only': { patch: { camera: { position: orbitPosition(20, 90), motion: 'orbit', fov: 45 } }, mode: 'still' },
   'split, orbiting in the disk’s plane, its orbit played': { patch: { camera: { position: orbitPosition(20, 90), motion: 'orbit', fov: 45 } }, mode: 'turned' },
-  // Moves no symmetry of today's renderer serves: every one marches every ray again.
+  // Moves the spin axis's symmetry does not serve: from the ray table (Schwarzschild; a new radius builds a new table), the spinning hole's marched.
   'split, tilt (orbit inclination), 0.5° a frame': { patch: {}, mode: 'tilted' },
   'split, roll about the line of sight, 0.5° a frame': { patch: {}, mode: 'rolled' },
   'split, zoom, a new radius each frame': { patch: {}, mode: 'zoomed' },
   'split, falling camera, a new radius each frame': { patch: { camera: { position: orbitPosition(8, 80, 20), motion: 'fall', fov: 80 } }, mode: 'zoomed' },
+  'split, spin 0.9, tilt, 0.5° a frame (marched)': { patch: { spin: 0.9 }, mode: 'tilted' },
   'cost floor (a pass reading the same targets)': { floor: true },
 };
 
