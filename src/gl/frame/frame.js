@@ -94,15 +94,16 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
   }
 
   /**
-   * The ray table's geometry pass and its uniforms for a camera that moved
-   * from the one the stored geometry was marched for (the same key: size,
-   * options), or null: march. Its program compiles the first time a camera
-   * moves (till then, marched); the table is built for each new radius.
+   * The ray table's geometry pass and its uniforms, or null: march. Its
+   * program starts compiling the first time a camera moves from the one the
+   * stored geometry was made for (the same key: size, options); from then on,
+   * once compiled, it makes every geometry pass of a camera it serves (a
+   * resize's too). The table is built for each new radius.
    */
   function tabled(key, plan, camera) {
-    if (key !== geometryKey || !plan.table || !tableServes(length(camera.position))) return null;
-    const entry = plan.table();
-    if (!entry.poll()) return null;
+    if (!plan.table || !tableServes(length(camera.position))) return null;
+    const entry = plan.table(key === geometryKey);
+    if (!entry || !entry.poll()) return null;
     if (entry.error) throw entry.error;
     return { entry, uniforms: rayTable.uniforms(length(camera.position), plan.tableRule) };
   }

@@ -29,10 +29,12 @@ export function planScene(scene, capabilities, entryFor, scaled = false) {
       if (!turned || [turned.sky, turned.shade, turned.rays].some((entry) => entry.evicted)) turned = shading(defines.variant({ turned: true, scaled }));
       return turned;
     };
-    // The geometry pass that reads the camera radius's ray table, compiled the first time a camera moves.
+    // The geometry pass that reads the camera radius's ray table: plan.table(true) starts compiling it
+    // (the first time a camera moves), plan.table(false) gives it only if started.
     let table = null;
     plan.tableRule = scene.quality;
-    plan.table = defines.table && (() => {
+    plan.table = defines.table && ((start) => {
+      if (!table && !start) return null;
       if (!table || table.evicted) table = entryFor(defines.table);
       return table;
     });
