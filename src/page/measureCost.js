@@ -1,6 +1,7 @@
 // Frame time per preset, measured in the reader's own browser: each preset
 // renders a few frames of the classic scene offscreen, twice: with the camera
-// moving (every ray marched again) and at rest (the disk turns: the split
+// moving (every ray marched again: reuse off, so that neither the turn nor the
+// ray table stands in for the preset's march) and at rest (the disk turns: the split
 // frame only re-shades, src/gl/frame/split.js). The GPU's own time where the
 // browser offers a timer query, otherwise the frame's time to completion.
 
@@ -21,7 +22,7 @@ export const COST_SPINS = [0.9, 0.998];
 export async function measurePresetCosts({ width = 320, height = 180, frames = 5, presets = PRESET_NAMES, spins = COST_SPINS, onResult } = {}) {
   const canvas = Object.assign(document.createElement('canvas'), { width, height });
   const position = orbitPosition(20, 85);
-  const renderer = createBlackHole(canvas, { time: 4, camera: { position } });
+  const renderer = createBlackHole(canvas, { time: 4, reuse: false, camera: { position } });
   const results = {};
   // One frame, timed: after a move of the camera by a hair (to and fro, so that
   // every moving frame marches again), or with only the clock moved.

@@ -18,6 +18,7 @@ import { IMPACT } from '../../figures/flatCurvedData.js';
 import { angleBetween } from '../physics/vec3.js';
 import { einsteinAngle, pointLensMagnification } from '../physics/lensMap.js';
 import { RAIN_FLOOR, rainShadowRadius, rainSkyShift, rainSpeed, rainTimeLeft } from '../physics/rain.js';
+import { TABLE_ROWS } from '../physics/rayTable.js';
 
 const DEG = 180 / Math.PI;
 const HERO_R0 = 20;
@@ -74,6 +75,7 @@ export const NUMBERS = {
   'orbit-shadow-centre': () => iscoShadow().centre.toFixed(1),
   'orbit-hole-ahead': () => iscoShadow().hole.toFixed(0),
   'flat-curved-b': () => IMPACT.toFixed(1),
+  'ray-table-rays': () => String(2 * TABLE_ROWS), // the ray table's rows: one marched path each
   'flat-curved-b-over-bc': () => (IMPACT / B_CRIT).toFixed(2),
   'flat-curved-deflection': () => (baked.flatCurved.deflection * DEG).toFixed(0), // both computed at build time (figures/baked.js)
   'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),
