@@ -71,7 +71,8 @@ March marchTable(vec3 origin, vec3 direction) {
   March m = March(side == 0 ? FATE_ESCAPED : FATE_HORIZON, false, vec3(0.0), 1.0, d, 0.0);
 #ifdef EFFECT_DISK
   vec2 crossings = firstCrossing(e1, e2, 0.0);
-  // At most five crossings of y = 0 before a served ray's end: its rows sweep less than 5π.
+  // At most five crossings of y = 0 before a served ray's end: its rows sweep less than 5π (4π at every
+  // radius from 1.02 to 1000 and every plane preset: tests/unit/ray-table.test.js).
   for (int i = 0; i < 6; i++) {
     float phi = crossings.x + (crossings.y + float(i)) * 3.141592653589793;
     if (phi >= sweep) break;

@@ -138,12 +138,17 @@ describe('what the table leaves to the march', () => {
     }
   });
 
-  it('its rows nearest bc wind twice round the photon sphere or so: the targets’ three crossings and “more”', () => {
-    const sweep = (side, row) => table.data[(side * TABLE_ROWS + row) * TABLE_WIDTH * 2];
+  it('its rows nearest bc wind about twice round the photon sphere, less than the 5π the shader’s crossings loop covers', () => {
+    const sweep = (t, side, row) => t.data[(side * TABLE_ROWS + row) * TABLE_WIDTH * 2];
     for (const side of [0, 1]) {
-      expect(sweep(side, 0)).toBeGreaterThan(3 * Math.PI);
-      expect(sweep(side, 0)).toBeLessThan(5 * Math.PI);
-      for (let row = 1; row < TABLE_ROWS; row++) expect(sweep(side, row)).toBeLessThan(sweep(side, row - 1));
+      expect(sweep(table, side, 0)).toBeGreaterThan(3 * Math.PI);
+      for (let row = 1; row < TABLE_ROWS; row++) expect(sweep(table, side, row)).toBeLessThan(sweep(table, side, row - 1));
+    }
+    for (const quality of ['draft', 'default', 'high']) {
+      for (const radius of [TABLE_MIN_RADIUS, 1.3, 1.5, 3, 100, 1000]) {
+        const t = buildRayTable(radius, resolveQuality(quality));
+        expect(Math.max(sweep(t, 0, 0), sweep(t, 1, 0)), `${quality} at ${radius}`).toBeLessThan(4 * Math.PI);
+      }
     }
   });
 

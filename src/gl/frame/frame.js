@@ -10,9 +10,8 @@ import { createFullscreenTriangle } from './triangle.js';
 import { createGeometryTargets, geometrySize, splitCapabilities } from './split.js';
 import { createSliceScheduler } from './slices.js';
 import { createFrameTarget, createRaysQuery } from './targets.js';
-import { createRayTableTexture, tableServes } from './rayTableTexture.js';
-import { length } from '../../physics/vec3.js';
-import { NO_TURN, axialTurn } from '../../physics/symmetry.js';
+import { createReuse } from './reuse.js';
+import { NO_TURN } from '../../physics/symmetry.js';
 
 /**
  * Test-only: a renderer's key to what its geometry targets hold: the code word
@@ -44,7 +43,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
   const slices = createSliceScheduler(gl, flight);
   // While the rays pass's occlusion query says no pixel of the geometry at hand needs rays, it is skipped.
   const raysQuery = createRaysQuery(gl);
-  const rayTable = createRayTableTexture(gl);
+  const reuse = createReuse(gl); // what of the stored geometry a moved camera keeps
   let geometryKey = null; // what the geometry targets hold now
   let geometryCamera = null; // the camera they were marched for
   let geometryCount = 0; // counts the geometry passes: the rays query's answers are per marched geometry
@@ -61,7 +60,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
    * a camera that is the stored one turned about the spin axis keeps the
    * geometry, read turned (symmetry.js), its sky pass run again for each new
    * turn and kept while the turn stays; any other move of a camera whose scene
-   * has a ray table takes its rays from it (tabled()). `kind`: how the frame is made,
+   * has a ray table takes its rays from it (reuse.js). `kind`: how the frame is made,
    * 'march' (every ray marched), 'rotated' (the stored rays turned), 'table' or 'reshade'.
    * `sky`: { sky (the scene's, resolved), stars (its list), catalog (or null) }.
    */
@@ -77,12 +76,13 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     const [geometryWidth, geometryHeight] = geometrySize(width, height, scale);
     if (geometryTargets.ensure(width, height, geometryWidth, geometryHeight)) geometryKey = null;
     const key = JSON.stringify([plan.geometry.header, width, height, geometryWidth, geometryHeight, ...geometryInputs]);
-    const { turn, programs } = keptTurn(key, plan, camera);
+    const same = key === geometryKey; // the stored geometry is this size's and these options'
+    const { turn, programs } = reuse.turn(same, plan, geometryCamera, camera);
     Object.assign(uniforms, geometryTargets.uniforms, {
       uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin],
       uGeometryScale: [geometryWidth / width, geometryHeight / height],
     });
-    const table = turn === null ? tabled(key, plan, camera) : null;
+    const table = turn === null ? reuse.table(same, plan, camera) : null;
     if (table) Object.assign(uniforms, table.uniforms);
     const kind = turn === null ? (table ? 'table' : 'march') : turn.angle === 0 ? 'reshade' : 'rotated';
     const geometryPass = turn !== null ? null : table ? ['table', table.entry] : ['geometry', plan.geometry];
@@ -91,45 +91,6 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     const frameSky = JSON.stringify([key, skyEntry.header, sky.sky.starsKey, sky.sky.galaxy, sky.sky.orientation, sky.catalog !== null, (turn ?? NO_TURN).angle]);
     const entries = [...new Set([...plan.entries, skyEntry, shade, rays, ...(table ? [table.entry] : [])])];
     return { plan, uniforms, geometry: turn === null ? key : null, geometryPass, skyKey: frameSky, camera, kind, sky: skyEntry, shade, rays, entries, width, height, geometryWidth, geometryHeight };
-  }
-
-  /**
-   * The ray table's geometry pass and its uniforms, or null: march. Its
-   * program starts compiling the first time a camera moves from the one the
-   * stored geometry was made for (the same key: size, options); from then on,
-   * once compiled, it makes every geometry pass of a camera it serves (a
-   * resize's too). The table is built for each new radius.
-   */
-  function tabled(key, plan, camera) {
-    if (!plan.table || !tableServes(length(camera.position))) return null;
-    const entry = plan.table(key === geometryKey);
-    if (!entry || !entry.poll()) return null;
-    if (entry.error) throw entry.error;
-    return { entry, uniforms: rayTable.uniforms(length(camera.position), plan.tableRule) };
-  }
-
-  /**
-   * The turn that takes the camera the stored geometry was marched for to
-   * `camera` (NO_TURN's angle, 0, for the same camera), or null: march. A turn
-   * needs its three programs, compiled the first time (till then, marched); a
-   * turned camera at rest keeps its turned rays, the sky's light behind them
-   * kept in the sky's target like any other frame's. `programs`: the sky,
-   * shade and rays programs the frame draws with.
-   */
-  function keptTurn(key, plan, camera) {
-    const turn = key === geometryKey ? axialTurn(geometryCamera, camera) : null;
-    if (turn === null || turn.angle === 0) return { turn, programs: plan };
-    const turned = plan.turned?.();
-    if (!turned || !turnedReady(turned)) return { turn: null, programs: plan };
-    return { turn, programs: turned };
-  }
-
-  /** Whether a turned camera's programs have compiled; one that failed is an error like any program's. */
-  function turnedReady(turned) {
-    const entries = [turned.sky, turned.shade, turned.rays];
-    if (!entries.every((entry) => entry.poll())) return false;
-    for (const entry of entries) if (entry.error) throw entry.error;
-    return true;
   }
 
   /** The frame's passes in order: [kind, entry] ('geometry', 'sky', 'shade', 'rays'; or 'single'). */
@@ -205,7 +166,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
     },
     /** GPU memory this holds alone: the geometry and sky targets, the sliced frame's picture, the ray table (the baked textures are the context's). */
     get bytes() {
-      return geometryTargets.bytes + frameTarget.bytes + rayTable.bytes;
+      return geometryTargets.bytes + frameTarget.bytes + reuse.bytes;
     },
     /** The stored rays' code words (STORED_RAYS), bottom row first, or, given a target's index, its RGBA texels; null when the targets hold none. */
     storedWords(target) {
@@ -224,7 +185,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       abandon();
       geometryTargets.dispose();
       frameTarget.dispose();
-      rayTable.dispose();
+      reuse.dispose();
       geometryKey = null;
       skyKey = null;
     },
@@ -293,7 +254,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       return { presented: true, pending: p.version !== version, slices: p.count, frameMs: now() - p.started, work };
     },
     dispose() {
-      for (const part of [geometryTargets, slices, raysQuery, frameTarget, rayTable]) part.dispose();
+      for (const part of [geometryTargets, slices, raysQuery, frameTarget, reuse]) part.dispose();
       textures.release(owner);
       triangle.dispose();
       gl.deleteVertexArray(pointsArray);
