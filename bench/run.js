@@ -117,37 +117,55 @@ for (const spin of KERR_SPINS.filter((s) => s !== 0)) {
 }
 
 // What a frame costs, drawn each way the renderer can, at 960×540: one frame
-// of each variant per round, so that the machine's noise hits them alike.
+// of each variant per round, so that the machine's noise hits them alike. A
+// page holds ~16 live WebGL contexts (Chromium loses the oldest past that), so
+// the rows are timed in groups, each with the three rows the ratios are to
+// (the frame before the split, the split frame at rest, the cost floor) made
+// again in it: a row's ratios are to those of its own group's rounds.
 results.frameCost = { size: FRAME_COST_SIZE, variants: {} };
 const { width: cw, height: ch } = FRAME_COST_SIZE;
-for (const [name, variant] of Object.entries(FRAME_COST_VARIANTS)) {
-  const made = variant.floor
-    ? await page.evaluate((w, h) => window.makeFloor(w, h), cw, ch)
-    : await page.evaluate((n, w, h, o) => window.makeVariant(n, w, h, o), name, cw, ch, { ...fullScene, ...variant.patch });
-  results.frameCost.variants[name] = { ...made, mode: variant.mode ?? 'floor', frameTimes: [] };
-}
-for (let round = 0; round < 2 * FRAMES + 1; round++) {
-  for (const [name, variant] of Object.entries(FRAME_COST_VARIANTS)) {
-    const one = variant.floor ? await page.evaluate(() => window.timeFloor()) : await page.evaluate((n, m) => window.timeVariant(n, m), name, variant.mode);
+const names = Object.keys(FRAME_COST_VARIANTS);
+const [before, floorName, stillName] = [names[0], 'cost floor (a pass reading the same targets)', 'split, camera at rest (shading only)'];
+const references = [before, stillName, floorName];
+const others = names.filter((name) => !references.includes(name));
+const GROUP = 9;
+const median = (times) => [...times].sort((a, b) => a - b)[Math.floor(times.length / 2)];
+for (const name of names) results.frameCost.variants[name] = { mode: FRAME_COST_VARIANTS[name].mode ?? 'floor', frameTimes: [] };
+for (let g = 0; g < others.length; g += GROUP) {
+  const rows = [...references, ...others.slice(g, g + GROUP)];
+  const times = Object.fromEntries(rows.map((name) => [name, []]));
+  for (const name of rows) {
+    const variant = FRAME_COST_VARIANTS[name];
+    const made = variant.floor
+      ? await page.evaluate((w, h) => window.makeFloor(w, h), cw, ch)
+      : await page.evaluate((n, w, h, o) => window.makeVariant(n, w, h, o), name, cw, ch, { ...fullScene, ...variant.patch });
+    Object.assign(results.frameCost.variants[name], made);
+  }
+  for (let round = 0; round < 2 * FRAMES + 1; round++) {
+    for (const name of rows) {
+      const variant = FRAME_COST_VARIANTS[name];
+      const one = variant.floor ? await page.evaluate(() => window.timeFloor()) : await page.evaluate((n, m) => window.timeVariant(n, m), name, variant.mode);
+      times[name].push(one.ms);
+      if (one.geometryPasses !== undefined) Object.assign(results.frameCost.variants[name], { geometryPasses: one.geometryPasses, shadingPasses: one.shadingPasses, frameKind: one.frameKind });
+    }
+  }
+  await page.evaluate(() => window.disposeVariants());
+  const [beforeMs, stillMs, floorMs] = references.map((name) => median(times[name]));
+  for (const name of rows) {
     const entry = results.frameCost.variants[name];
-    entry.frameTimes.push(one.ms);
-    if (one.geometryPasses !== undefined) Object.assign(entry, { geometryPasses: one.geometryPasses, shadingPasses: one.shadingPasses, frameKind: one.frameKind });
+    entry.frameTimes.push(...times[name]);
+    if (references.includes(name)) continue;
+    entry.frameMs = median(times[name]);
+    Object.assign(entry, { ratio: entry.frameMs / beforeMs, stillRatio: entry.frameMs / stillMs, floorRatio: entry.frameMs / floorMs });
   }
 }
-await page.evaluate(() => window.disposeVariants());
-const before = Object.keys(FRAME_COST_VARIANTS)[0];
-for (const [name, entry] of Object.entries(results.frameCost.variants)) {
-  const sorted = [...entry.frameTimes].sort((a, b) => a - b);
-  entry.frameMs = sorted[Math.floor(sorted.length / 2)];
-  process.stderr.write(`  frame cost, ${name}: ${entry.frameMs.toFixed(1)} ms\n`);
+// The reference rows over every group's rounds, and their ratios to each other from them.
+const pooled = Object.fromEntries(references.map((name) => [name, median(results.frameCost.variants[name].frameTimes)]));
+for (const name of references) {
+  const entry = results.frameCost.variants[name];
+  Object.assign(entry, { frameMs: pooled[name], ratio: pooled[name] / pooled[before], stillRatio: pooled[name] / pooled[stillName], floorRatio: pooled[name] / pooled[floorName] });
 }
-const floorMs = results.frameCost.variants['cost floor (a pass reading the same targets)'].frameMs;
-const stillMs = results.frameCost.variants['split, camera at rest (shading only)'].frameMs;
-for (const entry of Object.values(results.frameCost.variants)) {
-  entry.ratio = entry.frameMs / results.frameCost.variants[before].frameMs;
-  entry.floorRatio = entry.frameMs / floorMs;
-  entry.stillRatio = entry.frameMs / stillMs;
-}
+for (const [name, entry] of Object.entries(results.frameCost.variants)) process.stderr.write(`  frame cost, ${name}: ${entry.frameMs.toFixed(1)} ms\n`);
 results.seconds = (Date.now() - started) / 1000;
 await browser.close();
 server.close();
@@ -185,12 +203,12 @@ lines.push(
 );
 lines.push(
   '',
-  `What a frame costs, the full scene at 'default', ${cw}×${ch} (one frame of each in turn, median of ${2 * FRAMES + 1}; ratios to the single pass with the procedural textures, the frame before the split, and to the split frame at rest):`,
+  `What a frame costs, the full scene at 'default', ${cw}×${ch} (one frame of each in turn, median of ${2 * FRAMES + 1}, in groups of up to ${GROUP + references.length} live contexts, each group with the rows the ratios are to; ratios to the single pass with the procedural textures, the frame before the split, and to the split frame at rest, in the same group's rounds):`,
   '',
   '| frame | ms/frame | × before | × at rest | × floor | passes per frame (geometry / shading) | made by (stats.frameKind) |',
   '| --- | ---: | ---: | ---: | ---: | --- | --- |',
   ...Object.entries(results.frameCost.variants).map(([name, m]) => {
-    const rounds = m.frameTimes.length + 1; // and the first, untimed frame
+    const rounds = 2 * FRAMES + 2; // the counters are the last group's renderer's: its rounds and its first, untimed frame
     const passes = m.geometryPasses === undefined ? '' : `${(m.geometryPasses / rounds).toFixed(2)} / ${(m.shadingPasses / rounds).toFixed(2)}`;
     return `| ${name} | ${m.frameMs.toFixed(1)} | ${m.ratio.toFixed(3)} | ${m.stillRatio.toFixed(2)} | ${m.floorRatio.toFixed(1)} | ${passes} | ${m.frameKind ?? ''} |`;
   }),

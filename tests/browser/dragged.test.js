@@ -14,8 +14,10 @@ import { cameraRay, orbitPosition } from '../../src/physics/camera.js';
 import { exactRay } from '../../src/physics/exact.js';
 import { impactParameter } from '../../src/physics/integrator.js';
 import { firstCrossing, planeOf } from '../../src/physics/plane.js';
+import { buildRayTable } from '../../src/physics/rayTable.js';
 import { resolveScene } from '../../src/physics/scene.js';
-import { dot } from '../../src/physics/vec3.js';
+import { tracePixel } from '../../src/physics/trace.js';
+import { angleBetween, dot, length, normalize } from '../../src/physics/vec3.js';
 import { usePage } from './harness.js';
 
 const WIDTH = 96;
@@ -72,5 +74,46 @@ describe('a dragged Schwarzschild camera, from its radius’s ray table', () => 
         expect(error(table), `${label} (${x}, ${y})`).toBeLessThan(error(march));
       }
     }
+  });
+});
+
+/** A direction octahedrally encoded at float32 (shaders/gbuffer.glsl's octDecode). */
+function octDecode(x, y) {
+  const n = [x, y, 1 - Math.abs(x) - Math.abs(y)];
+  if (n[2] < 0) [n[0], n[1]] = [(1 - Math.abs(y)) * Math.sign(x), (1 - Math.abs(x)) * Math.sign(y)];
+  return normalize(n);
+}
+
+describe('the ray table’s GLSL against its CPU twin (lookupRay, float64)', () => {
+  const context = usePage('/tests/pages/dragged.html');
+
+  it('every stored direction at infinity and first crossing of the annulus, pixel by pixel', async () => {
+    const [options, mode, steps] = CASES['tilted (the orbit’s inclination)'];
+    const [result] = await context.page.evaluate((w, h, o, m, s) => window.draggedFrames(w, h, o, m, s, { targets: true }), WIDTH, HEIGHT, options, mode, [steps[1]]);
+    expect(result.kind).toBe('table');
+    const scene = resolveScene({ ...options, camera: result.camera });
+    const table = buildRayTable(length(scene.camera.position), scene.quality);
+    const { directions, crossings } = result.stored;
+    const angles = [];
+    let compared = 0;
+    for (let y = 0; y < HEIGHT; y++) {
+      for (let x = 0; x < WIDTH; x++) {
+        const cpu = tracePixel(scene, WIDTH, HEIGHT, x + 0.5, y + 0.5, { table });
+        if (cpu.march.steps !== 0) continue; // a ray the table leaves to the march
+        const t = ((HEIGHT - 1 - y) * WIDTH + x) * 4;
+        if (cpu.fate === 'escaped') angles.push(angleBetween(octDecode(directions[t], directions[t + 1]), cpu.direction));
+        const hit = cpu.crossings.find((c) => c.r >= scene.disk.inner && c.r <= scene.disk.outer);
+        if (hit) {
+          expect(Math.hypot(crossings[t] - hit.point[0], crossings[t + 1] - hit.point[2]) / hit.r, `(${x}, ${y})`).toBeLessThan(2e-5);
+          compared += 1;
+        }
+      }
+    }
+    angles.sort((a, b) => a - b);
+    expect(angles.length).toBeGreaterThan(0.5 * WIDTH * HEIGHT);
+    expect(compared).toBeGreaterThan(0.1 * WIDTH * HEIGHT);
+    // float32 against float64: the median at the octahedral encoding's grain, the worst near the shadow's edge.
+    expect(angles[Math.floor(angles.length / 2)]).toBeLessThan(1e-6);
+    expect(angles[angles.length - 1]).toBeLessThan(2e-5);
   });
 });
