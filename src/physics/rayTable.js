@@ -38,8 +38,13 @@ export const TABLE_GUARD = 3e-5;
 export const TABLE_RADIAL = 1e-4;
 /** The smallest camera radius served: nearer the horizon, and inside it, rays are marched. */
 export const TABLE_MIN_RADIUS = 1.02 * R_HORIZON;
+/** The largest: past it the shadow (π − ψc ≈ bc/r0) is so small that its side's rows would crowd into the guards; rays are marched. */
+export const TABLE_MAX_RADIUS = 2000;
 /** Texels a row takes: a header (its sweep; y unused) and the samples. */
 export const TABLE_WIDTH = TABLE_COLUMNS + 1;
+
+/** Whether a camera at radius r0 has a table (else every ray is marched). */
+export const tableServes = (r0) => r0 >= TABLE_MIN_RADIUS && r0 <= TABLE_MAX_RADIUS;
 
 /** ψc at r0: cot² ψc = r0²/bc² − 1 + 1/r0 (b = bc), the root past π/2 outside the photon sphere. */
 export function criticalAngle(r0) {
@@ -125,7 +130,7 @@ function pathSweep(u0, w0, rule, captured) {
  * its (u, w) at φ = c / (TABLE_COLUMNS − 1) × its sweep.
  */
 export function buildRayTable(r0, rule) {
-  if (!(r0 >= TABLE_MIN_RADIUS)) throw new RangeError(`buildRayTable: r0 must be at least ${TABLE_MIN_RADIUS}, got ${r0}`);
+  if (!tableServes(r0)) throw new RangeError(`buildRayTable: r0 must lie in [${TABLE_MIN_RADIUS}, ${TABLE_MAX_RADIUS}], got ${r0}`);
   const keys = tableKeys(r0);
   const data = new Float32Array(2 * TABLE_ROWS * TABLE_WIDTH * 2);
   const u0 = 1 / r0;

@@ -152,8 +152,10 @@ describe('what the table leaves to the march', () => {
     }
   });
 
-  it('refuses a camera at or inside the horizon’s edge, and a ray from another radius', () => {
-    expect(() => buildRayTable(1.01, RULE)).toThrow(/r0 must be at least/);
+  it('refuses a camera at or inside the horizon’s edge, or so far that the shadow is a pixel, and a ray from another radius', () => {
+    expect(() => buildRayTable(1.01, RULE)).toThrow(/r0 must lie in \[1.02, 2000\], got 1.01/);
+    expect(() => buildRayTable(2001, RULE)).toThrow(/got 2001/);
+    expect(buildRayTable(2000, RULE).keys.step.every((step) => step > 0)).toBe(true);
     expect(() => buildRayTable(Number.NaN, RULE)).toThrow(RangeError);
     expect(() => lookupRay(table, [0, 0, 21], [1, 0, 0])).toThrow(/the table is for r0 = 20/);
   });

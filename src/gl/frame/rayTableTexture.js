@@ -3,13 +3,10 @@
 // and uploaded again only when the camera's radius or the preset's step rule
 // changes (a zoom or a fall, not a turn, a tilt or a roll).
 
-import { TABLE_MIN_RADIUS, TABLE_ROWS, TABLE_WIDTH, buildRayTable } from '../../physics/rayTable.js';
+import { TABLE_ROWS, TABLE_WIDTH, buildRayTable } from '../../physics/rayTable.js';
 
 /** GPU memory the table holds: 2·TABLE_ROWS rows of TABLE_WIDTH RG32F texels. */
 export const RAY_TABLE_BYTES = 2 * TABLE_ROWS * TABLE_WIDTH * 8;
-
-/** Whether a camera at radius r0 has a table (nearer the horizon, and inside it, every ray is marched). */
-export const tableServes = (r0) => r0 >= TABLE_MIN_RADIUS;
 
 export function createRayTableTexture(gl) {
   let texture = null;

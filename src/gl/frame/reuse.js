@@ -6,7 +6,8 @@
 
 import { axialTurn } from '../../physics/symmetry.js';
 import { length } from '../../physics/vec3.js';
-import { createRayTableTexture, tableServes } from './rayTableTexture.js';
+import { tableServes } from '../../physics/rayTable.js';
+import { createRayTableTexture } from './rayTableTexture.js';
 
 /** Whether a turned camera's programs have compiled; one that failed is an error like any program's. */
 function turnedReady(turned) {
