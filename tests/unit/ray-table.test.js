@@ -17,6 +17,7 @@ import {
   TABLE_GUARD, TABLE_MIN_RADIUS, TABLE_RADIAL, TABLE_ROWS, TABLE_WIDTH, buildRayTable, criticalAngle, lookupRay,
 } from '../../src/physics/rayTable.js';
 import { angleBetween } from '../../src/physics/vec3.js';
+import { buildPays } from '../../src/gl/frame/reuse.js';
 
 /** The README's error bound for 'default', on screen. */
 const LIMIT = 1e-5;
@@ -158,5 +159,17 @@ describe('what the table leaves to the march', () => {
     expect(buildRayTable(2000, RULE).keys.step.every((step) => step > 0)).toBe(true);
     expect(() => buildRayTable(Number.NaN, RULE)).toThrow(RangeError);
     expect(() => lookupRay(table, [0, 0, 21], [1, 0, 0])).toThrow(/the table is for r0 = 20/);
+  });
+});
+
+describe('whether a new radius builds a table or marches (src/gl/frame/reuse.js)', () => {
+  it('builds where the march costs more than building and reading the table, or where nothing is learnt yet', () => {
+    expect(buildPays({ buildMs: null, tableMs: undefined, marchMs: undefined })).toBe(true);
+    expect(buildPays({ buildMs: 20, tableMs: undefined, marchMs: undefined })).toBe(true);
+    // SwiftShader at 960×540: a 300 ms march against a 20 ms build and a 70 ms look-up.
+    expect(buildPays({ buildMs: 20, tableMs: 70, marchMs: 300 })).toBe(true);
+    // A fast GPU: a 4 ms march against the same build.
+    expect(buildPays({ buildMs: 20, tableMs: 1, marchMs: 4 })).toBe(false);
+    expect(buildPays({ buildMs: 3, tableMs: undefined, marchMs: 4 })).toBe(true);
   });
 });

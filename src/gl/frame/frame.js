@@ -82,7 +82,9 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
       uGeometryTurn: [(turn ?? NO_TURN).cos, (turn ?? NO_TURN).sin],
       uGeometryScale: [geometryWidth / width, geometryHeight / height],
     });
-    const table = turn === null ? reuse.table(same, plan, camera) : null;
+    const geometryPixels = geometryWidth * geometryHeight;
+    const costs = { march: () => slices.cost('geometry', geometryPixels), table: () => slices.cost('table', geometryPixels) };
+    const table = turn === null ? reuse.table(same, plan, camera, costs) : null;
     if (table) Object.assign(uniforms, table.uniforms);
     const kind = turn === null ? (table ? 'table' : 'march') : turn.angle === 0 ? 'reshade' : 'rotated';
     const geometryPass = turn !== null ? null : table ? ['table', table.entry] : ['geometry', plan.geometry];

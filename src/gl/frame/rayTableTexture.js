@@ -8,15 +8,28 @@ import { TABLE_ROWS, TABLE_WIDTH, buildRayTable } from '../../physics/rayTable.j
 /** GPU memory the table holds: 2·TABLE_ROWS rows of TABLE_WIDTH RG32F texels. */
 export const RAY_TABLE_BYTES = 2 * TABLE_ROWS * TABLE_WIDTH * 8;
 
+const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+const tableKey = (r0, rule) => JSON.stringify([r0, rule.stepFactor, rule.uFloor, rule.maxSteps]);
+
 export function createRayTableTexture(gl) {
   let texture = null;
   let key = null;
   let uniforms = null;
+  let buildMs = null;
   return {
+    /** Whether the texture holds the table for radius r0 and `rule` now (no build needed). */
+    holds(r0, rule) {
+      return key === tableKey(r0, rule);
+    },
+    /** ms the last table took to build and upload (on the CPU), or null before any. */
+    get buildMs() {
+      return buildMs;
+    },
     /** { uRayTable, uRayTableKeys, uRayTableStep } for a camera at radius r0 and the plane preset `rule`. */
     uniforms(r0, rule) {
-      const wanted = JSON.stringify([r0, rule.stepFactor, rule.uFloor, rule.maxSteps]);
+      const wanted = tableKey(r0, rule);
       if (wanted === key) return uniforms;
+      const started = now();
       const { keys, data } = buildRayTable(r0, rule);
       if (!texture) {
         texture = gl.createTexture();
@@ -28,6 +41,7 @@ export function createRayTableTexture(gl) {
       gl.bindTexture(gl.TEXTURE_2D, texture);
       gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, TABLE_WIDTH, 2 * TABLE_ROWS, gl.RG, gl.FLOAT, data);
       gl.bindTexture(gl.TEXTURE_2D, null);
+      buildMs = now() - started;
       key = wanted;
       uniforms = { uRayTable: texture, uRayTableKeys: [Math.cos(keys.psiCrit), Math.sin(keys.psiCrit), keys.first[0], keys.first[1]], uRayTableStep: keys.step };
       return uniforms;

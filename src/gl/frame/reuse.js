@@ -17,7 +17,23 @@ function turnedReady(turned) {
   return true;
 }
 
-/** { turn(), table(), bytes, dispose() }; `same`: the stored geometry is the frame's size's and options'. */
+/**
+ * Whether a camera at a new radius takes the table, which must first be built
+ * on the CPU: where the march's learnt cost is known (a renderer drawing with
+ * advance() learns each pass's), only if building and reading the table costs
+ * less than marching (on a fast GPU a march can cost less than the build, and
+ * a zoom or a fall, a new radius every frame, then marches); unknown, it does.
+ */
+export function buildPays({ buildMs, tableMs, marchMs }) {
+  if (marchMs === undefined || buildMs === null) return true;
+  return buildMs + (tableMs ?? 0) < marchMs;
+}
+
+/**
+ * { turn(), table(), bytes, dispose() }; `same`: the stored geometry is the
+ * frame's size's and options'; `costs`: { march(), table() }, the learnt ms of
+ * the frame's geometry pass each way (undefined before any is learnt).
+ */
 export function createReuse(gl) {
   const rayTable = createRayTableTexture(gl);
   return {
@@ -41,14 +57,15 @@ export function createReuse(gl) {
      * or null: march. Its program starts compiling the first time a camera
      * moves from the stored one; from then on, once compiled, it makes every
      * geometry pass of a camera it serves (a resize's too). The table is built
-     * for each new radius.
+     * for each new radius, where that pays (buildPays).
      */
-    table(same, plan, camera) {
+    table(same, plan, camera, costs) {
       const r0 = length(camera.position);
       if (!plan.table || !tableServes(r0)) return null;
       const entry = plan.table(same);
       if (!entry || !entry.poll()) return null;
       if (entry.error) throw entry.error;
+      if (!rayTable.holds(r0, plan.tableRule) && !buildPays({ buildMs: rayTable.buildMs, tableMs: costs.table(), marchMs: costs.march() })) return null;
       return { entry, uniforms: rayTable.uniforms(r0, plan.tableRule) };
     },
     /** GPU memory the table holds. */
