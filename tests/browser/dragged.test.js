@@ -50,9 +50,10 @@ function exactCrossing(scene, x, y) {
   return null;
 }
 
-describe('a dragged Schwarzschild camera, from its radius’s ray table', () => {
-  const context = usePage('/tests/pages/dragged.html');
+// One page for every test here: its module loads once.
+const context = usePage('/tests/pages/dragged.html');
 
+describe('a dragged Schwarzschild camera, from its radius’s ray table', () => {
   it.each(Object.keys(CASES))('%s: as if marched afresh', async (name) => {
     const [options, mode, steps] = CASES[name];
     const results = await context.page.evaluate((w, h, o, m, s) => window.draggedFrames(w, h, o, m, s), WIDTH, HEIGHT, options, mode, steps);
@@ -85,8 +86,6 @@ function octDecode(x, y) {
 }
 
 describe('the ray table’s GLSL against its CPU twin (lookupRay, float64)', () => {
-  const context = usePage('/tests/pages/dragged.html');
-
   it('follows its twin as closely as the GLSL march follows its own: directions at infinity, first crossings', async () => {
     const [options, mode, steps] = CASES['tilted (the orbit’s inclination)'];
     const [result] = await context.page.evaluate((w, h, o, m, s) => window.draggedFrames(w, h, o, m, s, { targets: true }), WIDTH, HEIGHT, options, mode, [steps[1]]);
