@@ -51,7 +51,7 @@ March marchTable(vec3 origin, vec3 direction) {
   float s = length(t);
   // ψ − ψc without the cancellation of the difference: its sine and cosine, the direction turned back by ψc
   // (given in float64). The key takes half-angle tangents, no arctangent: GLSL's atan need only be good to
-  // 4096 ulp (SwiftShader's is ~1e-4 rad), a thousand times what the rows near ψc need.
+  // 4096 ulp, a thousand times what the rows near ψc need (keyed by atan, SwiftShader's put crossings 0.1 rs off).
   float sinDelta = s * uRayTableKeys.x - vr * uRayTableKeys.y;
   float cosDelta = vr * uRayTableKeys.x + s * uRayTableKeys.y;
   int side = sinDelta < 0.0 ? 0 : 1;

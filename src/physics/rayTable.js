@@ -16,8 +16,9 @@
 //
 // The sweep diverges like −ln|ψ − ψc| at the critical angle ψc (b = bc: the
 // photon sphere, Chandrasekhar 1983 §20; the rays of the photon ring), so the
-// rows are spaced evenly in σ = ln(1 + |ψ − ψc|/β): geometrically close to ψc,
-// where the sweep is linear in σ, and evenly far from it. Rays the rows do not
+// rows are spaced evenly in a key (tableKey) that is ln|ψ − ψc| near ψc, where
+// the sweep is linear in it, ln of the angle from the radius near a radius,
+// where a path's shape scales with that angle, and even between. Rays the rows do not
 // serve to the march's accuracy are marched: within TABLE_GUARD of ψc (their
 // fate is the march's own to decide: the fate guard; the rows nearest it wind
 // about twice round the photon sphere), and within TABLE_RADIAL of a radius.
