@@ -58,13 +58,15 @@ export function traceDirection(scene, local, shift = 1, { record = false, invB2,
   let sky;
   let crossings;
   let photon = null;
+  // The table's ray where it serves one (null: march); a recorded path is the march's alone.
+  const tabled = table && lensing && !scene.kerr && !record ? lookupRay(table, scene.camera.position, local) : null;
   if (scene.kerr && lensing) {
     march = marchKerr(scene.kerr, local, scene.quality);
     ({ fate, crossings } = march);
     sky = fate === 'escaped' ? march.direction : null;
     photon = march;
-  } else if (table && lensing && !record && (march = lookupRay(table, scene.camera.position, local))) {
-    march = { ...march, steps: 0 };
+  } else if (tabled) {
+    march = { ...tabled, steps: 0 };
     ({ fate, skyDirection: sky, diskCrossings: crossings } = march);
   } else {
     march = traceRay(scene.camera.position, local, { quality: scene.quality, disk: scene.disk, lensing, record, invB2 });

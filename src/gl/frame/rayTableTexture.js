@@ -9,7 +9,7 @@ import { TABLE_ROWS, TABLE_WIDTH, buildRayTable } from '../../physics/rayTable.j
 export const RAY_TABLE_BYTES = 2 * TABLE_ROWS * TABLE_WIDTH * 8;
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
-const tableKey = (r0, rule) => JSON.stringify([r0, rule.stepFactor, rule.uFloor, rule.maxSteps]);
+const builtFor = (r0, rule) => JSON.stringify([r0, rule.stepFactor, rule.uFloor, rule.maxSteps]);
 
 export function createRayTableTexture(gl) {
   let texture = null;
@@ -19,7 +19,7 @@ export function createRayTableTexture(gl) {
   return {
     /** Whether the texture holds the table for radius r0 and `rule` now (no build needed). */
     holds(r0, rule) {
-      return key === tableKey(r0, rule);
+      return key === builtFor(r0, rule);
     },
     /** ms the last table took to build and upload (on the CPU), or null before any. */
     get buildMs() {
@@ -27,7 +27,7 @@ export function createRayTableTexture(gl) {
     },
     /** { uRayTable, uRayTableKeys, uRayTableStep } for a camera at radius r0 and the plane preset `rule`. */
     uniforms(r0, rule) {
-      const wanted = tableKey(r0, rule);
+      const wanted = builtFor(r0, rule);
       if (wanted === key) return uniforms;
       const started = now();
       const { keys, data } = buildRayTable(r0, rule);

@@ -87,8 +87,8 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
   const shading = pass !== 'geometry' && pass !== 'single';
   if (shading && scaled) lines.push('#define GEOMETRY_SCALED'); // it reads the stored rays at a reduced internal scale: gbuffer.glsl
   if (pass === 'geometry') lines.push('#define PASS_GEOMETRY');
-  // The geometry pass takes a Schwarzschild plane preset's rays from the camera radius's table (rayTable.glsl).
-  const tabled = table && pass === 'geometry' && quality.method === 'plane' && !kerr && effects.lensing;
+  // The geometry pass takes its rays from the camera radius's table (rayTable.glsl); which scenes have one is tableScene's (split.js).
+  const tabled = table && pass === 'geometry';
   if (tabled) {
     lines.push('#define GEOMETRY_TABLE', `#define TABLE_ROWS ${TABLE_ROWS}`, `#define TABLE_COLUMNS ${TABLE_COLUMNS}`);
     lines.push(`#define TABLE_BETA ${glslFloat(TABLE_BETA)}`, `#define TABLE_GUARD ${glslFloat(TABLE_GUARD)}`, `#define TABLE_RADIAL ${glslFloat(TABLE_RADIAL)}`);
