@@ -15,6 +15,23 @@ uniform float uDiskHalfThickness;
 uniform float uDiskTemperature;  // K at the inner edge
 uniform vec2 uShearTime;         // two shear clocks (rs/c), wrapped on the CPU in double precision
 uniform vec2 uShearWeight;       // their cross-fade weights
+// The preset's step rule (src/physics/presets.js, stepUniforms in src/gl/program/defines.js):
+// uniforms, so that presets of one march share a program.
+uniform float uStepFactor;
+uniform int uMaxSteps;
+#define STEP_FACTOR uStepFactor
+#define MAX_STEPS uMaxSteps
+#ifdef METHOD_PLANE
+uniform float uStepFloor;        // the plane march's and the Kerr march's floor on u in the step (plane.js)
+#define U_FLOOR uStepFloor
+#else
+uniform float uMinStep;          // the Verlet march's clamp and its step in the disk's slab (integrator.js)
+uniform float uMaxStep;
+uniform float uDiskStep;
+#define MIN_STEP uMinStep
+#define MAX_STEP uMaxStep
+#define DISK_STEP uDiskStep
+#endif
 #if defined(PASS_GEOMETRY) || defined(GEOMETRY_SCALED)
 uniform vec2 uGeometryScale;     // the geometry targets' size / the picture's: 1, or less under a memory budget (gbuffer.glsl)
 #endif

@@ -8,7 +8,7 @@
 // what they draw with are src/gl/frame/frame.js's; where the picture goes (a
 // canvas's own context, or a view on the page's shared one) src/gl/surface/'s.
 
-import { sceneDefines } from './program/defines.js';
+import { sceneDefines, stepUniforms } from './program/defines.js';
 import { resolveScene } from '../physics/scene.js';
 import { createProgramEntry } from './program/programEntry.js';
 import { fragmentSource, vertexSource } from './program/shaderSource.js';
@@ -147,7 +147,7 @@ function createRenderer(canvas, options, createSurface) {
     const disk = scene.diskShape;
     const scale = plan.scaled ? holding.scale : 1;
     const texturesBefore = textures.bytes;
-    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null], { position: camera.position, basis: scene.basis, velocity: scene.velocity }, sky.input(scene), scale);
+    const frame = drawer.prepare(plan, uniforms(width, height), width, height, disk, [camera.fov, disk.inner, disk.outer, scene.spin, scene.kerr !== null, stepUniforms(scene.quality)], { position: camera.position, basis: scene.basis, velocity: scene.velocity }, sky.input(scene), scale);
     describeFrame(stats, frame, scene, currentDefines().key);
     stats.internalScale = scale;
     holding.record(); // its targets and textures are made now, before the frame is shown

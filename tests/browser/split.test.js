@@ -44,7 +44,8 @@ const noSky = (options) => ({ ...options, effects: { ...options.effects, stars: 
 describe('the split frame', () => {
   const context = usePage('/tests/pages/split.html');
 
-  const cases = ['draft', 'default', 'high', 'reference'].flatMap((quality) => Object.keys(SCENES).map((scene) => [quality, scene]));
+  // A scene's four presets one after another: they share its programs (the step rule is uniforms).
+  const cases = Object.keys(SCENES).flatMap((scene) => ['draft', 'default', 'high', 'reference'].map((quality) => [quality, scene]));
   it.each(cases)('equals the single pass (%s, %s)', async (quality, scene) => {
     const result = await context.page.evaluate((o) => window.splitAgainstSingle(128, 72, o), noSky({ ...SCENES[scene], quality }));
     expect(result.split.path).toBe('split');
@@ -52,6 +53,19 @@ describe('the split frame', () => {
     expect(result.difference.max).toBeLessThanOrEqual(MAX);
     expect(result.difference.mean).toBeLessThanOrEqual(MEAN);
     expect(context.errors).toEqual([]);
+  });
+
+  it('draws every preset of the plane march with the same programs, the geometry marched again with each one’s step', async () => {
+    const steps = await context.page.evaluate((o) => window.presetSwitch(48, 27, o), noSky(FULL));
+    expect(steps.map((s) => s.quality)).toEqual(['draft', 'default', 'high', 'reference', 'seed', 'draft']);
+    expect(steps[0].made).toBeGreaterThan(0);
+    // default, high, reference: no program made; the seed's Verlet march one of its own; back to draft, none.
+    expect(steps.map((s) => s.made > 0)).toEqual([true, false, false, false, true, false]);
+    expect(steps.map((s) => s.geometry)).toEqual([1, 2, 3, 4, 4, 5]); // the seed draws in one pass
+    for (const s of steps) expect(s.key.startsWith(`${s.quality}/`), s.key).toBe(true);
+    // Each step rule's own picture: draft's coarse steps are not default's.
+    expect(steps[0].sum).not.toBe(steps[1].sum);
+    expect(steps[5].sum).toBe(steps[0].sum);
   });
 
   it('is not used by the Verlet preset, nor for the fate, direction and shift outputs, and says why', async () => {

@@ -1,7 +1,7 @@
 // The shader's assembly: the include resolver, the generated define header,
 // and the twin rule (each GLSL function of the physics has its JS twin).
 import { describe, expect, it } from 'vitest';
-import { buildDefines, effectDefine, glslFloat } from '../../src/gl/program/defines.js';
+import { buildDefines, effectDefine, glslFloat, stepUniforms } from '../../src/gl/program/defines.js';
 import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/physics/scene.js';
 import { SHADER_FILES, fragmentSource, resolveIncludes } from '../../src/gl/program/shaderSource.js';
 import { numberedExcerpt, ShaderCompileError } from '../../src/gl/program/program.js';
@@ -43,10 +43,21 @@ describe('define header', () => {
     }
   });
 
-  it('writes the seed preset’s step rule exactly', () => {
+  it('gives the seed preset’s step rule exactly, as uniforms: no number of a step rule is in a header', () => {
     const { header } = buildDefines(scene());
-    expect(header).toContain('#define STEP_FACTOR 0.12\n#define MAX_STEPS 380\n#define MIN_STEP 0.02\n#define MAX_STEP 0.7\n#define DISK_STEP 0.085\n');
+    expect(stepUniforms(physics.resolveQuality('seed'))).toEqual({ uStepFactor: 0.12, uMaxSteps: 380, uMinStep: 0.02, uMaxStep: 0.7, uDiskStep: 0.085 });
     expect(header).not.toContain('METHOD_PLANE');
+    expect(header).not.toMatch(/STEP|U_FLOOR/);
+    expect(stepUniforms(physics.resolveQuality('high'))).toEqual({ uStepFactor: 0.08, uMaxSteps: 800, uStepFloor: 0.05 });
+  });
+
+  it('compiles one program for every preset of the plane march: their step rules differ only in uniforms', () => {
+    const headers = ['draft', 'default', 'high', 'reference'].map((quality) => buildDefines(scene({ quality: physics.resolveQuality(quality) })).header);
+    expect(new Set(headers).size).toBe(1);
+    expect(headers[0]).toContain('#define METHOD_PLANE\n');
+    // …and each uniform the header's march reads is declared: the names stepUniforms gives.
+    const uniforms = SHADER_FILES['uniforms.glsl'];
+    for (const name of [...Object.keys(stepUniforms(physics.resolveQuality('default'))), ...Object.keys(stepUniforms(physics.resolveQuality('seed')))]) expect(uniforms).toMatch(new RegExp(`uniform (float|int) ${name};`));
   });
 
   it.each(EFFECT_NAMES)('switching %s changes the header and the program key', (name) => {

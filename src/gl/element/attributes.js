@@ -153,7 +153,7 @@ export function parseAttributes(element) {
 
 /** The element's events (all also documented in the README), with the type of their detail. */
 export const ELEMENT_EVENTS = Object.freeze([
-  { name: 'load', type: 'CustomEvent<{ programKey: string }>', description: 'A program is compiled and the view draws: once per compiled program (a first frame, or new effects or quality).' },
+  { name: 'load', type: 'CustomEvent<{ programKey: string }>', description: 'The view’s programs are ready and it draws: once per program key (a first frame, or new effects or quality; presets of one march share their compiled programs).' },
   { name: 'black-hole-ready', type: 'CustomEvent<{ programKey: string }>', description: 'The same moment as load, under the element’s own name.' },
   { name: 'error', type: 'ErrorEvent', description: 'Bad attributes, no WebGL2, or a shader that failed; event.error is the Error, event.message its text (also shown in the view).' },
   { name: 'black-hole-error', type: 'CustomEvent<Error>', description: 'The same moment as error; detail is the Error.' },

@@ -56,7 +56,7 @@ export function createFrameDrawer(gl, stats, { output = () => null, flight = nul
    * height, geometryWidth, geometryHeight }. `scale`: the geometry pass's
    * internal scale (a memory budget's: the plan's programs read stored rays at
    * that scale). `geometryInputs`: what, besides the program, the size and the
-   * camera, the geometry depends on; `camera` ({ position, basis, velocity }):
+   * camera, the geometry depends on (the step rule's uniforms among them); `camera` ({ position, basis, velocity }):
    * a camera that is the stored one turned about the spin axis keeps the
    * geometry, read turned (symmetry.js), its sky pass run again for each new
    * turn and kept while the turn stays; any other move of a camera whose scene

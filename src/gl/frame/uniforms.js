@@ -1,6 +1,7 @@
 // A resolved scene → the values of shaders/uniforms.glsl for one frame: what
 // changes without recompiling. Pure: the renderer calls it once a frame.
 
+import { stepUniforms } from '../program/defines.js';
 import { shearClocks } from './shear.js';
 
 /** The Kerr camera's uniforms from the scene's kerrCamera constants. */
@@ -35,6 +36,7 @@ export function sceneUniforms(scene, width, height, seconds) {
     uDiskTemperature: disk.temperature,
     uShearTime: shear.times,
     uShearWeight: shear.weights,
+    ...stepUniforms(scene.quality),
     ...(scene.kerr ? kerrUniforms(scene.kerr) : {}),
   };
 }

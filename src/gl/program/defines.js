@@ -1,6 +1,6 @@
 // The define header that specialises the fragment shader to one scene: the
 // physical constants of src/physics/ (defined there once), the quality
-// preset's step rule, the camera model, the output and one EFFECT_* define per
+// preset's march (its step rule's numbers are uniforms), the camera model, the output and one EFFECT_* define per
 // switched-on effect. Code for a switched-off effect is removed by the
 // preprocessor, not skipped at run time. The header is also the program's cache key.
 
@@ -56,16 +56,8 @@ export const ANTIALIAS_GENERATOR = 8;
  */
 export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, rain = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false, scaled = false, floatTargets = false, table = false }) {
   const lines = [preamble().trimEnd()];
-  lines.push(`#define STEP_FACTOR ${glslFloat(quality.stepFactor)}`, `#define MAX_STEPS ${quality.maxSteps}`);
-  if (quality.method === 'plane') {
-    lines.push('#define METHOD_PLANE', `#define U_FLOOR ${glslFloat(quality.uFloor)}`);
-  } else {
-    lines.push(
-      `#define MIN_STEP ${glslFloat(quality.minStep)}`,
-      `#define MAX_STEP ${glslFloat(quality.maxStep)}`,
-      `#define DISK_STEP ${glslFloat(quality.diskStep)}`,
-    );
-  }
+  // The step rule's numbers are uniforms (stepUniforms): presets of one method share a program.
+  if (quality.method === 'plane') lines.push('#define METHOD_PLANE');
   if (quality.fateGuard) lines.push('#define FATE_GUARD');
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
   if (kerr) lines.push('#define KERR'); // the Kerr march, shaders/kerr.glsl: a spinning hole's (the scene's kerr constants)
@@ -106,3 +98,13 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
 /** The defines of a resolved scene (resolveScene in src/physics/scene.js) drawn in one pass; `floatTargets`: the context renders to float. */
 export const sceneDefines = (scene, floatTargets = false) =>
   buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, rain: scene.rain, textures: scene.options.textures, galaxy: scene.sky.galaxy, floatTargets });
+
+/**
+ * The uniforms of a resolved step rule (shaders/uniforms.glsl): its numbers change no program, so
+ * that a reader choosing another preset of the same march waits for no compile.
+ */
+export function stepUniforms(quality) {
+  const common = { uStepFactor: quality.stepFactor, uMaxSteps: quality.maxSteps };
+  if (quality.method === 'plane') return { ...common, uStepFloor: quality.uFloor };
+  return { ...common, uMinStep: quality.minStep, uMaxStep: quality.maxStep, uDiskStep: quality.diskStep };
+}
