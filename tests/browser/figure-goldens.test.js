@@ -40,7 +40,7 @@ describe('figure goldens', () => {
         // fractional layout above happens to put its top edge.
         const body = await page.$(`#${id} .figure-body`);
         const box = await body.boundingBox();
-        const shot = PNG.sync.read(await body.screenshot({ clip: { x: 0, y: 0, width: Math.round(box.width), height: Math.round(box.height) } }));
+        const shot = PNG.sync.read(await body.screenshot({ clip: { x: 0, y: 0, width: Math.round(box.width), height: Math.round(box.height) }, captureBeyondViewport: false }));
         const file = path.join(DIR, `${id}${suffix}.png`);
         if (UPDATE) {
           fs.writeFileSync(file, PNG.sync.write(shot));
