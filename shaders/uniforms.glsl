@@ -1,5 +1,5 @@
 // Per-frame inputs. Everything that changes without recompiling is a uniform;
-// everything that changes the work done is a define (src/gl/defines.js).
+// everything that changes the work done is a define (src/gl/program/defines.js).
 uniform vec2 uResolution;        // drawing-buffer size in pixels
 uniform vec3 uCameraPosition;
 uniform vec3 uCameraForward;     // orthonormal camera basis
@@ -15,7 +15,7 @@ uniform float uDiskHalfThickness;
 uniform float uDiskTemperature;  // K at the inner edge
 uniform vec2 uShearTime;         // two shear clocks (rs/c), wrapped on the CPU in double precision
 uniform vec2 uShearWeight;       // their cross-fade weights
-// The preset's step rule (src/physics/presets.js, stepUniforms in src/gl/program/defines.js):
+// The preset's step rule (src/physics/presets.js, stepUniforms in src/gl/frame/uniforms.js):
 // uniforms, so that presets of one march share a program.
 uniform float uStepFactor;
 uniform int uMaxSteps;

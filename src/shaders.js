@@ -5,7 +5,8 @@
 // includes). The uniforms it reads are listed in shaders/uniforms.glsl; the
 // step rule's among them come with it, the preset's numbers.
 
-import { sceneDefines, stepUniforms } from './gl/program/defines.js';
+import { sceneDefines } from './gl/program/defines.js';
+import { stepUniforms } from './gl/frame/uniforms.js';
 import { resolveScene } from './physics/scene.js';
 import { SHADER_FILES, fragmentSource, resolveIncludes, vertexSource } from './gl/program/shaderSource.js';
 

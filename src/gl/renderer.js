@@ -8,11 +8,11 @@
 // what they draw with are src/gl/frame/frame.js's; where the picture goes (a
 // canvas's own context, or a view on the page's shared one) src/gl/surface/'s.
 
-import { sceneDefines, stepUniforms } from './program/defines.js';
+import { sceneDefines } from './program/defines.js';
 import { resolveScene } from '../physics/scene.js';
 import { createProgramEntry } from './program/programEntry.js';
 import { fragmentSource, vertexSource } from './program/shaderSource.js';
-import { sceneUniforms } from './frame/uniforms.js';
+import { sceneUniforms, stepUniforms } from './frame/uniforms.js';
 import { createGpuTimer } from './frame/gpuTimer.js';
 import { STORED_RAYS, createFrameDrawer } from './frame/frame.js';
 import { readbackMethods } from './frame/readback.js';

@@ -1,7 +1,8 @@
 // The shader's assembly: the include resolver, the generated define header,
 // and the twin rule (each GLSL function of the physics has its JS twin).
 import { describe, expect, it } from 'vitest';
-import { buildDefines, effectDefine, glslFloat, stepUniforms } from '../../src/gl/program/defines.js';
+import { buildDefines, effectDefine, glslFloat } from '../../src/gl/program/defines.js';
+import { stepUniforms } from '../../src/gl/frame/uniforms.js';
 import { EFFECT_DEFAULTS, EFFECT_NAMES } from '../../src/physics/scene.js';
 import { SHADER_FILES, fragmentSource, resolveIncludes } from '../../src/gl/program/shaderSource.js';
 import { numberedExcerpt, ShaderCompileError } from '../../src/gl/program/program.js';

@@ -4,12 +4,14 @@
 // changes (a zoom or a fall, not a turn, a tilt or a roll).
 
 import { TABLE_ROWS, TABLE_WIDTH, buildRayTable } from '../../physics/rayTable.js';
+import { stepUniforms } from './uniforms.js';
 
 /** GPU memory the table holds: 2·TABLE_ROWS rows of TABLE_WIDTH RG32F texels. */
 export const RAY_TABLE_BYTES = 2 * TABLE_ROWS * TABLE_WIDTH * 8;
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
-const builtFor = (r0, rule) => JSON.stringify([r0, rule.stepFactor, rule.uFloor, rule.maxSteps]);
+// The numbers a table's march reads are the step rule's uniforms, as the geometry pass's are.
+const builtFor = (r0, rule) => JSON.stringify([r0, stepUniforms(rule)]);
 
 export function createRayTableTexture(gl) {
   let texture = null;

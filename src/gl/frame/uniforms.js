@@ -1,8 +1,17 @@
 // A resolved scene → the values of shaders/uniforms.glsl for one frame: what
 // changes without recompiling. Pure: the renderer calls it once a frame.
 
-import { stepUniforms } from '../program/defines.js';
 import { shearClocks } from './shear.js';
+
+/**
+ * The uniforms of a resolved step rule (shaders/uniforms.glsl): its numbers change no program, so
+ * that a reader choosing another preset of the same march waits for no compile.
+ */
+export function stepUniforms(quality) {
+  const common = { uStepFactor: quality.stepFactor, uMaxSteps: quality.maxSteps };
+  if (quality.method === 'plane') return { ...common, uStepFloor: quality.uFloor };
+  return { ...common, uMinStep: quality.minStep, uMaxStep: quality.maxStep, uDiskStep: quality.diskStep };
+}
 
 /** The Kerr camera's uniforms from the scene's kerrCamera constants. */
 const kerrUniforms = (k) => ({

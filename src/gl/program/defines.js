@@ -56,7 +56,7 @@ export const ANTIALIAS_GENERATOR = 8;
  */
 export function buildDefines({ quality, cameraModel, kerr = false, effects, output, moving = false, rain = false, textures = 'baked', pass = 'single', antialias = false, raysBlock = 4, galaxy = 'catalog', turned = false, scaled = false, floatTargets = false, table = false }) {
   const lines = [preamble().trimEnd()];
-  // The step rule's numbers are uniforms (stepUniforms): presets of one method share a program.
+  // The step rule's numbers are uniforms (stepUniforms, frame/uniforms.js): presets of one method share a program.
   if (quality.method === 'plane') lines.push('#define METHOD_PLANE');
   if (quality.fateGuard) lines.push('#define FATE_GUARD');
   if (cameraModel === 'static') lines.push('#define CAMERA_STATIC');
@@ -98,13 +98,3 @@ export function buildDefines({ quality, cameraModel, kerr = false, effects, outp
 /** The defines of a resolved scene (resolveScene in src/physics/scene.js) drawn in one pass; `floatTargets`: the context renders to float. */
 export const sceneDefines = (scene, floatTargets = false) =>
   buildDefines({ quality: scene.quality, cameraModel: scene.cameraModel, kerr: scene.kerr !== null, effects: scene.options.effects, output: scene.options.output, moving: scene.moving, rain: scene.rain, textures: scene.options.textures, galaxy: scene.sky.galaxy, floatTargets });
-
-/**
- * The uniforms of a resolved step rule (shaders/uniforms.glsl): its numbers change no program, so
- * that a reader choosing another preset of the same march waits for no compile.
- */
-export function stepUniforms(quality) {
-  const common = { uStepFactor: quality.stepFactor, uMaxSteps: quality.maxSteps };
-  if (quality.method === 'plane') return { ...common, uStepFloor: quality.uFloor };
-  return { ...common, uMinStep: quality.minStep, uMaxStep: quality.maxStep, uDiskStep: quality.diskStep };
-}
