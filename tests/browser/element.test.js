@@ -19,6 +19,8 @@ describe('<black-hole-view> interaction', () => {
   afterAll(() => expect(context.errors).toEqual([]));
 
   it('orbits on drag at half resolution, then refines to full', async () => {
+    // Ready means compiled; the canvas takes its CSS size at the view's first frame, a turn later.
+    await context.page.waitForFunction(() => document.getElementById('one').renderer.stats.frames > 0);
     const before = await context.page.evaluate(() => window.state('one'));
     expect(before.buffer).toEqual([320, 180]);
     await context.page.mouse.move(160, 90);
