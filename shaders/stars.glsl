@@ -9,7 +9,9 @@
 // come from uStarRecords (direction, and u on the cell's face), listed by cube
 // cell in uStarCells (first record, count: src/physics/starIndex.js), each
 // cell's sorted by u, so a pixel reads only the band of u its footprint spans;
-// their light (flux, temperature) from uStarLight, for the stars it holds. A
+// their light from uStarColour (flux × colour, as a camera at rest sees it)
+// or, for a moving camera whose shift moves each star's colour, uStarLight
+// (flux, temperature), for the stars it holds. A
 // footprint too large for the cells' lists (deep at the shadow's edge) takes
 // the stars' mean light instead: uStarDensity, a mipmapped cube map of their
 // radiance, averaged over the footprint by textureGrad, so light is kept.
@@ -18,6 +20,7 @@
 uniform highp sampler2D uStarCells;    // RG32F: (first record, count) per cell, STAR_CELLS across, 6 × STAR_CELLS down
 uniform highp sampler2D uStarRecords;  // RGBA32F, STAR_TEXTURE_WIDTH across: direction, and u on the cell's face (each cell's sorted by it)
 uniform highp sampler2D uStarLight;    // RG32F, the same layout: flux, temperature
+uniform highp sampler2D uStarColour;   // RGB32F, the same layout: flux × planckChromaticity(temperature)
 uniform mediump samplerCube uStarDensity;  // RGBA16F: radiance × STAR_DENSITY_SCALE, and a: that times T / 10⁴ K
 
 // The cell of d (twin: starCell): the cube face it points through, and its coordinates there.
@@ -69,8 +72,13 @@ vec3 starPoints(vec3 d, Footprint f, float pixelOmega, float g, ivec2 cellTexel,
     vec2 q = toPixels * vec2(dot(e1, t), dot(e2, t));
     float q2 = dot(q, q);
     if (q2 > reach2) continue;
+#if defined(EFFECT_SKY_SHIFT) && defined(CAMERA_MOVING)
     vec2 light = texelFetch(uStarLight, recordTexel(k), 0).xy;
-    sum += light.x * exp(-0.5 * q2 / sigma2) * planckChromaticity(g * light.y);
+    vec3 colour = light.x * planckChromaticity(g * light.y);
+#else
+    vec3 colour = texelFetch(uStarColour, recordTexel(k), 0).rgb;  // g = 1: made once, on the CPU
+#endif
+    sum += colour * exp(-0.5 * q2 / sigma2);
   }
   return sum * skyBrightness(g) * POINT_SPREAD_PEAK * pixelOmega / abs(det);
 }

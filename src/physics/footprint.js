@@ -104,10 +104,11 @@ export function starPoints(index, d, footprint, pixelOmega, { g = 1, beaming = f
     const qy = (-m[1][0] * tx + m[0][0] * ty) / det;
     const q2 = qx * qx + qy * qy;
     if (q2 > POINT_SPREAD_REACH * POINT_SPREAD_REACH * sigma2) continue;
-    const w = star.flux * Math.exp((-0.5 * q2) / sigma2) * POINT_SPREAD_PEAK;
-    const colour = planckChromaticity(g * star.temperature);
+    const w = Math.exp((-0.5 * q2) / sigma2) * POINT_SPREAD_PEAK;
+    // At rest (g = 1) the star's colour is the index's, made once; a moving camera's shift makes its own.
+    const light = g === 1 ? star.colour : planckChromaticity(g * star.temperature).map((c) => star.flux * c);
     const brightness = beaming ? g * g * g : 1;
-    for (let k = 0; k < 3; k++) sum[k] += w * colour[k] * brightness;
+    for (let k = 0; k < 3; k++) sum[k] += w * light[k] * brightness;
   }
   const mu = pixelOmega / Math.abs(det);
   return sum.map((x) => x * mu);

@@ -14,6 +14,8 @@
 // that band (a few stars, not the cell's dozens).
 
 
+import { planckChromaticity } from './color.js';
+
 export const STAR_CELLS = 16;
 /** Half a cell, in the face's coordinates (each in [−1, 1]; 3.6° at a face's centre, 1.2° at its corners): each star is listed in 4 cells on average. */
 export const STAR_MARGIN = 1 / STAR_CELLS;
@@ -62,10 +64,17 @@ export function footprintReach(d, radius) {
  * Stars → { cells: Float32Array (start, count) per cell, records: Float32Array
  * (the direction x, y, z and u on the cell's face: an RGBA32F texel per entry,
  * in cell order, each cell's by u), light: Float32Array (flux, temperature: an
- * RG32F texel per entry, read only for the stars a footprint holds), entries, maxCount }.
+ * RG32F texel per entry, read only for the stars a footprint holds), colour:
+ * Float32Array (flux × planckChromaticity(temperature), the star's light as a
+ * camera at rest sees it: an RGB32F texel per entry, so that such a camera's
+ * pixels make no colour of their own), entries, maxCount }.
  */
 export function buildStarIndex(stars) {
-  const lists = Array.from({ length: 6 * STAR_CELLS * STAR_CELLS }, () => []);
+  // Each listing of a star in a cell is an entry: its cell, its star and its u on that cell's face.
+  const cellCount = 6 * STAR_CELLS * STAR_CELLS;
+  const entryCell = [];
+  const entryStar = [];
+  const entryU = [];
   stars.forEach((star, index) => {
     const d = star.direction;
     for (let axis = 0; axis < 3; axis++) {
@@ -80,35 +89,71 @@ export function buildStarIndex(stars) {
       const face = 2 * axis + (d[axis] < 0 ? 1 : 0);
       for (let row = cellCoordinate(v - STAR_MARGIN); row <= cellCoordinate(v + STAR_MARGIN); row++) {
         for (let column = cellCoordinate(u - STAR_MARGIN); column <= cellCoordinate(u + STAR_MARGIN); column++) {
-          lists[(face * STAR_CELLS + row) * STAR_CELLS + column].push({ index, u });
+          entryCell.push((face * STAR_CELLS + row) * STAR_CELLS + column);
+          entryStar.push(index);
+          entryU.push(u);
         }
       }
     }
   });
-  const entries = lists.reduce((sum, list) => sum + list.length, 0);
-  const cells = new Float32Array(2 * lists.length);
+  const entries = entryCell.length;
+  const uOf = Float64Array.from(entryU);
+  // The entries in cell order (a counting sort, which keeps the stars' order), then each cell's by u
+  // (an insertion sort: a cell holds about a hundred, and it keeps equal u in the stars' order).
+  const first = new Int32Array(cellCount + 1);
+  for (const cell of entryCell) first[cell + 1] += 1;
+  let maxCount = 0;
+  for (let cell = 0; cell < cellCount; cell++) {
+    maxCount = Math.max(maxCount, first[cell + 1]);
+    first[cell + 1] += first[cell];
+  }
+  const order = new Int32Array(entries);
+  const filled = first.slice(0, cellCount);
+  entryCell.forEach((cell, entry) => {
+    order[filled[cell]++] = entry;
+  });
+  const cells = new Float32Array(2 * cellCount);
+  for (let cell = 0; cell < cellCount; cell++) {
+    const start = first[cell];
+    const end = first[cell + 1];
+    cells[2 * cell] = start;
+    cells[2 * cell + 1] = end - start;
+    for (let k = start + 1; k < end; k++) {
+      const entry = order[k];
+      const u = uOf[entry];
+      let m = k;
+      for (; m > start && uOf[order[m - 1]] > u; m--) order[m] = order[m - 1];
+      order[m] = entry;
+    }
+  }
   const records = new Float32Array(4 * entries);
   const light = new Float32Array(2 * entries);
-  let at = 0;
-  let maxCount = 0;
-  lists.forEach((list, cell) => {
-    cells[2 * cell] = at;
-    cells[2 * cell + 1] = list.length;
-    maxCount = Math.max(maxCount, list.length);
-    list.sort((a, b) => a.u - b.u);
-    for (const { index, u } of list) {
-      const { direction, flux, temperature } = stars[index];
-      records.set([direction[0], direction[1], direction[2], u], 4 * at);
-      light.set([flux, temperature], 2 * at);
-      at += 1;
-    }
+  const colour = new Float32Array(3 * entries);
+  // Each star's numbers, flat, once (most are listed in four cells).
+  const star = new Float64Array(8 * stars.length);
+  stars.forEach(({ direction, flux, temperature }, index) => {
+    const c = planckChromaticity(temperature);
+    star.set([direction[0], direction[1], direction[2], flux, temperature, flux * c[0], flux * c[1], flux * c[2]], 8 * index);
   });
-  return { cells, records, light, entries, maxCount };
+  for (let at = 0; at < entries; at++) {
+    const entry = order[at];
+    const s = 8 * entryStar[entry];
+    records[4 * at] = star[s];
+    records[4 * at + 1] = star[s + 1];
+    records[4 * at + 2] = star[s + 2];
+    records[4 * at + 3] = uOf[entry];
+    light[2 * at] = star[s + 3];
+    light[2 * at + 1] = star[s + 4];
+    colour[3 * at] = star[s + 5];
+    colour[3 * at + 1] = star[s + 6];
+    colour[3 * at + 2] = star[s + 7];
+  }
+  return { cells, records, light, colour, entries, maxCount };
 }
 
 /**
  * The stars listed in the cell of d whose u lies within `band` of d's
- * (all of them without one): [{ direction, flux, temperature }], found as both
+ * (all of them without one): [{ direction, flux, temperature, colour }], found as both
  * twins find them, by binary search on the cell's sorted u.
  */
 export function starsNear(index, d, band = Infinity) {
@@ -126,7 +171,8 @@ export function starsNear(index, d, band = Infinity) {
   const out = [];
   for (let k = lo; k < end && index.records[4 * k + 3] <= u + band; k++) {
     const r = index.records;
-    out.push({ direction: [r[4 * k], r[4 * k + 1], r[4 * k + 2]], flux: index.light[2 * k], temperature: index.light[2 * k + 1] });
+    const colour = [index.colour[3 * k], index.colour[3 * k + 1], index.colour[3 * k + 2]];
+    out.push({ direction: [r[4 * k], r[4 * k + 1], r[4 * k + 2]], flux: index.light[2 * k], temperature: index.light[2 * k + 1], colour });
   }
   return out;
 }

@@ -57,10 +57,10 @@ export function starDensityLevels(stars, size = STAR_DENSITY_FACE) {
       const dst = new Float32Array(4 * h * h);
       for (let j = 0; j < h; j++) {
         for (let i = 0; i < h; i++) {
-          for (let c = 0; c < 4; c++) {
-            const at = (x, y) => src[4 * (y * n + x) + c];
-            dst[4 * (j * h + i) + c] = 0.25 * (at(2 * i, 2 * j) + at(2 * i + 1, 2 * j) + at(2 * i, 2 * j + 1) + at(2 * i + 1, 2 * j + 1));
-          }
+          // The four texels (2i, 2j), (2i + 1, 2j), (2i, 2j + 1), (2i + 1, 2j + 1), each channel's mean.
+          const a = 4 * (2 * j * n + 2 * i);
+          const b = a + 4 * n;
+          for (let c = 0; c < 4; c++) dst[4 * (j * h + i) + c] = 0.25 * (src[a + c] + src[a + 4 + c] + src[b + c] + src[b + 4 + c]);
         }
       }
       return dst;

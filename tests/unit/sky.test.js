@@ -15,6 +15,7 @@ import { proceduralStars, skyStars } from '../../src/sky/skyStars.js';
 import { resolveScene } from '../../src/physics/scene.js';
 import { CAMERA_DEFAULTS } from '../../src/physics/camera.js';
 import { angleBetween, normalize } from '../../src/physics/vec3.js';
+import { planckChromaticity } from '../../src/physics/color.js';
 import { parseAttributes } from '../../src/gl/element/attributes.js';
 
 const require = createRequire(import.meta.url);
@@ -116,6 +117,20 @@ describe('the star index', () => {
     expect(checked).toBeGreaterThan(50);
     expect(index.entries / stars.length).toBeGreaterThan(3.5); // about 4 lists a star
     expect(index.entries / stars.length).toBeLessThan(5);
+  });
+
+  it('lists each cell by u and gives each star its light and, for a camera at rest, flux × its colour, to float32', () => {
+    for (let cell = 0; cell < index.cells.length / 2; cell++) {
+      const start = index.cells[2 * cell];
+      for (let k = start + 1; k < start + index.cells[2 * cell + 1]; k++) expect(index.records[4 * k + 3]).toBeGreaterThanOrEqual(index.records[4 * k - 1]);
+    }
+    const byDirection = new Map(stars.map((s) => [s.direction.map(Math.fround).join(), s]));
+    for (let k = 0; k < index.entries; k += 7) {
+      const star = byDirection.get([0, 1, 2].map((i) => index.records[4 * k + i]).join());
+      expect([index.light[2 * k], index.light[2 * k + 1]]).toEqual([star.flux, star.temperature].map(Math.fround));
+      const colour = planckChromaticity(star.temperature).map((c) => Math.fround(star.flux * c));
+      expect([0, 1, 2].map((i) => index.colour[3 * k + i])).toEqual(colour);
+    }
   });
 });
 

@@ -1,5 +1,5 @@
-// The real sky on the GL context: the star index's three textures (its cells,
-// their star records and those stars' light: src/physics/starIndex.js), the stars' mean radiance as
+// The real sky on the GL context: the star index's four textures (its cells,
+// their star records, those stars' light and their colour at rest: src/physics/starIndex.js), the stars' mean radiance as
 // a mipmapped cube map (src/sky/starDensity.js) and the Milky Way's cube map
 // (src/sky/catalog.js), uploaded again only when the stars or their
 // orientation change (the CPU's part is src/gl/frame/skyState.js's). Read by
@@ -9,11 +9,14 @@ import { STAR_CELLS, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
 import { rendererToCube, transpose } from '../../physics/skyFrame.js';
 import { STAR_DENSITY_FACE } from '../../sky/starDensity.js';
 
+const FLOAT_FORMATS = { rg: ['RG32F', 'RG'], rgb: ['RGB32F', 'RGB'], rgba: ['RGBA32F', 'RGBA'] };
+
 function dataTexture(gl, format, width, height, data) {
+  const [internal, layout] = FLOAT_FORMATS[format];
   const texture = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, texture);
-  gl.texStorage2D(gl.TEXTURE_2D, 1, format === 'rg' ? gl.RG32F : gl.RGBA32F, width, height);
-  gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, format === 'rg' ? gl.RG : gl.RGBA, gl.FLOAT, data);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl[internal], width, height);
+  gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, gl[layout], gl.FLOAT, data);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
   return texture;
@@ -32,9 +35,9 @@ function cubeTexture(gl, format, size, levels) {
 
 const log2 = (n) => Math.round(Math.log2(n));
 
-/** GPU memory of the stars' textures for an index of `entries` records: the cells (RG32F), the records (RGBA32F rows) and their light (RG32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
+/** GPU memory of the stars' textures for an index of `entries` records: the cells (RG32F), the records (RGBA32F rows), their light (RG32F rows) and colour at rest (RGB32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
 export const starTextureBytes = (entries) =>
-  8 * 6 * STAR_CELLS * STAR_CELLS + (16 + 8) * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
+  8 * 6 * STAR_CELLS * STAR_CELLS + (16 + 8 + 12) * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
 /** GPU memory of the Milky Way's cube map (R8, with its mip chain). */
 export const milkyWayBytes = (faceSize) => Math.round((6 * faceSize * faceSize * 4) / 3);
 
@@ -54,15 +57,18 @@ export function createSkyTextures(gl) {
     records.set(index.records);
     const light = new Float32Array(2 * STAR_TEXTURE_WIDTH * rows);
     light.set(index.light);
+    const colour = new Float32Array(3 * STAR_TEXTURE_WIDTH * rows);
+    colour.set(index.colour);
     const cells = dataTexture(gl, 'rg', STAR_CELLS, 6 * STAR_CELLS, index.cells);
     const recordTexture = dataTexture(gl, 'rgba', STAR_TEXTURE_WIDTH, rows, records);
     const lightTexture = dataTexture(gl, 'rg', STAR_TEXTURE_WIDTH, rows, light);
+    const colourTexture = dataTexture(gl, 'rgb', STAR_TEXTURE_WIDTH, rows, colour);
     const density = cubeTexture(gl, gl.RGBA16F, STAR_DENSITY_FACE, levels.length);
     levels.forEach((faces, level) => {
       const n = STAR_DENSITY_FACE >> level;
       faces.forEach((data, face) => gl.texSubImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, level, 0, 0, n, n, gl.RGBA, gl.FLOAT, data));
     });
-    stars = { key, textures: [cells, recordTexture, lightTexture, density], cells, records: recordTexture, light: lightTexture, density, count: list.length, bytes: starTextureBytes(index.entries) };
+    stars = { key, textures: [cells, recordTexture, lightTexture, colourTexture, density], cells, records: recordTexture, light: lightTexture, colour: colourTexture, density, count: list.length, bytes: starTextureBytes(index.entries) };
     return stars;
   }
 
@@ -93,7 +99,7 @@ export function createSkyTextures(gl) {
     uniforms({ orientation, galaxy }, prepared, catalog) {
       const u = {};
       const s = starTextures(prepared);
-      Object.assign(u, { uStarCells: s.cells, uStarRecords: s.records, uStarLight: s.light, uStarDensity: s.density });
+      Object.assign(u, { uStarCells: s.cells, uStarRecords: s.records, uStarLight: s.light, uStarColour: s.colour, uStarDensity: s.density });
       if (galaxy === 'catalog') {
         u.uMilkyWay = milkyWayTexture(catalog).texture;
         u.uSkyToCube = transpose(rendererToCube(orientation)).flat(); // GLSL's mat3 is column-major
