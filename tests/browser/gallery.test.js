@@ -30,7 +30,7 @@ describe('a gallery of views on one context', () => {
     const held = memory.views.reduce((sum, view) => sum + view.bytes, 0);
     expect(memory.bytes).toBe(held + memory.shared);
     expect(memory.shared).toBeGreaterThan(0);
-    expect(memory.shared).toBeLessThan(32 * 2 ** 20); // measured: 16 MiB, where each view held its own before
+    expect(memory.shared).toBeLessThan(32 * 2 ** 20); // measured: 18 MiB, where each view held its own before
     expect(memory.bytes).toBeLessThanOrEqual(256 * 2 ** 20);
   }, 300000);
 
