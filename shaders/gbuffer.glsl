@@ -93,7 +93,7 @@ bool gUpEdge;
 vec4 gUpG0;
 
 ivec2 upCorner(int corner) {
-  return min(gUpBase + ivec2(corner % 2, corner / 2), textureSize(uGeometry0, 0) - 1);
+  return min(gUpBase + ivec2(corner & 1, corner >> 1), textureSize(uGeometry0, 0) - 1);
 }
 
 bool sameImage(float a, float b) {
@@ -193,7 +193,7 @@ bool differs(float word, ivec2 texel) {
 bool needsRays(ivec2 texel) {
   if (scaledEdge(texel)) return true;
   float word = geometryWord(texel);
-  if (int(word) / 4 > GBUFFER_CROSSINGS) return true;
+  if ((int(word) >> 2) > GBUFFER_CROSSINGS) return true;
 #ifdef ANTIALIAS
   return differs(word, texel + ivec2(1, 0)) || differs(word, texel - ivec2(1, 0))
       || differs(word, texel + ivec2(0, 1)) || differs(word, texel - ivec2(0, 1));

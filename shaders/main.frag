@@ -90,7 +90,7 @@ void main() {
   ivec2 texel = ivec2(gl_FragCoord.xy);
   vec4 g0 = geometry0At(texel);
   skyLight = vec4(0.0, 0.0, 0.0, 1.0);
-  if (int(g0.w) % 4 != FATE_ESCAPED) return;
+  if ((int(g0.w) & 3) != FATE_ESCAPED) return;
   vec2 pixel = vec2(gl_FragCoord.x, uResolution.y - gl_FragCoord.y);
 #if defined(EFFECT_SKY_SHIFT) && defined(CAMERA_MOVING)
   cameraRay(pixel, gObserverShift);  // the moving camera's share of the sky's g (skyShift), as the geometry pass had it
@@ -116,7 +116,7 @@ out vec4 fragColor;
 // The footprint the pixel's rays take: its own where it escaped (from its neighbours), else the camera's pixel.
 Footprint raysFootprint(ivec2 texel, vec3 d) {
   vec4 g0 = geometry0At(texel);
-  if (int(g0.w) % 4 != FATE_ESCAPED) return roundFootprint(d);
+  if ((int(g0.w) & 3) != FATE_ESCAPED) return roundFootprint(d);
   vec3 stored = turnAbout(octDecode(g0.xy));
   return skyFootprint(texel, stored, g0.w);
 }
@@ -161,7 +161,7 @@ void marchedAxes(vec2 pixel, vec3 d, inout vec3 ddx, inout bool sameX, inout vec
   for (int k = 0; k < 4; k++) {
     bool alongX = k < 2;
     if (alongX ? sameX : sameY) continue;  // this axis is known: from the quad, or a ray before
-    float way = k % 2 == 0 ? 1.0 : -1.0;
+    float way = (k & 1) == 0 ? 1.0 : -1.0;
     vec2 towards = way * (alongX ? vec2(1.0, 0.0) : vec2(0.0, -1.0));  // pixel coordinates run down
     March side = tracePixel(pixel + towards);
     if (side.fate != FATE_ESCAPED || brokenMarch(side)) continue;

@@ -17,8 +17,8 @@
 vec3 shadeCentre(ivec2 texel, vec2 pixel) {
   vec4 g0 = geometry0At(texel);
   int code = int(g0.w);
-  int fate = code % 4;
-  int crossings = code / 4;
+  int fate = code & 3;  // code = fate + 4 × crossings ≥ 0 (gbuffer.glsl), split without a division
+  int crossings = code >> 2;
   if (fate == FATE_BROKEN) return BROKEN_COLOR;
   cameraRay(pixel, gObserverShift);  // a moving camera's share of every g, as the geometry pass had it
   March m = March(fate, crossings > 0, vec3(0.0), 1.0, vec3(0.0), 0.0);

@@ -8,7 +8,7 @@ import { B_CRIT, DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS, ESCAPE_
 import { PLANCK_T_MAX, PLANCK_T_MIN } from '../../physics/color.js';
 import { EFFECT_NAMES } from '../../physics/scene.js';
 import { POINT_SPREAD_PEAK, POINT_SPREAD_REACH, POINT_SPREAD_SIGMA } from '../../physics/footprint.js';
-import { STAR_CELLS, STAR_MARGIN, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
+import { STAR_CELLS, STAR_CELL_ROWS, STAR_MARGIN, STAR_TEXTURE_SHIFT, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
 import { STAR_DENSITY_SCALE } from '../../sky/starDensity.js';
 import { TABLE_BETA, TABLE_COLUMNS, TABLE_GUARD, TABLE_RADIAL, TABLE_ROWS } from '../../physics/rayTable.js';
 
@@ -27,7 +27,7 @@ const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEA
 /** The #define lines of the constants of src/physics/ that GLSL reads (every program's, the bake's too). */
 export function constantDefines() {
   const lines = Object.entries(PHYSICS).map(([name, value]) => `#define ${name} ${glslFloat(value)}`);
-  lines.push(`#define DISK_NOISE_OCTAVES ${DISK_NOISE_OCTAVES}`, `#define STAR_TEXTURE_WIDTH ${STAR_TEXTURE_WIDTH}`);
+  lines.push(`#define DISK_NOISE_OCTAVES ${DISK_NOISE_OCTAVES}`, `#define STAR_TEXTURE_WIDTH ${STAR_TEXTURE_WIDTH}`, `#define STAR_TEXTURE_SHIFT ${STAR_TEXTURE_SHIFT}`, `#define STAR_CELL_ROWS ${STAR_CELL_ROWS}`);
   return `${lines.join('\n')}\n`;
 }
 

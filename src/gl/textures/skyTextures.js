@@ -5,11 +5,11 @@
 // orientation change (the CPU's part is src/gl/frame/skyState.js's). Read by
 // shaders/stars.glsl and sky.glsl.
 
-import { STAR_CELLS, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
+import { STAR_CELLS, STAR_CELL_ROWS, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
 import { rendererToCube, transpose } from '../../physics/skyFrame.js';
 import { STAR_DENSITY_FACE } from '../../sky/starDensity.js';
 
-const FLOAT_FORMATS = { rg: ['RG32F', 'RG'], rgb: ['RGB32F', 'RGB'], rgba: ['RGBA32F', 'RGBA'] };
+const FLOAT_FORMATS = { r: ['R32F', 'RED'], rg: ['RG32F', 'RG'], rgb: ['RGB32F', 'RGB'], rgba: ['RGBA32F', 'RGBA'] };
 
 function dataTexture(gl, format, width, height, data) {
   const [internal, layout] = FLOAT_FORMATS[format];
@@ -35,9 +35,9 @@ function cubeTexture(gl, format, size, levels) {
 
 const log2 = (n) => Math.round(Math.log2(n));
 
-/** GPU memory of the stars' textures for an index of `entries` records: the cells (RG32F), the records (RGBA32F rows), their light (RG32F rows) and colour at rest (RGB32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
+/** GPU memory of the stars' textures for an index of `entries` records: the cells (their rows' bounds, R32F), the records (RGBA32F rows), their light (RG32F rows) and colour at rest (RGB32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
 export const starTextureBytes = (entries) =>
-  8 * 6 * STAR_CELLS * STAR_CELLS + (16 + 8 + 12) * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
+  4 * (STAR_CELL_ROWS + 1) * 6 * STAR_CELLS * STAR_CELLS + (16 + 8 + 12) * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
 /** GPU memory of the Milky Way's cube map (R8, with its mip chain). */
 export const milkyWayBytes = (faceSize) => Math.round((6 * faceSize * faceSize * 4) / 3);
 
@@ -59,7 +59,7 @@ export function createSkyTextures(gl) {
     light.set(index.light);
     const colour = new Float32Array(3 * STAR_TEXTURE_WIDTH * rows);
     colour.set(index.colour);
-    const cells = dataTexture(gl, 'rg', STAR_CELLS, 6 * STAR_CELLS, index.cells);
+    const cells = dataTexture(gl, 'r', (STAR_CELL_ROWS + 1) * STAR_CELLS, 6 * STAR_CELLS, index.cells);
     const recordTexture = dataTexture(gl, 'rgba', STAR_TEXTURE_WIDTH, rows, records);
     const lightTexture = dataTexture(gl, 'rg', STAR_TEXTURE_WIDTH, rows, light);
     const colourTexture = dataTexture(gl, 'rgb', STAR_TEXTURE_WIDTH, rows, colour);
