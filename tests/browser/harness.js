@@ -18,7 +18,10 @@ export async function connect() {
   // The worker's browser: files in one worker share one, workers side by side use both.
   const endpoints = inject('browserEndpoints');
   const worker = Number(process.env.VITEST_POOL_ID ?? 1);
-  const browser = await puppeteer.connect({ browserWSEndpoint: endpoints[worker % endpoints.length] });
+  // One DevTools call may wait as long as a long test may run (puppeteer's own limit is 180 s): a
+  // page's synchronous GL call waits behind every draw queued in the GPU process, and under load
+  // (two suites at once, or the page at 2560×1440 beside it) that queue can be long.
+  const browser = await puppeteer.connect({ browserWSEndpoint: endpoints[worker % endpoints.length], protocolTimeout: 290000 });
   browser.newPage = async () => {
     const context = await browser.createBrowserContext();
     const page = await context.newPage();
