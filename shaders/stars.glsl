@@ -60,7 +60,7 @@ vec3 starPoints(vec3 d, Footprint f, float pixelOmega, float g, ivec2 cellTexel,
   float sigma2 = POINT_SPREAD_SIGMA * POINT_SPREAD_SIGMA;
   float reach2 = POINT_SPREAD_REACH * POINT_SPREAD_REACH * sigma2;
   vec3 sum = vec3(0.0);
-  int cellRow = cellTexel.y % int(STAR_CELLS);
+  int cellRow = cellTexel.y & (int(STAR_CELLS) - 1);  // STAR_CELLS is a power of two: the row within the face
   ivec2 bounds = ivec2(cellTexel.x * (STAR_CELL_ROWS + 1), cellTexel.y);
   // The rows the band of v meets (one, mostly); in each, the band of u.
   for (int row = cellListRow(cellRow, uv.y - band); row <= cellListRow(cellRow, uv.y + band); row++) {

@@ -19,6 +19,7 @@
 
 import { planckChromaticity } from './color.js';
 
+/** Cells along a face's edge: a power of two, so that a shader finds a cell's row within its face by a mask. */
 export const STAR_CELLS = 16;
 /** Half a cell, in the face's coordinates (each in [−1, 1]; 3.6° at a face's centre, 1.2° at its corners): each star is listed in 4 cells on average. */
 export const STAR_MARGIN = 1 / STAR_CELLS;

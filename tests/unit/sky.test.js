@@ -121,6 +121,7 @@ describe('the star index', () => {
 
   it('lists each cell in rows by v, each row by u, and gives each star its light and, for a camera at rest, flux × its colour, to float32', () => {
     const IN_PLANE = [[1, 2], [2, 0], [0, 1]];
+    expect(Number.isInteger(Math.log2(STAR_CELLS))).toBe(true); // stars.glsl finds a cell's row within its face by a mask
     const bounds = STAR_CELL_ROWS + 1;
     const misplaced = [];
     const unsorted = [];
