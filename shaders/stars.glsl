@@ -38,8 +38,7 @@ ivec2 starCellTexel(vec3 d, out vec2 uv) {
 // The row of cell row `cellRow`'s list that v falls in, clamped to the list's rows (twin: cellListRow).
 int cellListRow(int cellRow, float v) {
   float bottom = -1.0 + 2.0 * float(cellRow) / STAR_CELLS - STAR_MARGIN;
-  float height = (2.0 / STAR_CELLS + 2.0 * STAR_MARGIN) / float(STAR_CELL_ROWS);
-  return clamp(int(floor((v - bottom) / height)), 0, STAR_CELL_ROWS - 1);
+  return clamp(int(floor((v - bottom) / STAR_ROW_HEIGHT)), 0, STAR_CELL_ROWS - 1);
 }
 
 float footprintRadius(Footprint f) {

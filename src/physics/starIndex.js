@@ -25,9 +25,8 @@ export const STAR_CELLS = 16;
 export const STAR_MARGIN = 1 / STAR_CELLS;
 /** Rows of a cell's list, each by u: of its span in v, margins included, each holds a quarter. */
 export const STAR_CELL_ROWS = 4;
-/** A cell's span in v, its margins included, and the height of one of its rows (face units). */
-const CELL_SPAN = 2 / STAR_CELLS + 2 * STAR_MARGIN;
-const ROW_HEIGHT = CELL_SPAN / STAR_CELL_ROWS;
+/** The height of one of those rows (face units): a cell's span in v, its margins included, over the rows. */
+export const STAR_ROW_HEIGHT = (2 / STAR_CELLS + 2 * STAR_MARGIN) / STAR_CELL_ROWS;
 /** Star records per row of the texture that holds them: a power of two, so that a shader finds a record's texel by shifts and masks. */
 export const STAR_TEXTURE_SHIFT = 10;
 export const STAR_TEXTURE_WIDTH = 2 ** STAR_TEXTURE_SHIFT;
@@ -55,13 +54,16 @@ const cellCoordinate = (u) => Math.min(STAR_CELLS - 1, Math.max(0, Math.floor(((
 /** The row of cell row `cellRow`'s list that v falls in (twin: cellListRow), clamped to the list's rows. */
 export function cellListRow(cellRow, v) {
   const bottom = -1 + (2 * cellRow) / STAR_CELLS - STAR_MARGIN;
-  return Math.min(STAR_CELL_ROWS - 1, Math.max(0, Math.floor((v - bottom) / ROW_HEIGHT)));
+  return Math.min(STAR_CELL_ROWS - 1, Math.max(0, Math.floor((v - bottom) / STAR_ROW_HEIGHT)));
 }
 
-/** The index of the cell holding direction d: (face · STAR_CELLS + row) · STAR_CELLS + column. */
+/** A cell's index from its face, row and column: (face · STAR_CELLS + row) · STAR_CELLS + column. */
+const cellIndex = (face, row, column) => (face * STAR_CELLS + row) * STAR_CELLS + column;
+
+/** The index of the cell holding direction d. */
 export function starCell(d) {
   const { face, u, v } = cubeFace(d);
-  return (face * STAR_CELLS + cellCoordinate(v)) * STAR_CELLS + cellCoordinate(u);
+  return cellIndex(face, cellCoordinate(v), cellCoordinate(u));
 }
 
 /**
@@ -108,7 +110,7 @@ export function buildStarIndex(stars) {
       const face = 2 * axis + (d[axis] < 0 ? 1 : 0);
       for (let row = cellCoordinate(v - STAR_MARGIN); row <= cellCoordinate(v + STAR_MARGIN); row++) {
         for (let column = cellCoordinate(u - STAR_MARGIN); column <= cellCoordinate(u + STAR_MARGIN); column++) {
-          entryCell.push(((face * STAR_CELLS + row) * STAR_CELLS + column) * STAR_CELL_ROWS + cellListRow(row, v));
+          entryCell.push(cellIndex(face, row, column) * STAR_CELL_ROWS + cellListRow(row, v));
           entryStar.push(index);
           entryU.push(u);
         }
@@ -178,7 +180,7 @@ export function buildStarIndex(stars) {
 export function starsNear(index, d, band = Infinity) {
   const { face, u, v } = cubeFace(d);
   const cellRow = cellCoordinate(v);
-  const cell = (face * STAR_CELLS + cellRow) * STAR_CELLS + cellCoordinate(u);
+  const cell = cellIndex(face, cellRow, cellCoordinate(u));
   const bounds = (STAR_CELL_ROWS + 1) * cell;
   const out = [];
   for (let row = cellListRow(cellRow, v - band); row <= cellListRow(cellRow, v + band); row++) {

@@ -8,7 +8,7 @@ import { B_CRIT, DISK_NOISE_OCTAVES, DISK_RING_CELLS, DISK_STREAK_CELLS, ESCAPE_
 import { PLANCK_T_MAX, PLANCK_T_MIN } from '../../physics/color.js';
 import { EFFECT_NAMES } from '../../physics/scene.js';
 import { POINT_SPREAD_PEAK, POINT_SPREAD_REACH, POINT_SPREAD_SIGMA } from '../../physics/footprint.js';
-import { STAR_CELLS, STAR_CELL_ROWS, STAR_MARGIN, STAR_TEXTURE_SHIFT, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
+import { STAR_CELLS, STAR_CELL_ROWS, STAR_MARGIN, STAR_ROW_HEIGHT, STAR_TEXTURE_SHIFT, STAR_TEXTURE_WIDTH } from '../../physics/starIndex.js';
 import { STAR_DENSITY_SCALE } from '../../sky/starDensity.js';
 import { TABLE_BETA, TABLE_COLUMNS, TABLE_GUARD, TABLE_RADIAL, TABLE_ROWS } from '../../physics/rayTable.js';
 
@@ -22,7 +22,7 @@ export function glslFloat(x) {
 /** effects.gravitationalRedshift → EFFECT_GRAVITATIONAL_REDSHIFT */
 export const effectDefine = (name) => `EFFECT_${name.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase()}`;
 
-const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEAR_PERIOD, PLANCK_T_MIN, PLANCK_T_MAX, DISK_STREAK_CELLS, DISK_RING_CELLS, STAR_CELLS, STAR_MARGIN, POINT_SPREAD_SIGMA, POINT_SPREAD_REACH, POINT_SPREAD_PEAK, STAR_DENSITY_SCALE };
+const PHYSICS = { R_HORIZON, MASS, R_PHOTON, B_CRIT, R_ISCO, ESCAPE_RADIUS, SHEAR_PERIOD, PLANCK_T_MIN, PLANCK_T_MAX, DISK_STREAK_CELLS, DISK_RING_CELLS, STAR_CELLS, STAR_MARGIN, STAR_ROW_HEIGHT, POINT_SPREAD_SIGMA, POINT_SPREAD_REACH, POINT_SPREAD_PEAK, STAR_DENSITY_SCALE };
 
 /** The #define lines of the constants of src/physics/ that GLSL reads (every program's, the bake's too). */
 export function constantDefines() {

@@ -53,16 +53,16 @@ export function createSkyTextures(gl) {
     if (stars?.key === key) return stars;
     free(stars);
     const rows = Math.max(1, Math.ceil(index.entries / STAR_TEXTURE_WIDTH));
-    const records = new Float32Array(4 * STAR_TEXTURE_WIDTH * rows);
-    records.set(index.records);
-    const light = new Float32Array(2 * STAR_TEXTURE_WIDTH * rows);
-    light.set(index.light);
-    const colour = new Float32Array(3 * STAR_TEXTURE_WIDTH * rows);
-    colour.set(index.colour);
+    // An entry's numbers as texels in whole rows of STAR_TEXTURE_WIDTH, the last row padded.
+    const entryTexture = (format, data) => {
+      const padded = new Float32Array(format.length * STAR_TEXTURE_WIDTH * rows);
+      padded.set(data);
+      return dataTexture(gl, format, STAR_TEXTURE_WIDTH, rows, padded);
+    };
     const cells = dataTexture(gl, 'r', (STAR_CELL_ROWS + 1) * STAR_CELLS, 6 * STAR_CELLS, index.cells);
-    const recordTexture = dataTexture(gl, 'rgba', STAR_TEXTURE_WIDTH, rows, records);
-    const lightTexture = dataTexture(gl, 'rg', STAR_TEXTURE_WIDTH, rows, light);
-    const colourTexture = dataTexture(gl, 'rgb', STAR_TEXTURE_WIDTH, rows, colour);
+    const recordTexture = entryTexture('rgba', index.records);
+    const lightTexture = entryTexture('rg', index.light);
+    const colourTexture = entryTexture('rgb', index.colour);
     const density = cubeTexture(gl, gl.RGBA16F, STAR_DENSITY_FACE, levels.length);
     levels.forEach((faces, level) => {
       const n = STAR_DENSITY_FACE >> level;
