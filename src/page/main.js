@@ -27,6 +27,7 @@ import * as kerrOrbitsFigure from '../../figures/kerrOrbits.js';
 import { fillNumbers } from './numbers.js';
 import { keepSvgTextReadable, scaleSvgText } from './svgText.js';
 import { measurePresetCosts } from './measureCost.js';
+import { watchSight } from './inSight.js';
 import { WebGLUnavailableError } from '../gl/renderer.js';
 import { PARAMETERS, control, readState, writeState } from './params.js';
 import { takesSpin } from '../physics/scene.js';
@@ -135,12 +136,14 @@ function mountWhenVisible(element, module, then) {
   if (then) whenNear('0px', () => { mount(); then(figure); });
 }
 
+const costSight = watchSight(document.getElementById('figure-cost')); // the plot, its caption and its button
+
 async function measure(button) {
   button.disabled = true;
   button.textContent = 'measuring…';
   setState({ costs: {}, costError: null, costMeasuring: true });
   try {
-    await measurePresetCosts({ onResult: (quality, cost) => setState({ costs: { ...state.costs, [quality]: cost } }) });
+    await measurePresetCosts({ whileSeen: costSight.seen, onResult: (quality, cost) => setState({ costs: { ...state.costs, [quality]: cost } }) });
     button.textContent = 'measure again';
   } catch (error) {
     // No WebGL2 (or a failed program): the figure says why instead of the page throwing.

@@ -4,6 +4,8 @@
 // ray table stands in for the preset's march) and at rest (the disk turns: the split
 // frame only re-shades, src/gl/frame/split.js). The GPU's own time where the
 // browser offers a timer query, otherwise the frame's time to completion.
+// `whileSeen` holds each frame back while its figure is out of sight: a
+// reader who scrolls past does not pay for it, nor time the views they look at.
 
 import { createBlackHole } from '../gl/renderer.js';
 import { PRESET_NAMES } from '../physics/presets.js';
@@ -19,7 +21,7 @@ export const COST_SPINS = [0.9, 0.998];
  * { row: { ms (camera moving), stillMs (camera at rest), source: 'gpu timer' | 'frame time', path } }
  * for every preset, then for 'default' at each of `spins` ('default, spin 0.9'), one at a time.
  */
-export async function measurePresetCosts({ width = 320, height = 180, frames = 5, presets = PRESET_NAMES, spins = COST_SPINS, onResult } = {}) {
+export async function measurePresetCosts({ width = 320, height = 180, frames = 5, presets = PRESET_NAMES, spins = COST_SPINS, onResult, whileSeen = () => Promise.resolve() } = {}) {
   const canvas = Object.assign(document.createElement('canvas'), { width, height });
   const position = orbitPosition(20, 85);
   const renderer = createBlackHole(canvas, { time: 4, reuse: false, camera: { position } });
@@ -28,6 +30,7 @@ export async function measurePresetCosts({ width = 320, height = 180, frames = 5
   // every moving frame marches again), or with only the clock moved.
   let moves = 0;
   const timed = async (i, moving) => {
+    await whileSeen();
     await nextFrame(); // leave the page responsive between frames
     if (moving) moves += 1;
     renderer.set({ time: 4 + 0.01 * i, ...(moving ? { camera: { position: [position[0], position[1], position[2] + 1e-4 * (moves % 2)] } } : {}) });
@@ -37,6 +40,7 @@ export async function measurePresetCosts({ width = 320, height = 180, frames = 5
   const rows = [...presets.map((quality) => ({ name: quality, quality, spin: 0 })), ...spins.map((spin) => ({ name: `default, spin ${spin}`, quality: 'default', spin }))];
   try {
     for (const { name, quality, spin } of rows) {
+      await whileSeen(); // each preset's programs compiled while seen, too
       renderer.set({ quality, spin });
       await renderer.ready;
       renderer.render(); // warms the programs up; not counted

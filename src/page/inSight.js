@@ -1,0 +1,24 @@
+// Whether an element is on screen, as a promise to wait on: the page's live
+// work (the cost figure's timed frames) runs while the reader can see it and
+// waits while they read elsewhere, as the views draw only while seen.
+
+/** { seen(): a promise that resolves at once while `element` is on screen, else when it comes back; disconnect() }. */
+export function watchSight(element) {
+  let visible = false;
+  let waiting = [];
+  const observer = new IntersectionObserver(([entry]) => {
+    visible = entry.isIntersecting;
+    if (!visible) return;
+    for (const resolve of waiting) resolve();
+    waiting = [];
+  });
+  observer.observe(element);
+  return {
+    seen: () => (visible ? Promise.resolve() : new Promise((resolve) => waiting.push(resolve))),
+    disconnect() {
+      observer.disconnect();
+      for (const resolve of waiting) resolve();
+      waiting = [];
+    },
+  };
+}
