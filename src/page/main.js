@@ -115,12 +115,11 @@ function keepingReadingPlace(element, change) {
  */
 function mountWhenVisible(element, module, then) {
   const whenNear = (margin, run) => {
-    const observer = new IntersectionObserver(([entry]) => {
-      if (!entry.isIntersecting) return;
-      observer.disconnect();
+    const sight = watchSight(element, margin);
+    sight.seen().then(() => {
+      sight.disconnect();
       run();
-    }, { rootMargin: `${margin} 0px` });
-    observer.observe(element);
+    });
   };
   let figure = null;
   const mount = () => {

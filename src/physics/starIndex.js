@@ -38,15 +38,19 @@ const IN_PLANE = [
   [0, 1],
 ];
 
+/** d seen on the plane of the face across `axis` that it points towards: that face, and d's coordinates (u, v) there. */
+export function faceCoordinates(d, axis) {
+  const major = Math.abs(d[axis]);
+  const [i, j] = IN_PLANE[axis];
+  return { face: 2 * axis + (d[axis] < 0 ? 1 : 0), u: d[i] / major, v: d[j] / major };
+}
+
 /** The face of the cube a direction points through, and its coordinates (u, v) on that face's plane. */
 export function cubeFace(d) {
   const ax = Math.abs(d[0]);
   const ay = Math.abs(d[1]);
   const az = Math.abs(d[2]);
-  const axis = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
-  const major = Math.abs(d[axis]);
-  const [i, j] = IN_PLANE[axis];
-  return { face: 2 * axis + (d[axis] < 0 ? 1 : 0), u: d[i] / major, v: d[j] / major };
+  return faceCoordinates(d, ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2);
 }
 
 const cellCoordinate = (u) => Math.min(STAR_CELLS - 1, Math.max(0, Math.floor(((u + 1) / 2) * STAR_CELLS)));
@@ -99,15 +103,10 @@ export function buildStarIndex(stars) {
   stars.forEach((star, index) => {
     const d = star.direction;
     for (let axis = 0; axis < 3; axis++) {
-      if (d[axis] === 0) continue;
-      const major = Math.abs(d[axis]);
       // A star behind this face's plane's 45° cone can still lie within the margin of its edge cells.
-      if (major < 0.5) continue;
-      const [i, j] = IN_PLANE[axis];
-      const u = d[i] / major;
-      const v = d[j] / major;
+      if (Math.abs(d[axis]) < 0.5) continue;
+      const { face, u, v } = faceCoordinates(d, axis);
       if (Math.abs(u) > 1 + STAR_MARGIN || Math.abs(v) > 1 + STAR_MARGIN) continue;
-      const face = 2 * axis + (d[axis] < 0 ? 1 : 0);
       for (let row = cellCoordinate(v - STAR_MARGIN); row <= cellCoordinate(v + STAR_MARGIN); row++) {
         for (let column = cellCoordinate(u - STAR_MARGIN); column <= cellCoordinate(u + STAR_MARGIN); column++) {
           entryCell.push(cellIndex(face, row, column) * STAR_CELL_ROWS + cellListRow(row, v));

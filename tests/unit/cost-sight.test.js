@@ -19,7 +19,7 @@ vi.mock('../../src/gl/renderer.js', () => ({
 /** An IntersectionObserver the test drives: `observers` lists the live ones, `show(entry)` calls them. */
 const observers = [];
 class FakeObserver {
-  constructor(callback) { this.callback = callback; observers.push(this); }
+  constructor(callback, options) { Object.assign(this, { callback, options }); observers.push(this); }
   observe(element) { this.element = element; }
   disconnect() { observers.splice(observers.indexOf(this), 1); }
 }
@@ -36,7 +36,7 @@ beforeEach(() => {
 afterEach(() => { vi.unstubAllGlobals(); observers.length = 0; });
 
 describe('the cost figure measured only while seen', () => {
-  it('watchSight resolves at once while in sight, else when the element comes back', async () => {
+  it('watchSight resolves at once while in sight (or within its margin), else when the element comes back', async () => {
     const { watchSight } = await import('../../src/page/inSight.js');
     const sight = watchSight({});
     let resolved = false;
@@ -56,6 +56,9 @@ describe('the cost figure measured only while seen', () => {
     await settle();
     expect(again).toBe(true);
     expect(observers).toHaveLength(0);
+    watchSight({});
+    watchSight({}, '100%'); // near: within a screen's height of it, as the page mounts its figures
+    expect(observers.map((o) => o.options.rootMargin)).toEqual(['0px 0px', '100% 0px']);
   });
 
   it('draws no frame while its figure is out of sight, and finishes every row once it is back', async () => {

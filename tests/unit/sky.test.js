@@ -10,7 +10,7 @@ import { bakeSky, catalogStars } from '../../scripts/sky-data.mjs';
 import { decodeSky, encodeSky } from '../../src/sky/catalog.js';
 import { EQUATORIAL_TO_GALACTIC, applyMatrix, equatorialDirection, orientationMatrix, starTemperature, starFlux, transpose } from '../../src/physics/skyFrame.js';
 import { cubeTexel } from '../../src/sky/starDensity.js';
-import { STAR_CELLS, STAR_CELL_ROWS, STAR_MARGIN, buildStarIndex, cellListRow, cubeFace, footprintBand, starCell, starsNear } from '../../src/physics/starIndex.js';
+import { STAR_CELLS, STAR_CELL_ROWS, STAR_MARGIN, buildStarIndex, cellListRow, cubeFace, faceCoordinates, footprintBand, starCell, starsNear } from '../../src/physics/starIndex.js';
 import { proceduralStars, skyStars } from '../../src/sky/skyStars.js';
 import { resolveScene } from '../../src/physics/scene.js';
 import { CAMERA_DEFAULTS } from '../../src/physics/camera.js';
@@ -120,7 +120,6 @@ describe('the star index', () => {
   });
 
   it('lists each cell in rows by v, each row by u, and gives each star its light and, for a camera at rest, flux × its colour, to float32', () => {
-    const IN_PLANE = [[1, 2], [2, 0], [0, 1]];
     expect(Number.isInteger(Math.log2(STAR_CELLS))).toBe(true); // stars.glsl finds a cell's row within its face by a mask
     const bounds = STAR_CELL_ROWS + 1;
     const misplaced = [];
@@ -130,13 +129,12 @@ describe('the star index', () => {
     for (let cell = 0; cell < index.cells.length / bounds; cell++) {
       const face = Math.floor(cell / (STAR_CELLS * STAR_CELLS));
       const cellRow = Math.floor(cell / STAR_CELLS) % STAR_CELLS;
-      const j = IN_PLANE[face >> 1][1];
       for (let row = 0; row < STAR_CELL_ROWS; row++) {
         const start = index.cells[bounds * cell + row];
         const end = index.cells[bounds * cell + row + 1];
         for (let k = start; k < end; k++) {
           const d = [0, 1, 2].map((c) => index.records[4 * k + c]);
-          if (cellListRow(cellRow, d[j] / Math.abs(d[face >> 1])) !== row) misplaced.push({ cell, row, k });
+          if (cellListRow(cellRow, faceCoordinates(d, face >> 1).v) !== row) misplaced.push({ cell, row, k });
           if (k > start && index.records[4 * k + 3] < index.records[4 * k - 1]) unsorted.push({ cell, row, k });
         }
       }

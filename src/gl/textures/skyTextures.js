@@ -10,6 +10,11 @@ import { rendererToCube, transpose } from '../../physics/skyFrame.js';
 import { STAR_DENSITY_FACE } from '../../sky/starDensity.js';
 
 const FLOAT_FORMATS = { r: ['R32F', 'RED'], rg: ['RG32F', 'RG'], rgb: ['RGB32F', 'RGB'], rgba: ['RGBA32F', 'RGBA'] };
+/** The index's arrays with a texel per entry (src/physics/starIndex.js), and each one's float channels. */
+const ENTRY_FORMATS = { records: 'rgba', light: 'rg', colour: 'rgb' };
+const ENTRY_BYTES = Object.values(ENTRY_FORMATS).reduce((sum, format) => sum + 4 * format.length, 0);
+/** Rows of STAR_TEXTURE_WIDTH texels that `entries` entries fill. */
+const entryRows = (entries) => Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH));
 
 function dataTexture(gl, format, width, height, data) {
   const [internal, layout] = FLOAT_FORMATS[format];
@@ -37,7 +42,7 @@ const log2 = (n) => Math.round(Math.log2(n));
 
 /** GPU memory of the stars' textures for an index of `entries` records: the cells (their rows' bounds, R32F), the records (RGBA32F rows), their light (RG32F rows) and colour at rest (RGB32F rows), the density's mip chain (RGBA16F, 4/3 of its base). */
 export const starTextureBytes = (entries) =>
-  4 * (STAR_CELL_ROWS + 1) * 6 * STAR_CELLS * STAR_CELLS + (16 + 8 + 12) * STAR_TEXTURE_WIDTH * Math.max(1, Math.ceil(entries / STAR_TEXTURE_WIDTH)) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
+  4 * (STAR_CELL_ROWS + 1) * 6 * STAR_CELLS * STAR_CELLS + ENTRY_BYTES * STAR_TEXTURE_WIDTH * entryRows(entries) + Math.round((6 * STAR_DENSITY_FACE * STAR_DENSITY_FACE * 8 * 4) / 3);
 /** GPU memory of the Milky Way's cube map (R8, with its mip chain). */
 export const milkyWayBytes = (faceSize) => Math.round((6 * faceSize * faceSize * 4) / 3);
 
@@ -52,17 +57,18 @@ export function createSkyTextures(gl) {
   function starTextures({ key, stars: list, index, levels }) {
     if (stars?.key === key) return stars;
     free(stars);
-    const rows = Math.max(1, Math.ceil(index.entries / STAR_TEXTURE_WIDTH));
+    const rows = entryRows(index.entries);
     // An entry's numbers as texels in whole rows of STAR_TEXTURE_WIDTH, the last row padded.
-    const entryTexture = (format, data) => {
+    const entryTexture = (name) => {
+      const format = ENTRY_FORMATS[name];
       const padded = new Float32Array(format.length * STAR_TEXTURE_WIDTH * rows);
-      padded.set(data);
+      padded.set(index[name]);
       return dataTexture(gl, format, STAR_TEXTURE_WIDTH, rows, padded);
     };
     const cells = dataTexture(gl, 'r', (STAR_CELL_ROWS + 1) * STAR_CELLS, 6 * STAR_CELLS, index.cells);
-    const recordTexture = entryTexture('rgba', index.records);
-    const lightTexture = entryTexture('rg', index.light);
-    const colourTexture = entryTexture('rgb', index.colour);
+    const recordTexture = entryTexture('records');
+    const lightTexture = entryTexture('light');
+    const colourTexture = entryTexture('colour');
     const density = cubeTexture(gl, gl.RGBA16F, STAR_DENSITY_FACE, levels.length);
     levels.forEach((faces, level) => {
       const n = STAR_DENSITY_FACE >> level;
