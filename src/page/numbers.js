@@ -19,6 +19,7 @@ import { angleBetween } from '../physics/vec3.js';
 import { einsteinAngle, pointLensMagnification } from '../physics/lensMap.js';
 import { RAIN_FLOOR, rainShadowRadius, rainSkyShift, rainSpeed, rainTimeLeft } from '../physics/rain.js';
 import { TABLE_ROWS } from '../physics/rayTable.js';
+import { COST_FRAMES, COST_SIZE, COST_SLOW_FRAMES, COST_SLOW_MS } from './measureCost.js';
 
 const DEG = 180 / Math.PI;
 const HERO_R0 = 20;
@@ -76,6 +77,10 @@ export const NUMBERS = {
   'orbit-hole-ahead': () => iscoShadow().hole.toFixed(0),
   'flat-curved-b': () => IMPACT.toFixed(1),
   'ray-table-rays': () => String(2 * TABLE_ROWS), // the ray table's rows: one marched path each
+  'cost-size': () => `${COST_SIZE.width}×${COST_SIZE.height}`, // Figure 9's measurement (src/page/measureCost.js)
+  'cost-frames': () => String(COST_FRAMES),
+  'cost-slow-frames': () => String(COST_SLOW_FRAMES),
+  'cost-slow-ms': () => String(COST_SLOW_MS),
   'flat-curved-b-over-bc': () => (IMPACT / B_CRIT).toFixed(2),
   'flat-curved-deflection': () => (baked.flatCurved.deflection * DEG).toFixed(0), // both computed at build time (figures/baked.js)
   'fall-speed-3': () => fallSpeed(DISK_DEFAULTS.inner).toFixed(2),

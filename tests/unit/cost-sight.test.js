@@ -74,13 +74,13 @@ describe('the cost figure measured only while seen', () => {
     await settle();
     expect(rows).toEqual(['draft']);
     const rendersAway = drawn.renders;
-    expect(rendersAway).toBe(1 + 3 * 2); // the warm-up and three frames each way
+    expect(rendersAway).toBe(2 * (1 + 3)); // each way a first frame, not counted, and three
     await settle();
     expect(drawn.renders).toBe(rendersAway); // nothing more while away
     expect(drawn.sets.filter((o) => o.quality)).toHaveLength(1); // nor the next preset's programs
     show(true);
     const results = await done;
     expect(Object.keys(results)).toEqual(['draft', 'default', 'default, spin 0.9']);
-    expect(drawn.renders).toBe(3 * (1 + 3 * 2));
+    expect(drawn.renders).toBe(3 * 2 * (1 + 3));
   });
 });
